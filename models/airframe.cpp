@@ -1,0 +1,67 @@
+#include "models/airframe.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace quadsim {
+
+AirframeParams luukkonen2011() { return AirframeParams{}; }
+
+namespace {
+
+enum class Bound { Positive, NonNegative };
+
+void require(double value, const char* field, Bound bound) {
+  const bool ok = std::isfinite(value) && (bound == Bound::Positive ? value > 0.0 : value >= 0.0);
+  if (ok) return;
+  std::ostringstream msg;
+  msg << "airframe." << field;
+  if (!std::isfinite(value)) {
+    msg << " must be finite";
+  } else {
+    msg << (bound == Bound::Positive ? " must be > 0" : " must be >= 0");
+  }
+  msg << " (got " << value << ")";
+  throw std::invalid_argument(msg.str());
+}
+
+}  // namespace
+
+void validate(const AirframeParams& p) {
+  require(p.mass_kg, "mass_kg", Bound::Positive);
+  require(p.arm_length_m, "arm_length_m", Bound::Positive);
+  require(p.thrust_coeff_N_s2, "thrust_coeff_N_s2", Bound::Positive);
+  require(p.drag_torque_coeff_Nm_s2, "drag_torque_coeff_Nm_s2", Bound::NonNegative);
+  require(p.rotor_inertia_kg_m2, "rotor_inertia_kg_m2", Bound::NonNegative);
+  const char* inertia_names[3] = {"inertia_kg_m2.xx", "inertia_kg_m2.yy", "inertia_kg_m2.zz"};
+  const char* drag_names[3] = {"linear_drag_kg_s.x", "linear_drag_kg_s.y", "linear_drag_kg_s.z"};
+  for (int i = 0; i < 3; ++i) {
+    require(p.inertia_kg_m2[i], inertia_names[i], Bound::Positive);
+    require(p.linear_drag_kg_s[i], drag_names[i], Bound::NonNegative);
+  }
+  // A rigid body's principal moments obey the triangle inequality (Ixx <= Iyy + Izz, ...).
+  const Eigen::Vector3d& I = p.inertia_kg_m2;
+  for (int i = 0; i < 3; ++i) {
+    if (I[i] > I[(i + 1) % 3] + I[(i + 2) % 3]) {
+      std::ostringstream msg;
+      msg << "airframe." << inertia_names[i] << " violates the triangle inequality of principal inertias (got " << I[i]
+          << " > " << I[(i + 1) % 3] << " + " << I[(i + 2) % 3] << ")";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+  require(p.motor.w_max_rad_s, "motor.w_max_rad_s", Bound::Positive);
+  require(p.motor.time_constant_s, "motor.time_constant_s", Bound::NonNegative);
+  require(p.motor.idle_throttle, "motor.idle_throttle", Bound::NonNegative);
+  if (p.motor.idle_throttle >= 1.0) {
+    std::ostringstream msg;
+    msg << "airframe.motor.idle_throttle must be < 1 (got " << p.motor.idle_throttle << ")";
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+double hover_rotor_speed_rad_s(const AirframeParams& p, double gravity_m_s2) {
+  return std::sqrt(p.mass_kg * gravity_m_s2 / (4.0 * p.thrust_coeff_N_s2));
+}
+
+}  // namespace quadsim

@@ -1,0 +1,39 @@
+#pragma once
+// Immutable airframe parameters (the "model" in MuJoCo's model/data split).
+// Validated once, then passed by const reference to every pure function.
+// SI units on every field.
+
+#include <Eigen/Core>
+#include <string>
+
+namespace quadsim {
+
+// First-order motor with saturation and low-throttle cut-off (paper, Section 3).
+struct MotorParams {
+  double w_max_rad_s = 1000.0;    // rotor speed at full throttle [rad/s]
+  double time_constant_s = 0.02;  // first-order lag; 0 means an ideal motor [s]
+  double idle_throttle = 0.05;    // below this throttle fraction the motor cuts off [-]
+};
+
+struct AirframeParams {
+  double mass_kg = 0.468;                                       // m [kg]
+  double arm_length_m = 0.225;                                  // l, centre of mass to rotor axis [m]
+  double thrust_coeff_N_s2 = 2.980e-6;                          // k: T_i = k w_i^2 [N s^2]
+  double drag_torque_coeff_Nm_s2 = 1.140e-7;                    // b: tau_i = b w_i^2 [N m s^2]
+  double rotor_inertia_kg_m2 = 3.357e-5;                        // I_m, one rotor about its axis [kg m^2]
+  Eigen::Vector3d inertia_kg_m2{4.856e-3, 4.856e-3, 8.801e-3};  // diag(Ixx, Iyy, Izz) [kg m^2]
+  Eigen::Vector3d linear_drag_kg_s{0.25, 0.25, 0.25};           // D_x, D_y, D_z, inertial frame [kg/s]
+  MotorParams motor;
+};
+
+// The default airframe: Luukkonen 2011, "Modelling and control of quadcopter".
+AirframeParams luukkonen2011();
+
+// Throws std::invalid_argument naming the first non-physical field and its value,
+// e.g. "airframe.mass_kg must be > 0 (got -1)".
+void validate(const AirframeParams& params);
+
+// Rotor speed at which the four rotors together carry the weight: sqrt(m g / 4k) [rad/s].
+double hover_rotor_speed_rad_s(const AirframeParams& params, double gravity_m_s2);
+
+}  // namespace quadsim

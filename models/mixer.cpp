@@ -1,0 +1,88 @@
+#include "models/mixer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace quadsim {
+
+RotorGeometry plus_configuration(double l) {
+  RotorGeometry g;
+  g.r_B_m << l, 0.0, -l, 0.0,  //
+      0.0, -l, 0.0, l,         //
+      0.0, 0.0, 0.0, 0.0;
+  g.spin_ccw << 1.0, -1.0, 1.0, -1.0;
+  return g;
+}
+
+Eigen::Matrix4d allocation_matrix(const AirframeParams& p) {
+  const RotorGeometry g = plus_configuration(p.arm_length_m);
+  const double k = p.thrust_coeff_N_s2;
+  const double b = p.drag_torque_coeff_Nm_s2;
+  Eigen::Matrix4d M;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d thrust_per_w2(0.0, 0.0, k);
+    const Eigen::Vector3d torque = g.r_B_m.col(i).cross(thrust_per_w2);
+    M(0, i) = k;
+    M(1, i) = torque.x();
+    M(2, i) = torque.y();
+    M(3, i) = -g.spin_ccw[i] * b;  // a CCW rotor's drag turns the body CW (Eq. 9)
+  }
+  return M;
+}
+
+Eigen::Matrix4d allocation_inverse(const AirframeParams& p) {
+  const double k = p.thrust_coeff_N_s2;
+  const double l = p.arm_length_m;
+  const double b = p.drag_torque_coeff_Nm_s2;
+  const double t = 1.0 / (4.0 * k);
+  const double a = 1.0 / (2.0 * l * k);
+  // With b = 0 the yaw row of M vanishes: yaw is uncontrollable and its column is zero.
+  const double y = b > 0.0 ? 1.0 / (4.0 * b) : 0.0;
+  Eigen::Matrix4d Minv;
+  Minv << t, 0.0, -a, -y,  //
+      t, -a, 0.0, y,       //
+      t, 0.0, a, -y,       //
+      t, a, 0.0, y;
+  return Minv;
+}
+
+namespace {
+
+// Largest s in [0, 1] with lo <= base + s * dir <= hi component-wise, given that
+// base itself is within bounds.
+double feasible_fraction(const RotorVector& base, const RotorVector& dir, double hi) {
+  double s = 1.0;
+  for (int i = 0; i < 4; ++i) {
+    if (dir[i] > 0.0) s = std::min(s, (hi - base[i]) / dir[i]);
+    if (dir[i] < 0.0) s = std::min(s, -base[i] / dir[i]);
+  }
+  return std::clamp(s, 0.0, 1.0);
+}
+
+double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
+
+}  // namespace
+
+MixerOutput mix(const AirframeParams& p, const ControlInput& U_in) {
+  const ControlInput U = U_in.unaryExpr(&finite_or_zero);
+  const double w2_max = p.motor.w_max_rad_s * p.motor.w_max_rad_s;
+  const Eigen::Matrix4d Minv = allocation_inverse(p);
+
+  const double thrust_N = std::clamp(U[0], 0.0, 4.0 * p.thrust_coeff_N_s2 * w2_max);
+  const RotorVector base = Minv.col(0) * thrust_N;
+  const RotorVector roll_pitch = Minv.col(1) * U[1] + Minv.col(2) * U[2];
+  const double rp_scale = feasible_fraction(base, roll_pitch, w2_max);
+  const RotorVector with_rp = base + rp_scale * roll_pitch;
+  const RotorVector yaw = Minv.col(3) * U[3];
+  const double yaw_scale = feasible_fraction(with_rp, yaw, w2_max);
+  // Clamp only guards against round-off at the bounds.
+  const RotorVector w2 = (with_rp + yaw_scale * yaw).cwiseMax(0.0).cwiseMin(w2_max);
+
+  MixerOutput out;
+  out.w_cmd_rad_s = w2.cwiseSqrt();
+  out.U_achieved = allocation_matrix(p) * w2;
+  out.saturated = thrust_N != U[0] || rp_scale < 1.0 || yaw_scale < 1.0 || U != U_in;
+  return out;
+}
+
+}  // namespace quadsim

@@ -1,0 +1,43 @@
+#pragma once
+// Rotor geometry, the allocation matrix of Eq. (9)/(34) (corrected, E7) and its exact
+// inverse (E8). Pure functions of the airframe, in the style of PX4's rotor effectiveness.
+
+#include <Eigen/Core>
+
+#include "models/airframe.hpp"
+
+namespace quadsim {
+
+// U = [T, tau_phi, tau_theta, tau_psi]: collective thrust [N] along z_B, body torques [N m].
+using ControlInput = Eigen::Vector4d;
+// Per-rotor values, in rotor order 1..4 (DESIGN.md: 1 +x CCW, 2 -y CW, 3 -x CCW, 4 +y CW).
+using RotorVector = Eigen::Vector4d;
+
+struct RotorGeometry {
+  Eigen::Matrix<double, 3, 4> r_B_m;  // rotor centres in the body frame [m]
+  RotorVector spin_ccw;               // +1 for a counter-clockwise rotor seen from above, -1 for CW
+};
+
+RotorGeometry plus_configuration(double arm_length_m);
+
+// M such that U = M * [w1^2 .. w4^2], built from the geometry: thrust k w^2 along z_B,
+// torque r_i x (k w^2 e_z), and the drag reaction -spin_i * b w^2 about z_B.
+Eigen::Matrix4d allocation_matrix(const AirframeParams& params);
+
+// The exact inverse of allocation_matrix (closed form of Eq. 43 with E8 applied).
+Eigen::Matrix4d allocation_inverse(const AirframeParams& params);
+
+struct MixerOutput {
+  RotorVector w_cmd_rad_s;  // commanded rotor speeds [rad/s], each in [0, w_max]
+  ControlInput U_achieved;  // what those speeds actually produce
+  bool saturated;           // true when the command had to be changed to be feasible
+};
+
+// Maps U to rotor speeds. An infeasible command is made feasible by this priority:
+//   1. thrust is clamped to [0, 4 k w_max^2];
+//   2. roll and pitch torque are scaled down together only as far as needed;
+//   3. yaw torque is scaled down first of all (it is given up before roll/pitch).
+// A non-finite component of U is treated as zero. The output is never NaN.
+MixerOutput mix(const AirframeParams& params, const ControlInput& U);
+
+}  // namespace quadsim

@@ -1,0 +1,6 @@
+include(GoogleTest)
+add_subdirectory(models)
+add_subdirectory(controllers)
+add_subdirectory(engine)
+add_subdirectory(render)
+add_subdirectory(cli)

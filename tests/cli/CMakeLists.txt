@@ -1,0 +1,1 @@
+# tests/cli: owned by that area

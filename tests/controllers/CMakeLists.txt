@@ -1,0 +1,1 @@
+# tests/controllers: owned by that area

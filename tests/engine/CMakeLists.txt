@@ -1,0 +1,1 @@
+# tests/engine: owned by that area

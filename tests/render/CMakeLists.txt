@@ -1,0 +1,1 @@
+# tests/render: owned by that area
