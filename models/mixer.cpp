@@ -1,5 +1,6 @@
 #include "models/mixer.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
