@@ -1,1 +1,3 @@
-# apps
+# apps: the command-line programs.
+add_executable(quadsim-models model_demo.cpp)
+target_link_libraries(quadsim-models PRIVATE models)

@@ -1,0 +1,62 @@
+#pragma once
+// Triangle meshes loaded through assimp, for both physics (engine/) and rendering
+// (render/). This is the only place assimp touches meshes, and it exposes no assimp or
+// Bullet types: parts are plain arrays in the file's own frame and units (metres).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace quadsim {
+
+// One named, single-material piece of a mesh file: an OBJ `o` object, or a glTF node's
+// mesh. Node transforms are already applied, so all parts share the file's root frame.
+struct MeshPart {
+  std::string name;                          // node name (OBJ object name); see load_mesh
+  std::vector<Eigen::Vector3f> positions_m;  // vertex positions [m]
+  std::vector<Eigen::Vector3f> normals;      // unit vertex normals, one per position [-]
+  std::vector<std::uint32_t> indices;        // triangle list, in the file's winding
+  Eigen::Vector3f rgb{0.7f, 0.7f, 0.7f};     // diffuse / base colour, linear 0..1 [-]
+  float alpha = 1.0f;                        // opacity, 1 is opaque [-]
+};
+
+struct MeshAsset {
+  std::filesystem::path source;  // the file it was loaded from
+  std::vector<MeshPart> parts;   // in node traversal order (file order for OBJ)
+  Eigen::AlignedBox3f bounds_m;  // axis-aligned box around every part's positions [m]
+};
+
+// Every load failure; the message names the file.
+class MeshError : public std::runtime_error {
+ public:
+  using runtime_error::runtime_error;
+};
+
+// Loads every triangle of `file`, with node transforms applied and positions multiplied
+// by `scale` (e.g. 0.001 for a file in millimetres). Faces are triangulated, identical
+// vertices joined, and normals generated where the file has none. Points and lines are
+// dropped. Each node's mesh becomes one part named after the node, else the mesh, else
+// the file's stem (STL has no names); a node holding several meshes (one per material)
+// gives parts "name", "name#1", "name#2", ...
+//
+// Throws MeshError with exactly one of:
+//   "mesh file not found: <file>"
+//   "mesh file not readable: <file>"         (no permission, or not a regular file)
+//   "cannot parse mesh <file>: <assimp's message>"
+//   "mesh <file> has no vertices"
+//   "mesh <file> has no triangles"               (only points or lines)
+MeshAsset load_mesh(const std::filesystem::path& file, float scale = 1.0f);
+
+// The part called `name`, or nullptr.
+const MeshPart* find_part(const MeshAsset& asset, std::string_view name);
+
+// `relative` under the asset directory: $QUADSIM_ASSETS if set and non-empty, otherwise
+// the source tree's assets/ compiled in as QUADSIM_ASSET_DIR.
+std::filesystem::path asset_path(std::string_view relative);
+
+}  // namespace quadsim
