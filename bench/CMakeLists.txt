@@ -4,3 +4,12 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_models bench_models.cpp)
 target_link_libraries(bench_models PRIVATE models benchmark::benchmark)
+
+
+# engine: (a) bare Bullet, (b) the full tick, their ratio, and (b) with 100 obstacles.
+# (a) calls Bullet directly, so this target links it too.
+if(NOT TARGET benchmark::benchmark)
+  find_package(benchmark REQUIRED)
+endif()
+add_executable(bench_engine bench_engine.cpp)
+target_link_libraries(bench_engine PRIVATE engine PkgConfig::BULLET benchmark::benchmark)

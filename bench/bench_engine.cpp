@@ -1,0 +1,177 @@
+// Engine throughput, one run printing every figure (Release build):
+//   (a) bare Bullet: one rigid body (the vehicle's compound of hulls) over the same
+//       ground plane and collision configuration, 1 kHz, a constant force applied in the
+//       pre-tick callback;
+//   (b) the full tick: Bullet, force model, motors, every sensor with noise on at its
+//       default rate, the measurement assembler, a controller call and the mixer each
+//       tick (an inline PD-like hold, standing in for controllers/), a 100 Hz log;
+//   (c) (b) with 100 static obstacles.
+// Targets: (b)/(a) <= 1.3 and (b) >= 1e6 ticks/s.
+//
+// (a) uses Bullet directly: it is the baseline the engine's own overhead is measured
+// against, so it must not go through the engine.
+
+#include <benchmark/benchmark.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/mesh.hpp"
+#include "engine/sim.hpp"
+
+namespace {
+
+using namespace quadsim;
+
+constexpr double kDt_s = 1e-3;
+constexpr double kHoverAltitude_m = 10.0;
+
+void BM_BareBullet(benchmark::State& state) {
+  const AirframeParams a = luukkonen2011();
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
+  world.setGravity(btVector3(0, 0, -9.81));
+
+  btStaticPlaneShape ground_shape(btVector3(0, 0, 1), 0);
+  btRigidBody ground(btRigidBody::btRigidBodyConstructionInfo(0.0, nullptr, &ground_shape));
+  world.addRigidBody(&ground);
+
+  const MeshAsset mesh = load_mesh(asset_path("meshes/quadcopter.obj"));
+  std::vector<std::unique_ptr<btConvexHullShape>> hulls;
+  btCompoundShape compound(true, static_cast<int>(mesh.parts.size()));
+  for (const MeshPart& part : mesh.parts) {
+    auto hull = std::make_unique<btConvexHullShape>();
+    for (const Eigen::Vector3f& p : part.positions_m) hull->addPoint(btVector3(p.x(), p.y(), p.z()), false);
+    hull->optimizeConvexHull();
+    hull->recalcLocalAabb();
+    hull->setMargin(1e-3);
+    compound.addChildShape(btTransform::getIdentity(), hull.get());
+    hulls.push_back(std::move(hull));
+  }
+  const Eigen::Vector3d& I = a.inertia_kg_m2;
+  btRigidBody::btRigidBodyConstructionInfo info(a.mass_kg, nullptr, &compound, btVector3(I.x(), I.y(), I.z()));
+  info.m_startWorldTransform.setOrigin(btVector3(0, 0, kHoverAltitude_m));
+  btRigidBody body(info);
+  body.setActivationState(DISABLE_DEACTIVATION);
+  world.addRigidBody(&body);
+
+  struct Push {
+    btRigidBody* body;
+    btVector3 force_N;
+  } push{&body, btVector3(0, 0, a.mass_kg * 9.81)};
+  world.setInternalTickCallback(
+      [](btDynamicsWorld* w, btScalar) {
+        auto* p = static_cast<Push*>(w->getWorldUserInfo());
+        p->body->clearForces();
+        p->body->applyGravity();
+        p->body->applyCentralForce(p->force_N);
+      },
+      &push, true);
+
+  for (auto _ : state) world.stepSimulation(kDt_s, 0, kDt_s);
+  benchmark::DoNotOptimize(body.getCenterOfMassTransform());
+  state.counters["ticks/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  world.removeRigidBody(&body);
+  world.removeRigidBody(&ground);
+}
+
+ControllerFn hold_controller(const AirframeParams& a) {
+  return [a](const Reference& r, const FlightMeasurement& m, double) {
+    const double thrust_N = a.mass_kg * (9.81 + 4.0 * (r.p_W.z() - m.p_W.z()) - 3.0 * m.v_W.z());
+    const Eigen::Vector3d tau_Nm = -a.inertia_kg_m2.cwiseProduct(36.0 * m.eta + 12.0 * m.w_B);
+    return ControlInput(thrust_N, tau_Nm.x(), tau_Nm.y(), tau_Nm.z());
+  };
+}
+
+// 100 static obstacles of every primitive kind on a 10 x 10 grid, clear of the vehicle.
+std::vector<Obstacle> obstacle_field() {
+  std::vector<Obstacle> out;
+  for (int i = 0; i < 100; ++i) {
+    Obstacle o;
+    o.name = "obstacle_" + std::to_string(i);
+    o.p_W_m = {3.0 * (i % 10) - 13.5, 3.0 * (i / 10) - 13.5, 0.5};
+    switch (i % 4) {
+      case 0:
+        o.shape = BoxShape{};
+        break;
+      case 1:
+        o.shape = SphereShape{};
+        break;
+      case 2:
+        o.shape = CylinderShape{};
+        break;
+      default:
+        o.shape = CapsuleShape{};
+        break;
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+void BM_FullTick(benchmark::State& state) {
+  SimConfig c;
+  c.initial.state.p_W = {0.0, 0.0, kHoverAltitude_m};
+  c.initial.w_rad_s.setConstant(hover_rotor_speed_rad_s(c.airframe, 9.81));
+  c.control_rate_hz = 1000.0;  // a controller call every tick
+  c.sensors.noise = true;      // at the default rates: truth and IMU 1 kHz, pose 100 Hz, rangefinder 50 Hz
+  c.measurement = MeasurementSource::sensors;
+  c.log_decimation = 10;  // a 100 Hz log, as the CLI writes it
+  if (state.range(0) > 0) c.world.obstacles = obstacle_field();
+  const SimModel model = make_model(c);
+  SimData data(model);
+  InputSource input = ClosedLoop{[](double) {
+                                   return Reference{.p_W = {0.0, 0.0, kHoverAltitude_m}};
+                                 },
+                                 hold_controller(c.airframe)};
+  for (auto _ : state) step(model, data, input);
+  benchmark::DoNotOptimize(data.state);
+  if (data.status.reason != StopReason::none) state.SkipWithError(data.status.detail.c_str());
+  state.counters["ticks/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_BareBullet)->Name("a_bare_bullet")->MinTime(1.0);
+BENCHMARK(BM_FullTick)->Name("b_full_tick")->Arg(0)->MinTime(1.0);
+BENCHMARK(BM_FullTick)->Name("c_full_tick_100_obstacles")->Arg(100)->MinTime(1.0);
+
+// Keeps each benchmark's CPU time per tick (the median with --benchmark_repetitions)
+// for the summary. CPU time, because the machine is shared: wall time counts waiting.
+class SummaryReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
+      ns_per_tick[run.run_name.function_name] = run.GetAdjustedCPUTime();
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> ns_per_tick;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  SummaryReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const auto get = [&](const std::string& name) {
+    const auto it = reporter.ns_per_tick.find(name);
+    return it == reporter.ns_per_tick.end() ? 0.0 : it->second;
+  };
+  const double a = get("a_bare_bullet"), b = get("b_full_tick"), c = get("c_full_tick_100_obstacles");
+  if (a > 0.0 && b > 0.0) {
+    std::printf("\nCPU time per tick:\n(a) bare Bullet            %8.1f ns/tick  %10.0f ticks/s\n", a, 1e9 / a);
+    std::printf("(b) full tick              %8.1f ns/tick  %10.0f ticks/s  (target >= 1e6)\n", b, 1e9 / b);
+    if (c > 0.0) std::printf("(c) full tick, 100 obst.   %8.1f ns/tick  %10.0f ticks/s\n", c, 1e9 / c);
+    std::printf("(b)/(a) = %.3f  (target <= 1.3)\n", b / a);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

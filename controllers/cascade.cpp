@@ -1,0 +1,31 @@
+#include "controllers/cascade.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace quadsim {
+
+double wrap_angle(double a) {
+  const double w = std::remainder(a, 2.0 * std::numbers::pi);  // in [-pi, pi]
+  return w == -std::numbers::pi ? std::numbers::pi : w;
+}
+
+Eigen::Vector2d tilt_setpoint(double u_x, double u_y, double psi, double tilt_max) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  const Eigen::Vector2d phi_theta(u_x * s - u_y * c, u_x * c + u_y * s);
+  const double norm = phi_theta.norm();
+  return norm > tilt_max ? Eigen::Vector2d(phi_theta * (tilt_max / norm)) : phi_theta;
+}
+
+double compensated_thrust_N(double u_z, const EulerAngles& eta, const VehicleModel& model,
+                            const CascadeLimits& limits) {
+  const double cos_tilt = std::max(std::cos(eta.x()) * std::cos(eta.y()), limits.min_tilt_cos);
+  return (model.mass_kg * model.gravity_m_s2 + u_z) / cos_tilt;
+}
+
+Eigen::Vector3d euler_rates_rad_s(const FlightMeasurement& meas) {
+  return body_rates_to_euler_rates(meas.eta) * meas.w_B;
+}
+
+}  // namespace quadsim

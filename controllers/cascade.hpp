@@ -1,0 +1,77 @@
+#pragma once
+// The cascade shared by the PD and the fuzzy controller (paper, Fig. 3 and Section 2.2):
+//   outer x, y loops -> tilt set points (phi_d, theta_d), rotated by yaw (E11);
+//   altitude loop    -> collective thrust with gravity feed-forward (E12);
+//   attitude loops   -> body torques.
+// Each controller supplies only its per-channel law; the wiring lives here once.
+
+#include <Eigen/Core>
+
+#include "controllers/interface.hpp"
+#include "models/mixer.hpp"
+
+namespace quadsim {
+
+// What the controller believes about the vehicle (may differ from the airframe, e.g.
+// in the mass-error robustness runs). Set from the believed airframe by
+// pd_config_from_design and load_fuzzy_config.
+struct VehicleModel {
+  double mass_kg = 0.0;        // m [kg]
+  double gravity_m_s2 = 9.81;  // |g| [m/s^2]
+};
+
+struct CascadeLimits {
+  double tilt_max_rad = 0.5;  // bound on |(phi_d, theta_d)| from the position loops [rad]
+  double min_tilt_cos = 0.5;  // lower clamp on cos(phi) cos(theta) in the thrust compensation [-]
+};
+
+// The six feedback channels, in the order of Eq. (41).
+enum class Channel { x, y, z, phi, theta, psi };
+
+// Angle wrapped to (-pi, pi] [rad].
+double wrap_angle(double a_rad);
+
+// Maps the outer loops' outputs to tilt set points. u_x and u_y [rad] are the tilts that
+// would accelerate the vehicle along +x_W and +y_W at psi = 0 (x'' ~ g u_x, y'' ~ g u_y).
+// From Eq. (12) at small angles, x'' = g (theta c_psi + phi s_psi) and
+// y'' = g (theta s_psi - phi c_psi), so theta_d = u_x c_psi + u_y s_psi and
+// phi_d = u_x s_psi - u_y c_psi (phi_d = -u_y at psi = 0, E11). The pair is scaled down
+// to norm tilt_max_rad if larger. Returns (phi_d, theta_d) [rad].
+Eigen::Vector2d tilt_setpoint(double u_x_rad, double u_y_rad, double psi_rad, double tilt_max_rad);
+
+// Collective thrust T [N] whose vertical component is m g + u_z: (m g + u_z)/(C_phi C_theta)
+// (E12), with the cosine product clamped to >= min_tilt_cos.
+double compensated_thrust_N(double u_z_N, const EulerAngles& eta, const VehicleModel& model,
+                            const CascadeLimits& limits);
+
+// Euler-angle rates eta' = W_eta^{-1} w_B [rad/s], Eq. (4).
+Eigen::Vector3d euler_rates_rad_s(const FlightMeasurement& meas);
+
+// One cascade step. law(channel, error, feedback_rate) returns that channel's output:
+//   x, y: tilt command u [rad];  z: vertical force correction u_z [N];
+//   phi, theta, psi: torque [N m].
+// error is set point minus measurement (angles wrapped); feedback_rate is the measured
+// rate of the feedback signal (v_W for positions, eta' for angles). In attitude-direct
+// mode eta_d comes from the reference; the x and y laws still run (their output unused)
+// so that stateful laws stay current and a later switch back does not kick.
+template <class Law>
+ControlInput cascade_step(const Reference& ref, const FlightMeasurement& meas, const VehicleModel& model,
+                          const CascadeLimits& limits, Law&& law) {
+  const double u_x = law(Channel::x, ref.p_W.x() - meas.p_W.x(), meas.v_W.x());
+  const double u_y = law(Channel::y, ref.p_W.y() - meas.p_W.y(), meas.v_W.y());
+  EulerAngles eta_d = ref.eta_d;
+  if (!ref.attitude_direct) {
+    eta_d.head<2>() = tilt_setpoint(u_x, u_y, meas.eta.z(), limits.tilt_max_rad);
+    eta_d.z() = ref.psi_rad;
+  }
+  const double u_z = law(Channel::z, ref.p_W.z() - meas.p_W.z(), meas.v_W.z());
+  const Eigen::Vector3d eta_rate = euler_rates_rad_s(meas);
+  ControlInput U;
+  U[0] = compensated_thrust_N(u_z, meas.eta, model, limits);
+  U[1] = law(Channel::phi, wrap_angle(eta_d.x() - meas.eta.x()), eta_rate.x());
+  U[2] = law(Channel::theta, wrap_angle(eta_d.y() - meas.eta.y()), eta_rate.y());
+  U[3] = law(Channel::psi, wrap_angle(eta_d.z() - meas.eta.z()), eta_rate.z());
+  return U;
+}
+
+}  // namespace quadsim

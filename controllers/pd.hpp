@@ -1,0 +1,76 @@
+#pragma once
+// The cascaded PD controller of Section 2.2 with six feedback signals (x, y, z, phi,
+// theta, psi), Eq. (41), wired as in cascade.hpp. Derivatives are filtered derivatives of
+// the error signals (Simulink's N-filter), not measured rates. The gains come from pole
+// placement on the corrected hover-linear model (models/hover_linear.hpp, docs/controllers.md).
+
+#include <filesystem>
+
+#include "controllers/cascade.hpp"
+#include "controllers/filtered_derivative.hpp"
+#include "controllers/interface.hpp"
+#include "models/airframe.hpp"
+
+namespace quadsim {
+
+// u = kp e + kd e'. Units per channel: x, y [rad/m], [rad s/m]; z [N/m], [N s/m];
+// phi, theta, psi [N m/rad], [N m s/rad].
+// e' is the N-filtered derivative of e; each loop has its own N, as each Simulink PID
+// block does: the position loops need a low N against sensor noise, the attitude loops a
+// high one for phase margin.
+struct PdGains {
+  double kp = 0.0;
+  double kd = 0.0;
+  double derivative_filter_rad_s = 100.0;  // N of D(s) = N s/(s + N) [rad/s]
+};
+
+struct PdConfig {
+  PdGains x, y, z, phi, theta, psi;
+  CascadeLimits limits;
+  VehicleModel model;
+};
+
+struct PdState {
+  FilteredDerivative x, y, z, phi, theta, psi;  // one filter per error signal
+};
+
+// A loop of the hover-linear model: J y'' + c y' = beta u.
+//   attitude  J = I_axis, c = 0,   beta = 1   (phi'' = U2/Ixx, ...)
+//   altitude  J = m,      c = D_z, beta = 1   (m z'' = U1 - m g - D_z z', with feed-forward)
+//   position  J = 1,      c = D/m, beta = g   (x'' = g theta - (D_x/m) x', theta = u_x)
+struct SecondOrderPlant {
+  double J = 1.0;
+  double c = 0.0;
+  double beta = 1.0;
+};
+
+// One loop's design: closed-loop poles -slow and -fast [rad/s] under u = kp e + kd e',
+// and the derivative filter's N [rad/s].
+struct LoopDesign {
+  double slow_rad_s = 1.0;
+  double fast_rad_s = 1.0;
+  double derivative_filter_rad_s = 100.0;
+};
+
+struct PdDesign {
+  LoopDesign x, y, z, phi, theta, psi;
+  CascadeLimits limits;
+};
+
+// Gains placing the roots of J s^2 + (c + beta kd) s + beta kp at -slow and -fast:
+// kp = J slow fast / beta, kd = (J (slow + fast) - c) / beta.
+PdGains pd_gains_from_poles(const SecondOrderPlant& plant, const LoopDesign& loop);
+
+// The gains of every loop for this airframe (its mass becomes the controller's model).
+PdConfig pd_config_from_design(const PdDesign& design, const AirframeParams& airframe, double gravity_m_s2);
+
+// Reads a PdDesign from YAML (format in assets/rules/pd.yaml and docs/controllers.md).
+// Throws std::runtime_error naming the file, and the line where known.
+PdDesign load_pd_design(const std::filesystem::path& yaml_path);
+
+// U = [T, tau_phi, tau_theta, tau_psi] for the reference at this instant. dt_s is the
+// time since the previous call (the control period).
+ControlInput pd_step(const Reference& ref, const FlightMeasurement& meas, PdState& state, const PdConfig& config,
+                     double dt_s);
+
+}  // namespace quadsim

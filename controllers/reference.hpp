@@ -1,0 +1,98 @@
+#pragma once
+// Reference generators: pure functions of time t [s] that give the set point
+// (controllers/interface.hpp Reference). Built from data (YAML) by parse_reference.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "controllers/interface.hpp"
+
+namespace quadsim {
+
+// value = initial for t < t_s, final from t_s on.
+struct StepSignal {
+  double t_s = 0.0;
+  double initial = 0.0;
+  double final = 0.0;
+};
+// value = offset + amplitude sin(frequency t + phase).
+struct SineSignal {
+  double amplitude = 0.0;
+  double frequency_rad_s = 0.0;
+  double phase_rad = 0.0;
+  double offset = 0.0;
+};
+// value = initial before t_start_s, final after t_end_s, linear in between.
+struct RampSignal {
+  double t_start_s = 0.0;
+  double t_end_s = 1.0;
+  double initial = 0.0;
+  double final = 0.0;
+};
+// A constant is a double.
+using ScalarSignal = std::variant<double, StepSignal, SineSignal, RampSignal>;
+
+double evaluate(const ScalarSignal& signal, double t_s);
+
+// One scalar signal per axis: x, y, z [m] and yaw [rad]. With attitude_direct, phi and
+// theta (and psi) are attitude set points tracked directly, and only z is held.
+struct AxisReference {
+  ScalarSignal x = 0.0, y = 0.0, z = 0.0, psi = 0.0;
+  bool attitude_direct = false;
+  ScalarSignal phi = 0.0, theta = 0.0;
+};
+
+struct Waypoint {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // [m]
+  double psi_rad = 0.0;                           // [rad]
+  double dwell_s = 0.0;                           // time held at this point [s]
+};
+
+// Holds each waypoint for its dwell time, then travels in a straight line to the next at
+// travel_speed_m_s (0: jumps), and holds the last one forever.
+struct WaypointReference {
+  std::vector<Waypoint> waypoints;  // at least one
+  double travel_speed_m_s = 0.0;    // [m/s]
+  double t_start_s = 0.0;           // time at which the first dwell begins [s]
+};
+
+// p_W(t) = center + radius (cos a, sin a, 0) + (0, 0, climb_rate (t - t_start)) with
+// a = phase + angular_rate (t - t_start), from t_start on; before it, held at the start
+// point. climb_rate = 0 is a circle.
+struct HelixReference {
+  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  // [m]
+  double radius_m = 1.0;
+  double angular_rate_rad_s = 0.5;
+  double phase_rad = 0.0;
+  double climb_rate_m_s = 0.0;
+  double t_start_s = 0.0;
+  double psi_rad = 0.0;  // held yaw [rad]
+};
+
+// Lemniscate of Gerono in the horizontal plane, from t_start on (held before):
+//   p_W = center + (a sin(w s), (a/2) sin(2 w s), 0),  s = t - t_start,  a = half_width.
+struct FigureEightReference {
+  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  // [m]
+  double half_width_m = 1.0;
+  double angular_rate_rad_s = 0.5;
+  double t_start_s = 0.0;
+  double psi_rad = 0.0;
+};
+
+using ReferenceSpec = std::variant<AxisReference, WaypointReference, HelixReference, FigureEightReference>;
+
+// A circle is a helix that does not climb.
+HelixReference circle(const Eigen::Vector3d& center_W, double radius_m, double angular_rate_rad_s, double t_start_s);
+
+Reference reference_at(const ReferenceSpec& spec, double t_s);
+
+// Reads a reference from a YAML file (format in docs/controllers.md). Throws
+// std::runtime_error naming the file, and the line where known.
+ReferenceSpec load_reference(const std::filesystem::path& yaml_path);
+// The same, from YAML text; `source` names it in error messages.
+ReferenceSpec parse_reference(const std::string& yaml_text, const std::string& source);
+
+}  // namespace quadsim

@@ -1,0 +1,31 @@
+#pragma once
+// Contacts between the vehicle and the static world, as events.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace quadsim {
+
+enum class ContactPhase {
+  begin,    // first tick the pair touches
+  persist,  // touched last tick and still touches
+  end,      // touched last tick, no longer touches (point, normal, impulse are last tick's)
+};
+
+// One vehicle/other-body pair in one tick. Several manifold points (one manifold per
+// vehicle part) are summed: the impulse is their total, and the point, normal, part and
+// speed are those of the point that carried the largest impulse (the deepest if none).
+struct ContactEvent {
+  double t_s = 0.0;  // end of the tick [s]
+  ContactPhase phase = ContactPhase::begin;
+  std::string other;                                // obstacle name, or "ground"
+  std::string part;                                 // the vehicle mesh part, e.g. "rotor_1"
+  Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();  // contact point on the other body [m]
+  Eigen::Vector3d n_W = Eigen::Vector3d::Zero();    // unit normal from the other body toward the vehicle
+  double normal_impulse_N_s = 0.0;                  // total normal impulse over the tick [N s]
+  double relative_speed_m_s =
+      0.0;  // |velocity of the vehicle's point| at the start of the tick (others are static) [m/s]
+};
+
+}  // namespace quadsim

@@ -1,0 +1,282 @@
+#include "engine/sim.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/physics.hpp"
+#include "models/mixer.hpp"
+#include "models/motor.hpp"
+
+namespace quadsim {
+
+namespace {
+
+[[noreturn]] void reject(const std::string& field, const std::string& why) {
+  throw std::invalid_argument("sim config: " + field + " " + why);
+}
+
+void require_positive(double value, const std::string& field) {
+  if (!(std::isfinite(value) && value > 0.0)) {
+    std::ostringstream why;
+    why << "must be finite and > 0 (got " << value << ")";
+    reject(field, why.str());
+  }
+}
+
+// A rate as a whole number of physics ticks.
+int period_ticks(double physics_rate_hz, double rate_hz, const std::string& field) {
+  require_positive(rate_hz, field);
+  const double ratio = physics_rate_hz / rate_hz;
+  const double ticks = std::round(ratio);
+  if (ticks < 1.0 || std::abs(ratio - ticks) > 1e-9 * ratio) {
+    std::ostringstream why;
+    why << "must divide the physics rate " << physics_rate_hz << " Hz (got " << rate_hz << " Hz)";
+    reject(field, why.str());
+  }
+  return static_cast<int>(ticks);
+}
+
+void validate_material(const Material& m, const std::string& field) {
+  if (!(std::isfinite(m.friction) && m.friction >= 0.0)) reject(field + ".friction", "must be finite and >= 0");
+  if (!(std::isfinite(m.restitution) && m.restitution >= 0.0 && m.restitution <= 1.0)) {
+    reject(field + ".restitution", "must be in [0, 1]");
+  }
+}
+
+void validate_shape(const ObstacleShape& shape, const std::string& field) {
+  std::visit(
+      [&](const auto& s) {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, BoxShape>) {
+          for (int i = 0; i < 3; ++i) require_positive(s.half_extents_m[i], field + ".half_extents_m");
+        } else if constexpr (std::is_same_v<S, SphereShape>) {
+          require_positive(s.radius_m, field + ".radius_m");
+        } else if constexpr (std::is_same_v<S, MeshShape>) {
+          require_positive(s.scale, field + ".scale");
+        } else {
+          require_positive(s.radius_m, field + ".radius_m");
+          require_positive(s.half_height_m, field + ".half_height_m");
+        }
+      },
+      shape);
+}
+
+void validate_world(const WorldDesc& w) {
+  if (!w.g_W_m_s2.allFinite()) reject("world.g_W_m_s2", "must be finite");
+  if (!std::isfinite(w.ground.height_m)) reject("world.ground.height_m", "must be finite");
+  validate_material(w.ground.material, "world.ground.material");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
+    const Obstacle& o = w.obstacles[i];
+    const std::string field = "world.obstacles[" + std::to_string(i) + "]";
+    if (o.name.empty() || o.name == kGroundName) reject(field + ".name", "must be non-empty and not \"ground\"");
+    if (!names.insert(o.name).second) reject(field + ".name", "\"" + o.name + "\" is not unique");
+    if (!o.p_W_m.allFinite() || !o.q_WO.coeffs().allFinite() || o.q_WO.norm() == 0.0) {
+      reject(field, "pose must be finite, with a non-zero quaternion");
+    }
+    validate_shape(o.shape, field + ".shape");
+    validate_material(o.material, field + ".material");
+  }
+}
+
+void validate_initial(const InitialCondition& ic) {
+  const RigidBodyState& s = ic.state;
+  if (!s.p_W.allFinite() || !s.v_W.allFinite() || !s.w_B.allFinite() || !s.q_WB.coeffs().allFinite() ||
+      s.q_WB.norm() == 0.0) {
+    reject("initial.state", "must be finite, with a non-zero quaternion");
+  }
+  if (!ic.w_rad_s.allFinite() || (ic.w_rad_s.array() < 0.0).any()) reject("initial.w_rad_s", "must be finite, >= 0");
+}
+
+MeshAsset load_scaled(const std::filesystem::path& file, double scale) {
+  return load_mesh(file, static_cast<float>(scale));
+}
+
+}  // namespace
+
+const std::string& SimModel::body_name(int id) const {
+  static const std::string ground = kGroundName;
+  return id == 0 ? ground : config.world.obstacles.at(static_cast<std::size_t>(id - 1)).name;
+}
+
+SimModel make_model(const SimConfig& config) {
+  validate(config.airframe);
+  require_positive(config.physics_rate_hz, "physics_rate_hz");
+  validate_world(config.world);
+  validate_initial(config.initial);
+  const double margin_m = config.vehicle.collision_margin_m;
+  if (!(margin_m > 0.0 && margin_m <= 0.005)) reject("vehicle.collision_margin_m", "must be in (0, 0.005] m");
+  require_positive(config.vehicle.mesh_scale, "vehicle.mesh_scale");
+  validate_material(config.vehicle.material, "vehicle.material");
+  if (config.log_decimation < 1) reject("log_decimation", "must be >= 1");
+  require_positive(config.limits.max_position_m, "limits.max_position_m");
+  require_positive(config.limits.max_body_rate_rad_s, "limits.max_body_rate_rad_s");
+  require_positive(config.sensors.rangefinder.max_range_m, "sensors.rangefinder.max_range_m");
+
+  SimModel m;
+  m.config = config;
+  m.config.initial.state.q_WB.normalize();
+  m.dt_s = 1.0 / config.physics_rate_hz;
+  const double f = config.physics_rate_hz;
+  m.control_period_ticks = period_ticks(f, config.control_rate_hz, "control_rate_hz");
+  m.sensor_periods = {period_ticks(f, config.sensors.truth.rate_hz, "sensors.truth.rate_hz"),
+                      period_ticks(f, config.sensors.imu.rate_hz, "sensors.imu.rate_hz"),
+                      period_ticks(f, config.sensors.pose.rate_hz, "sensors.pose.rate_hz"),
+                      period_ticks(f, config.sensors.rangefinder.rate_hz, "sensors.rangefinder.rate_hz")};
+  if (config.backend == Backend::bullet) {
+    m.vehicle_mesh = load_scaled(config.vehicle.mesh_file, config.vehicle.mesh_scale);
+    for (const Obstacle& o : config.world.obstacles) {
+      const auto* mesh = std::get_if<MeshShape>(&o.shape);
+      m.obstacle_meshes.push_back(mesh ? load_scaled(mesh->file, mesh->scale) : MeshAsset{});
+    }
+  }
+  return m;
+}
+
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+
+void update_command(const SimModel& m, SimData& d, InputSource& input) {
+  std::visit(Overloaded{[&](ClosedLoop& loop) {
+                          if (d.tick % m.control_period_ticks != 0) return;
+                          d.reference = loop.reference(d.t_s);
+                          d.measurement = assemble_measurement(m.config.measurement, d.sensors, d.t_s);
+                          d.U = loop.controller(d.reference, d.measurement, m.control_period_ticks * m.dt_s);
+                          d.w_cmd_rad_s = mix(m.config.airframe, d.U).w_cmd_rad_s;
+                        },
+                        [&](const RotorSpeedTable& table) { d.w_cmd_rad_s = table.at(d.t_s); }},
+             input);
+}
+
+bool in_contact(const std::vector<ContactEvent>& events) {
+  for (const ContactEvent& e : events) {
+    if (e.phase != ContactPhase::end) return true;
+  }
+  return false;
+}
+
+// Pairs touching now begin or persist; pairs that touched last tick and no longer do end.
+void update_contacts(const SimModel& m, SimData& d) {
+  std::vector<ContactEvent> previous = std::move(d.contacts);
+  d.contacts.clear();
+  const auto touched_before = [&](const std::string& name) {
+    for (const ContactEvent& e : previous) {
+      if (e.phase != ContactPhase::end && e.other == name) return true;
+    }
+    return false;
+  };
+  for (const ContactSample& s : d.physics->touching()) {
+    ContactEvent e;
+    e.t_s = d.t_s;
+    e.other = m.body_name(s.other_id);
+    e.phase = touched_before(e.other) ? ContactPhase::persist : ContactPhase::begin;
+    e.part = s.part >= 0 && static_cast<std::size_t>(s.part) < m.vehicle_mesh.parts.size()
+                 ? m.vehicle_mesh.parts[static_cast<std::size_t>(s.part)].name
+                 : std::string();
+    e.p_W_m = s.p_W_m;
+    e.n_W = s.n_W;
+    e.normal_impulse_N_s = s.normal_impulse_N_s;
+    e.relative_speed_m_s = s.relative_speed_m_s;
+    d.contacts.push_back(std::move(e));
+  }
+  for (ContactEvent& e : previous) {
+    if (e.phase == ContactPhase::end) continue;
+    bool still = false;
+    for (const ContactEvent& now : d.contacts) still = still || now.other == e.other;
+    if (still) continue;
+    e.phase = ContactPhase::end;
+    e.t_s = d.t_s;
+    d.contacts.push_back(std::move(e));
+  }
+  for (const ContactEvent& e : d.contacts) {
+    if (e.phase == ContactPhase::persist) continue;
+    d.contact_history.push_back(e);
+    if (e.phase == ContactPhase::begin && m.config.stop_on_first_contact && d.status.reason == StopReason::none) {
+      d.status = {StopReason::contact, d.t_s, "contact with " + e.other + " (" + e.part + ")"};
+    }
+  }
+}
+
+void check_divergence(const SimModel& m, SimData& d) {
+  const RigidBodyState& s = d.state;
+  std::ostringstream why;
+  if (!s.p_W.allFinite() || !s.v_W.allFinite() || !s.q_WB.coeffs().allFinite() || !s.w_B.allFinite()) {
+    why << "non-finite state";
+  } else if (s.p_W.norm() > m.config.limits.max_position_m) {
+    why << "|p_W| = " << s.p_W.norm() << " m exceeds " << m.config.limits.max_position_m << " m";
+  } else if (s.w_B.norm() > m.config.limits.max_body_rate_rad_s) {
+    why << "|w_B| = " << s.w_B.norm() << " rad/s exceeds " << m.config.limits.max_body_rate_rad_s << " rad/s";
+  } else {
+    return;
+  }
+  d.status = {StopReason::diverged, d.t_s, why.str()};
+}
+
+void record(SimData& d) {
+  d.log.push_back({d.t_s, d.state, euler_from_rotation(d.state.q_WB.toRotationMatrix()), d.w_rad_s, d.w_cmd_rad_s, d.U,
+                   d.reference, in_contact(d.contacts)});
+}
+
+std::unique_ptr<PhysicsBackend> make_backend(const SimModel& m) {
+  return m.config.backend == Backend::bullet ? make_bullet_backend(m) : make_analytical_backend(m);
+}
+
+}  // namespace
+
+SimData::SimData(const SimModel& model)
+    : state(model.config.initial.state),
+      w_rad_s(model.config.initial.w_rad_s),
+      w_cmd_rad_s(model.config.initial.w_rad_s),
+      sensor_state(model.config.seed),
+      physics(make_backend(model)) {
+  record(*this);
+}
+
+SimData::SimData(SimData&&) noexcept = default;
+SimData& SimData::operator=(SimData&&) noexcept = default;
+SimData::~SimData() = default;
+
+void step(const SimModel& m, SimData& d, InputSource& input) {
+  if (d.status.reason != StopReason::none) return;
+  const SimConfig& c = m.config;
+  const SensorInput now{d.tick, d.t_s, &d.state, d.a_W_m_s2, c.world.g_W_m_s2};
+  sample_sensors(c.sensors, m.sensor_periods, m.dt_s, now, *d.physics, d.sensor_state, d.sensors);
+  update_command(m, d, input);
+  const MotorStep motor = step_motors(c.airframe.motor, d.w_rad_s, d.w_cmd_rad_s, m.dt_s);
+  // Over the tick the rotor speeds run linearly from w(t) to w(t + dt).
+  d.physics->step(RotorState{d.w_rad_s, motor.wdot_rad_s2}, m.dt_s);
+
+  const Eigen::Vector3d v_before_W = d.state.v_W;
+  d.state = d.physics->state();
+  d.a_W_m_s2 = (d.state.v_W - v_before_W) / m.dt_s;
+  d.w_rad_s = motor.w_rad_s;
+  ++d.tick;
+  d.t_s = static_cast<double>(d.tick) * m.dt_s;
+  update_contacts(m, d);
+  check_divergence(m, d);
+  if (d.tick % c.log_decimation == 0) record(d);
+}
+
+const RunStatus& run(const SimModel& m, SimData& d, InputSource& input, const RunOptions& options) {
+  // Reaching a duration or a stop request is not sticky: run may be called again to go on.
+  if (d.status.reason == StopReason::duration || d.status.reason == StopReason::stop_requested) d.status = {};
+  const auto end_tick = static_cast<std::int64_t>(std::llround(options.duration_s / m.dt_s));
+  while (d.status.reason == StopReason::none) {
+    if (options.stop_flag && options.stop_flag->load(std::memory_order_relaxed)) {
+      d.status = {StopReason::stop_requested, d.t_s, "stop requested"};
+    } else if (d.tick >= end_tick) {
+      d.status = {StopReason::duration, d.t_s, "duration reached"};
+    } else {
+      step(m, d, input);
+    }
+  }
+  return d.status;
+}
+
+}  // namespace quadsim

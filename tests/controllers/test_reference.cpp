@@ -1,0 +1,113 @@
+// Reference generators give their closed-form values, from structs and from YAML.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "controllers/reference.hpp"
+
+namespace quadsim {
+namespace {
+
+TEST(Signals, ClosedForms) {
+  EXPECT_EQ(evaluate(ScalarSignal{2.5}, 7.0), 2.5);
+  const StepSignal step{1.0, 0.0, 5.0};
+  EXPECT_EQ(evaluate(step, 0.999), 0.0);
+  EXPECT_EQ(evaluate(step, 1.0), 5.0);
+  const SineSignal sine{2.0, 3.0, 0.5, 1.0};
+  EXPECT_DOUBLE_EQ(evaluate(sine, 0.7), 1.0 + 2.0 * std::sin(3.0 * 0.7 + 0.5));
+  const RampSignal ramp{1.0, 3.0, -1.0, 3.0};
+  EXPECT_EQ(evaluate(ramp, 0.0), -1.0);
+  EXPECT_DOUBLE_EQ(evaluate(ramp, 2.5), 2.0);
+  EXPECT_EQ(evaluate(ramp, 9.0), 3.0);
+}
+
+TEST(References, AxisReferenceCombinesSignals) {
+  AxisReference a;
+  a.z = StepSignal{1.0, 0.0, 5.0};
+  a.psi = SineSignal{1.0, 1.0, 0.0, 0.0};
+  const Reference r = reference_at(a, 2.0);
+  EXPECT_EQ(r.p_W, Eigen::Vector3d(0.0, 0.0, 5.0));
+  EXPECT_DOUBLE_EQ(r.psi_rad, std::sin(2.0));
+  EXPECT_DOUBLE_EQ(r.eta_d.z(), std::sin(2.0));
+  EXPECT_FALSE(r.attitude_direct);
+}
+
+TEST(References, WaypointsDwellThenTravel) {
+  WaypointReference w;
+  w.waypoints = {{{0, 0, 1}, 0.0, 2.0}, {{3, 4, 1}, 1.0, 1.0}, {{3, 4, 5}, 0.0, 0.0}};
+  w.travel_speed_m_s = 1.0;  // 5 m in 5 s, then 4 m in 4 s
+  w.t_start_s = 1.0;
+  EXPECT_EQ(reference_at(w, 2.9).p_W, Eigen::Vector3d(0, 0, 1));
+  const Reference mid = reference_at(w, 3.0 + 2.5);
+  EXPECT_TRUE(mid.p_W.isApprox(Eigen::Vector3d(1.5, 2.0, 1.0)));
+  EXPECT_DOUBLE_EQ(mid.psi_rad, 0.5);
+  EXPECT_EQ(reference_at(w, 8.5).p_W, Eigen::Vector3d(3, 4, 1));              // dwelling at the second
+  EXPECT_TRUE(reference_at(w, 11.0).p_W.isApprox(Eigen::Vector3d(3, 4, 3)));  // halfway up, leaving at 9 s
+  EXPECT_EQ(reference_at(w, 100.0).p_W, Eigen::Vector3d(3, 4, 5));
+  w.travel_speed_m_s = 0.0;  // jumps
+  EXPECT_EQ(reference_at(w, 3.0).p_W, Eigen::Vector3d(3, 4, 1));
+}
+
+TEST(References, HelixAndCircle) {
+  HelixReference h = circle({1, 2, 3}, 2.0, 0.5, 1.0);
+  EXPECT_EQ(reference_at(h, 0.0).p_W, Eigen::Vector3d(3, 2, 3));  // held at the start point
+  const double a = 0.5 * 3.0;
+  EXPECT_TRUE(reference_at(h, 4.0).p_W.isApprox(Eigen::Vector3d(1 + 2 * std::cos(a), 2 + 2 * std::sin(a), 3)));
+  h.climb_rate_m_s = 0.2;
+  EXPECT_DOUBLE_EQ(reference_at(h, 4.0).p_W.z(), 3.0 + 0.6);
+}
+
+TEST(References, FigureEightIsAGeronoLemniscate) {
+  FigureEightReference f;
+  f.center_W = {0, 0, 2};
+  f.half_width_m = 3.0;
+  f.angular_rate_rad_s = 0.5;
+  const double t = 2.0, wt = 1.0;
+  const Eigen::Vector3d p = reference_at(f, t).p_W;
+  EXPECT_DOUBLE_EQ(p.x(), 3.0 * std::sin(wt));
+  EXPECT_DOUBLE_EQ(p.y(), 1.5 * std::sin(2.0 * wt));
+  // Gerono: y^2 = (x^2 / a^2)(a^2 - x^2) / ... in this parametrisation 4 y^2 a^2 = 4 x^2 (a^2 - x^2)
+  EXPECT_NEAR(p.y() * p.y() * 9.0, p.x() * p.x() * (9.0 - p.x() * p.x()), 1e-12);
+}
+
+TEST(References, ParsedFromYaml) {
+  const ReferenceSpec s1 = parse_reference(
+      "type: axes\nz: {type: step, t_s: 1.0, final: 5.0}\npsi: {type: ramp, t_start_s: 0, t_end_s: 2, final: 1}\n",
+      "s1");
+  EXPECT_EQ(reference_at(s1, 1.5).p_W.z(), 5.0);
+  EXPECT_DOUBLE_EQ(reference_at(s1, 1.5).psi_rad, 0.75);
+  const ReferenceSpec s4 = parse_reference(
+      "type: axes\nattitude_direct: true\nz: 5\ntheta: {type: sine, amplitude: 1, frequency_rad_s: 1}\n", "s4");
+  EXPECT_TRUE(reference_at(s4, 0.3).attitude_direct);
+  EXPECT_DOUBLE_EQ(reference_at(s4, 0.3).eta_d.y(), std::sin(0.3));
+  const ReferenceSpec h = parse_reference(
+      "type: helix\ncenter_W: [0, 0, 1]\nradius_m: 2\nangular_rate_rad_s: 1\nclimb_rate_m_s: 0.5\n", "h");
+  EXPECT_TRUE(reference_at(h, 0.0).p_W.isApprox(Eigen::Vector3d(2, 0, 1)));
+  const ReferenceSpec w = parse_reference(
+      "type: waypoints\nwaypoints:\n  - {p_W: [0, 0, 1], dwell_s: 1}\n  - {p_W: [1, 0, 1], dwell_s: 1}\n", "w");
+  EXPECT_EQ(reference_at(w, 1.5).p_W, Eigen::Vector3d(1, 0, 1));
+  const ReferenceSpec f =
+      parse_reference("type: figure_eight\ncenter_W: [0, 0, 1]\nhalf_width_m: 2\nangular_rate_rad_s: 1\n", "f");
+  EXPECT_DOUBLE_EQ(reference_at(f, 1.0).p_W.x(), 2.0 * std::sin(1.0));
+}
+
+TEST(References, YamlErrorsNameSourceAndLine) {
+  try {
+    parse_reference("type: axes\nz: {type: jump, t_s: 1}\n", "scenario.yaml");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "scenario.yaml:2: unknown signal type 'jump' (step, sine, ramp or a number)");
+  }
+  try {
+    parse_reference("type: circle\nradius_m: 2\n", "c.yaml");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "c.yaml:1: missing key 'center_W'");
+  }
+}
+
+}  // namespace
+}  // namespace quadsim
