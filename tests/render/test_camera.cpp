@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "engine/mesh.hpp"
+#include "render/camera.hpp"
+#include "render/camera_preset.hpp"
+#include "render/render_error.hpp"
+
+namespace quadsim {
+namespace {
+
+const CameraIntrinsics kIntrinsics{320, 240, 60.0, 0.02, 400.0};
+
+void expect_rotation(const Eigen::Matrix3d& R) {
+  EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+}
+
+TEST(Camera, LookAtPutsTheTargetAtTheImageCentreWithWorldUpUp) {
+  const CameraPose pose = look_at({-3.0, 1.0, 2.0}, {1.0, 2.0, 0.5});
+  expect_rotation(pose.R_WC);
+  const Eigen::Vector2d centre = *project_px(kIntrinsics, pose, {1.0, 2.0, 0.5});
+  EXPECT_NEAR(centre.x(), 160.0, 1e-9);
+  EXPECT_NEAR(centre.y(), 120.0, 1e-9);
+  // A point above the target appears higher in the image (smaller v).
+  EXPECT_LT(project_px(kIntrinsics, pose, {1.0, 2.0, 1.5})->y(), 120.0);
+}
+
+TEST(Camera, PinholeFocalLengthFollowsTheVerticalFieldOfView) {
+  const CameraPose pose = look_at(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+  // A point on the upper edge of the field of view projects to v = 0.
+  const double half_fov = 30.0 * M_PI / 180.0;
+  const Eigen::Vector2d edge = *project_px(kIntrinsics, pose, {1.0, 0.0, std::tan(half_fov)});
+  EXPECT_NEAR(edge.y(), 0.0, 1e-9);
+  EXPECT_FALSE(project_px(kIntrinsics, pose, {-1.0, 0.0, 0.0}).has_value());
+}
+
+TEST(Camera, ChaseSmoothingIsAnExactFirstOrderLag) {
+  const Eigen::Vector3d from{0.0, 0.0, 0.0}, to{1.0, 2.0, 3.0};
+  const Eigen::Vector3d one_step = smooth_eye_W(from, to, 0.2, 0.35);
+  const Eigen::Vector3d two_steps = smooth_eye_W(smooth_eye_W(from, to, 0.1, 0.35), to, 0.1, 0.35);
+  EXPECT_LT((one_step - two_steps).norm(), 1e-12);
+  EXPECT_LT((one_step - (1.0 - std::exp(-0.2 / 0.35)) * to).norm(), 1e-12);
+  EXPECT_EQ(smooth_eye_W(from, to, 0.1, 0.0), to);
+}
+
+TEST(Camera, ChaseSitsBehindAndAboveAlongTheHeadingAndSnapsOnTheFirstFrame) {
+  const ChaseRig rig{2.0, 1.0, 0.5};
+  const Eigen::Vector3d p_W{1.0, 1.0, 1.0};
+  // Yawed to +y and rolled: the camera follows the yaw only.
+  const Eigen::Quaterniond q_WB =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX());
+  EXPECT_LT((chase_target_eye_W(rig, p_W, q_WB) - Eigen::Vector3d(1.0, -1.0, 2.0)).norm(), 1e-12);
+  CameraDirector director(CameraSpec{kIntrinsics, rig});
+  EXPECT_LT((director.next(p_W, q_WB, 0.0).p_WC - Eigen::Vector3d(1.0, -1.0, 2.0)).norm(), 1e-12);
+  // The vehicle jumps; the eye lags behind but the vehicle stays centred.
+  const Eigen::Vector3d jumped_W{3.0, 1.0, 1.0};
+  const CameraPose pose = director.next(jumped_W, q_WB, 0.1);
+  EXPECT_GT((pose.p_WC - chase_target_eye_W(rig, jumped_W, q_WB)).norm(), 0.5);
+  EXPECT_NEAR(project_px(kIntrinsics, pose, jumped_W)->x(), 160.0, 1e-9);
+}
+
+TEST(Camera, OrbitIsAFunctionOfSimTime) {
+  const OrbitRig rig{Eigen::Vector3d::Zero(), 4.0, 2.0, 0.5, 0.0};
+  const CameraPose at_zero = rig_pose(rig, Eigen::Vector3d::Ones(), Eigen::Quaterniond::Identity(), 0.0, 0.0, {});
+  EXPECT_LT((at_zero.p_WC - Eigen::Vector3d(4.0, 0.0, 2.0)).norm(), 1e-12);
+  const CameraPose quarter = rig_pose(rig, Eigen::Vector3d::Ones(), Eigen::Quaterniond::Identity(), M_PI, 0.0, {});
+  EXPECT_LT((quarter.p_WC - Eigen::Vector3d(0.0, 4.0, 2.0)).norm(), 1e-12);
+}
+
+TEST(Camera, TopDownHasPlusXRightAndPlusYUp) {
+  const Eigen::Vector3d p_W{2.0, 3.0, 1.0};
+  const CameraPose pose = rig_pose(TopDownRig{6.0}, p_W, Eigen::Quaterniond::Identity(), 0.0, 0.0, {});
+  expect_rotation(pose.R_WC);
+  const Eigen::Vector2d centre = *project_px(kIntrinsics, pose, p_W);
+  EXPECT_GT(project_px(kIntrinsics, pose, p_W + Eigen::Vector3d::UnitX())->x(), centre.x() + 10.0);
+  EXPECT_LT(project_px(kIntrinsics, pose, p_W + Eigen::Vector3d::UnitY())->y(), centre.y() - 10.0);
+}
+
+TEST(Camera, OnboardLooksAlongBodyXAndTurnsWithTheBody) {
+  const OnboardRig rig{Eigen::Vector3d(0.1, 0.0, 0.0), 0.0};
+  const Eigen::Quaterniond q_WB(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  const CameraPose pose = rig_pose(rig, Eigen::Vector3d::Zero(), q_WB, 0.0, 0.0, {});
+  expect_rotation(pose.R_WC);
+  EXPECT_LT((pose.p_WC - Eigen::Vector3d(0.0, 0.1, 0.0)).norm(), 1e-12);
+  EXPECT_LT((pose.R_WC.col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-12);  // forward = x_B = +y_W
+  EXPECT_LT((pose.R_WC.col(1) + Eigen::Vector3d::UnitZ()).norm(), 1e-12);  // image down = -z_W
+}
+
+TEST(CameraPreset, EveryShippedPresetLoads) {
+  int presets = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(asset_path("cameras"))) {
+    const CameraSpec spec = load_camera_preset(entry.path());
+    EXPECT_GT(spec.intrinsics.width_px, 0) << entry.path();
+    ++presets;
+  }
+  EXPECT_GE(presets, 5);
+  const CameraSpec chase = load_camera_preset(asset_path("cameras/chase_720p.yaml"));
+  ASSERT_TRUE(std::holds_alternative<ChaseRig>(chase.rig));
+  EXPECT_EQ(chase.intrinsics.width_px, 1280);
+  EXPECT_DOUBLE_EQ(std::get<ChaseRig>(chase.rig).distance_m, 2.2);
+  const CameraSpec corner = load_camera_preset(asset_path("cameras/fixed_corner_720p.yaml"));
+  ASSERT_TRUE(std::holds_alternative<LookAtRig>(corner.rig));
+  EXPECT_EQ(std::get<LookAtRig>(corner.rig).eye_W, Eigen::Vector3d(-5.0, -5.0, 3.0));
+}
+
+TEST(CameraPreset, UnknownKeyIsAnErrorNamingFileAndKey) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "quadsim_bad_camera.yaml";
+  {
+    std::ofstream out(file);
+    out << "rig: orbit\nradius_m: 3\ndistance_m: 2\n";
+  }
+  try {
+    load_camera_preset(file);
+    FAIL() << "expected RenderError";
+  } catch (const RenderError& error) {
+    EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("distance_m"), std::string::npos) << error.what();
+  }
+  std::filesystem::remove(file);
+}
+
+}  // namespace
+}  // namespace quadsim
