@@ -1,6 +1,6 @@
 // Engine throughput, one run printing every figure (Release build):
 //   (a) bare Bullet: one rigid body (the vehicle's compound of hulls) over the same
-//       ground plane and collision configuration, 1 kHz, a constant force applied in the
+//       ground and collision configuration, 1 kHz, a constant force applied in the
 //       pre-tick callback;
 //   (b) the full tick: Bullet, force model, motors, every sensor with noise on at its
 //       default rate, the measurement assembler, a controller call and the mixer each
@@ -8,8 +8,10 @@
 //   (c) (b) with 100 static obstacles.
 // Targets: (b)/(a) <= 1.3 and (b) >= 1e6 ticks/s.
 //
-// (a) uses Bullet directly: it is the baseline the engine's own overhead is measured
-// against, so it must not go through the engine.
+// (a) steps Bullet directly: it is the baseline the engine's own overhead is measured
+// against, so it must not go through the engine's tick. It builds its shapes and world
+// settings with the backend's own functions (engine/bullet_shapes.hpp), so that it
+// cannot drift from the engine's collision configuration.
 
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
@@ -20,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/bullet_shapes.hpp"
 #include "engine/mesh.hpp"
 #include "engine/sim.hpp"
 
@@ -37,26 +40,19 @@ void BM_BareBullet(benchmark::State& state) {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
-  world.setGravity(btVector3(0, 0, -9.81));
+  const WorldDesc world_desc;  // the engine's defaults: gravity, ground
+  configure_world(world, to_bt(world_desc.g_W_m_s2));
 
-  btStaticPlaneShape ground_shape(btVector3(0, 0, 1), 0);
-  btRigidBody ground(btRigidBody::btRigidBodyConstructionInfo(0.0, nullptr, &ground_shape));
+  const VehicleDesc vehicle;
+  const VehicleShape shape = make_vehicle_shape(load_mesh(vehicle.mesh_file, static_cast<float>(vehicle.mesh_scale)),
+                                                vehicle.collision_margin_m);
+  const std::unique_ptr<GroundShape> ground_shape = make_ground_shape(world_desc.ground, *shape.compound);
+  btRigidBody ground(btRigidBody::btRigidBodyConstructionInfo(0.0, nullptr, ground_shape.get()));
   world.addRigidBody(&ground);
 
-  const MeshAsset mesh = load_mesh(asset_path("meshes/quadcopter.obj"));
-  std::vector<std::unique_ptr<btConvexHullShape>> hulls;
-  btCompoundShape compound(true, static_cast<int>(mesh.parts.size()));
-  for (const MeshPart& part : mesh.parts) {
-    auto hull = std::make_unique<btConvexHullShape>();
-    for (const Eigen::Vector3f& p : part.positions_m) hull->addPoint(btVector3(p.x(), p.y(), p.z()), false);
-    hull->optimizeConvexHull();
-    hull->recalcLocalAabb();
-    hull->setMargin(1e-3);
-    compound.addChildShape(btTransform::getIdentity(), hull.get());
-    hulls.push_back(std::move(hull));
-  }
   const Eigen::Vector3d& I = a.inertia_kg_m2;
-  btRigidBody::btRigidBodyConstructionInfo info(a.mass_kg, nullptr, &compound, btVector3(I.x(), I.y(), I.z()));
+  btRigidBody::btRigidBodyConstructionInfo info(a.mass_kg, nullptr, shape.compound.get(),
+                                                btVector3(I.x(), I.y(), I.z()));
   info.m_startWorldTransform.setOrigin(btVector3(0, 0, kHoverAltitude_m));
   btRigidBody body(info);
   body.setActivationState(DISABLE_DEACTIVATION);
@@ -65,7 +61,7 @@ void BM_BareBullet(benchmark::State& state) {
   struct Push {
     btRigidBody* body;
     btVector3 force_N;
-  } push{&body, btVector3(0, 0, a.mass_kg * 9.81)};
+  } push{&body, btVector3(0, 0, -a.mass_kg * world_desc.g_W_m_s2.z())};
   world.setInternalTickCallback(
       [](btDynamicsWorld* w, btScalar) {
         auto* p = static_cast<Push*>(w->getWorldUserInfo());

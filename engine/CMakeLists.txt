@@ -8,3 +8,8 @@ target_link_libraries(engine PUBLIC models PkgConfig::ASSIMP)
 target_sources(engine PRIVATE
   sensors.cpp input.cpp sim.cpp compare.cpp bullet_backend.cpp analytical_backend.cpp)
 target_link_libraries(engine PRIVATE PkgConfig::BULLET)
+# Scenario files (scenario.cpp): yaml-cpp stays PRIVATE; the controllers a scenario
+# builds (PD, fuzzy, references) come from the controllers library.
+find_package(yaml-cpp REQUIRED)
+target_sources(engine PRIVATE scenario.cpp)
+target_link_libraries(engine PUBLIC controllers PRIVATE yaml-cpp)

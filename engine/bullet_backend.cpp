@@ -6,9 +6,11 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <cmath>
 #include <type_traits>
 
 #include "engine/bullet_convert.hpp"
+#include "engine/bullet_shapes.hpp"
 #include "engine/physics.hpp"
 
 namespace quadsim {
@@ -43,6 +45,14 @@ std::unique_ptr<btCollisionShape> primitive_shape(const ObstacleShape& shape) {
       shape);
 }
 
+// The third column of the rotation by angle_rad about the unit axis n (Rodrigues), with
+// Eigen's AngleAxis::toRotationMatrix arithmetic, so that it is that column bit for bit.
+Eigen::Vector3d rotated_unit_z(double angle_rad, const Eigen::Vector3d& n) {
+  const double s = std::sin(angle_rad), c = std::cos(angle_rad);
+  const Eigen::Vector3d cos1_n = (1.0 - c) * n;
+  return {cos1_n.x() * n.z() + s * n.y(), cos1_n.y() * n.z() - s * n.x(), cos1_n.z() * n.z() + c};
+}
+
 std::unique_ptr<btTriangleMesh> triangle_mesh(const MeshAsset& asset) {
   auto mesh = std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/false);
   for (const MeshPart& part : asset.parts) {
@@ -72,7 +82,7 @@ class BulletBackend final : public PhysicsBackend {
   Eigen::Vector3d rotor_momentum_torque_W(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_B,
                                           const BodyWrench& wrench, double dt_s) const;
   void add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& X_WO, const Material& material, int id);
-  void add_vehicle(const SimModel& model);
+  void add_vehicle(const SimModel& model, std::unique_ptr<btCompoundShape> compound);
   void collect_contacts();
 
   AirframeParams airframe_;
@@ -108,13 +118,15 @@ BulletBackend::BulletBackend(const SimModel& model)
     : airframe_(model.config.airframe), airframe_without_rotor_inertia_(model.config.airframe) {
   airframe_without_rotor_inertia_.rotor_inertia_kg_m2 = 0.0;
   const SimConfig& c = model.config;
-  // Bullet copies the world gravity into each body as it is added: set it first.
-  world_.setGravity(to_bt(c.world.g_W_m_s2));
+  configure_world(world_, to_bt(c.world.g_W_m_s2));
   world_.setInternalTickCallback(&BulletBackend::pre_tick, this, /*isPreTick=*/true);
 
+  // The vehicle's shape comes first because the ground's bounds depend on it; the
+  // vehicle body is still added last.
+  VehicleShape vehicle = make_vehicle_shape(model.vehicle_mesh, c.vehicle.collision_margin_m);
   if (c.world.ground.enabled) {
-    add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), c.world.ground.height_m),
-               btTransform::getIdentity(), c.world.ground.material, 0);
+    add_static(make_ground_shape(c.world.ground, *vehicle.compound), btTransform::getIdentity(),
+               c.world.ground.material, 0);
   }
   for (std::size_t i = 0; i < c.world.obstacles.size(); ++i) {
     const Obstacle& o = c.world.obstacles[i];
@@ -126,7 +138,8 @@ BulletBackend::BulletBackend(const SimModel& model)
     }
     add_static(std::move(shape), to_bt(o.q_WO, o.p_W_m), o.material, static_cast<int>(i) + 1);
   }
-  add_vehicle(model);
+  for (auto& hull : vehicle.hulls) shapes_.push_back(std::move(hull));
+  add_vehicle(model, std::move(vehicle.compound));
 }
 
 BulletBackend::~BulletBackend() {
@@ -147,24 +160,8 @@ void BulletBackend::add_static(std::unique_ptr<btCollisionShape> shape, const bt
   bodies_.push_back(std::move(body));
 }
 
-void BulletBackend::add_vehicle(const SimModel& model) {
+void BulletBackend::add_vehicle(const SimModel& model, std::unique_ptr<btCompoundShape> compound) {
   const SimConfig& c = model.config;
-  // One convex hull per mesh part, in the body frame; child i is mesh part i. The
-  // compound is used as is: calculatePrincipalAxisTransform would move the body origin to
-  // the mesh's centroid, but the centre of mass is the body origin by definition.
-  auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/true,
-                                                    static_cast<int>(model.vehicle_mesh.parts.size()));
-  for (const MeshPart& part : model.vehicle_mesh.parts) {
-    auto hull = std::make_unique<btConvexHullShape>();
-    for (const Eigen::Vector3f& p : part.positions_m) hull->addPoint(to_bt(p), /*recalculateLocalAabb=*/false);
-    hull->optimizeConvexHull();  // keep only hull vertices: fewer support-map evaluations
-    hull->recalcLocalAabb();
-    hull->setMargin(c.vehicle.collision_margin_m);
-    compound->addChildShape(btTransform::getIdentity(), hull.get());
-    shapes_.push_back(std::move(hull));
-  }
-  compound->setMargin(c.vehicle.collision_margin_m);
-
   const RigidBodyState& s0 = c.initial.state;
   // Mass and principal inertia from the airframe, never from the mesh.
   btRigidBody::btRigidBodyConstructionInfo info(c.airframe.mass_kg, nullptr, compound.get(),
@@ -239,10 +236,11 @@ Eigen::Vector3d BulletBackend::rotor_momentum_torque_W(const Eigen::Matrix3d& R_
   const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d tau_B = wrench.tau_B_Nm - w_B.cross(h0 * e_z) - (h1 - h0) / dt_s * e_z;
   const Eigen::Vector3d w1_B = w_B + dt_s * (tau_B - w_B.cross(I.cwiseProduct(w_B))).cwiseQuotient(I);
-  const double angle_rad = w1_B.norm() * dt_s;
-  const Eigen::Matrix3d dR = angle_rad > 0.0 ? Eigen::AngleAxisd(angle_rad, w1_B.normalized()).toRotationMatrix()
-                                             : Eigen::Matrix3d::Identity();
-  return -(h1 * (R_WB * dR).col(2) - h0 * R_WB.col(2)) / dt_s;
+  const double w1_rad_s = w1_B.norm();
+  const double angle_rad = w1_rad_s * dt_s;
+  // Only z_B(t+dt) = R_WB exp(w1_B dt) e_z is needed, not the whole rotation.
+  const Eigen::Vector3d dR_z = angle_rad > 0.0 ? rotated_unit_z(angle_rad, w1_B / w1_rad_s) : Eigen::Vector3d::UnitZ();
+  return -(h1 * (R_WB * dR_z) - h0 * R_WB.col(2)) / dt_s;
 }
 
 void BulletBackend::step(const RotorState& rotors, double dt_s) {

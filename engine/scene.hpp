@@ -50,10 +50,14 @@ struct Obstacle {
   Material material;
 };
 
-// The plane z_W = height_m, named "ground" in contact events.
+// The plane z_W = height_m over the square |x_W|, |y_W| <= half_size_m, named "ground"
+// in contact events. Beyond the square there is no ground, so make_model requires it to
+// cover every position the divergence limit allows (limits.max_position_m plus the
+// vehicle's radius); the default covers the default limit.
 struct GroundDesc {
   bool enabled = true;
-  double height_m = 0.0;  // [m]
+  double height_m = 0.0;     // [m]
+  double half_size_m = 1e5;  // half the side of the ground square [m]
   Material material;
 };
 

@@ -1,7 +1,7 @@
 #include "engine/sensors.hpp"
 
+#include <array>
 #include <cmath>
-#include <numbers>
 
 namespace quadsim {
 
@@ -11,17 +11,66 @@ double NormalRng::uniform_open0() {
   return static_cast<double>((engine_() >> 11) + 1) * kTwoPowMinus53;
 }
 
+namespace {
+
+// The ziggurat: kLayers layers of equal area kLayerArea under f(x) = exp(-x^2 / 2) (the
+// unnormalised density), x = 0 to the right. Layer i > 0 is the rectangle of half-width
+// x[i] between heights f(x[i]) and f(x[i + 1]); the base layer 0 is the rectangle of
+// half-width x[0] = kLayerArea / f(kTailStart) under f(kTailStart), plus the tail beyond
+// x[1] = kTailStart. The constants are Marsaglia and Tsang's for 256 layers.
+constexpr int kLayers = 256;
+constexpr double kTailStart = 3.6541528853610088;
+constexpr double kLayerArea = 0.00492867323399;
+
+struct Ziggurat {
+  std::array<double, kLayers + 1> x;  // layer half-widths, decreasing to x[kLayers] = 0
+  std::array<double, kLayers + 1> f;  // f(x[i]), increasing to f[kLayers] = 1
+};
+
+double density(double x) { return std::exp(-0.5 * x * x); }
+
+const Ziggurat& ziggurat() {
+  static const Ziggurat z = [] {
+    Ziggurat t;
+    t.x[0] = kLayerArea / density(kTailStart);
+    t.x[1] = kTailStart;
+    // Layer i has area x[i] (f(x[i + 1]) - f(x[i])) = kLayerArea.
+    for (int i = 1; i + 1 < kLayers; ++i) {
+      t.x[i + 1] = std::sqrt(-2.0 * std::log(kLayerArea / t.x[i] + density(t.x[i])));
+    }
+    t.x[kLayers] = 0.0;
+    for (int i = 0; i <= kLayers; ++i) t.f[i] = density(t.x[i]);
+    return t;
+  }();
+  return z;
+}
+
+}  // namespace
+
 double NormalRng::operator()() {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_;
+  constexpr double kTwoPowMinus53 = 1.0 / 9007199254740992.0;
+  const Ziggurat& z = ziggurat();
+  for (;;) {
+    const std::uint64_t bits = engine_();
+    const auto i = static_cast<std::size_t>(bits & (kLayers - 1));                  // low 8 bits: the layer
+    const double u = 2.0 * static_cast<double>(bits >> 11) * kTwoPowMinus53 - 1.0;  // top 53 bits: [-1, 1)
+    const double x = u * z.x[i];
+    if (std::abs(x) < z.x[i + 1]) return x;  // inside the curve for sure (the common case)
+    if (i == 0) return tail(kTailStart, u < 0.0);
+    // In the wedge between the layer's rectangle and the curve: accept under the curve.
+    if (z.f[i + 1] + (z.f[i] - z.f[i + 1]) * uniform_open0() < density(x)) return x;
   }
-  // Box-Muller: r = sqrt(-2 ln u1), angle 2 pi u2 give two independent N(0, 1).
-  const double r = std::sqrt(-2.0 * std::log(uniform_open0()));
-  const double angle = 2.0 * std::numbers::pi * (1.0 - uniform_open0());
-  spare_ = r * std::sin(angle);
-  has_spare_ = true;
-  return r * std::cos(angle);
+}
+
+double NormalRng::tail(double tail_start, bool negative) {
+  // Marsaglia (1964): |x| = tail_start + e1, e1 exponential of rate tail_start, accepted
+  // with probability exp(-e1^2 / 2), that is when an exponential e2 exceeds e1^2 / 2.
+  double e1 = 0.0, e2 = 0.0;
+  do {
+    e1 = -std::log(uniform_open0()) / tail_start;
+    e2 = -std::log(uniform_open0());
+  } while (2.0 * e2 < e1 * e1);
+  return negative ? -(tail_start + e1) : tail_start + e1;
 }
 
 namespace {

@@ -2,7 +2,7 @@
 // Sensor models. Each sensor samples at its own rate (which must divide the physics
 // rate) and holds its last reading in between. Noise is seeded, reproducible across
 // standard libraries (mt19937_64 is fully specified; the normal deviates come from our
-// own Box-Muller transform), and off unless SensorsConfig::noise is set.
+// own ziggurat), and off unless SensorsConfig::noise is set.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -15,8 +15,10 @@
 
 namespace quadsim {
 
-// Standard normal deviates from a 64-bit Mersenne Twister via Box-Muller. The pair's
-// second value is kept for the next call.
+// Standard normal deviates from a 64-bit Mersenne Twister by the ziggurat method
+// (Marsaglia and Tsang 2000, with Doornik's 2005 fix: the layer and the abscissa come
+// from disjoint bits). Almost every deviate costs one draw, a table look-up and a
+// comparison; Box-Muller's log, sqrt, sin and cos per pair were most of a noisy tick.
 class NormalRng {
  public:
   explicit NormalRng(std::uint64_t seed) : engine_(seed) {}
@@ -27,10 +29,9 @@ class NormalRng {
   }
 
  private:
-  double uniform_open0();  // uniform in (0, 1]
+  double uniform_open0();                         // uniform in (0, 1]
+  double tail(double tail_start, bool negative);  // beyond the base layer, |x| > tail_start
   std::mt19937_64 engine_;
-  double spare_ = 0.0;
-  bool has_spare_ = false;
 };
 
 struct TruthSensorConfig {

@@ -66,6 +66,7 @@ void validate_shape(const ObstacleShape& shape, const std::string& field) {
 void validate_world(const WorldDesc& w) {
   if (!w.g_W_m_s2.allFinite()) reject("world.g_W_m_s2", "must be finite");
   if (!std::isfinite(w.ground.height_m)) reject("world.ground.height_m", "must be finite");
+  require_positive(w.ground.half_size_m, "world.ground.half_size_m");
   validate_material(w.ground.material, "world.ground.material");
   std::set<std::string> names;
   for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
@@ -94,6 +95,21 @@ MeshAsset load_scaled(const std::filesystem::path& file, double scale) {
   return load_mesh(file, static_cast<float>(scale));
 }
 
+// The ground is finite: the divergence limit must stop a run before any part of the
+// vehicle can leave the ground square, or it would fall through where the ground ends.
+void validate_ground_extent(const SimConfig& c, const MeshAsset& vehicle_mesh) {
+  const Eigen::AlignedBox3f& box = vehicle_mesh.bounds_m;
+  const double radius_m =
+      box.min().cwiseAbs().cwiseMax(box.max().cwiseAbs()).cast<double>().norm() + c.vehicle.collision_margin_m;
+  const double needed_m = c.limits.max_position_m + radius_m;
+  if (c.world.ground.half_size_m < needed_m) {
+    std::ostringstream why;
+    why << "must be >= limits.max_position_m + the vehicle's radius = " << needed_m << " m (got "
+        << c.world.ground.half_size_m << " m): the vehicle could leave the ground";
+    reject("world.ground.half_size_m", why.str());
+  }
+}
+
 }  // namespace
 
 const std::string& SimModel::body_name(int id) const {
@@ -119,6 +135,8 @@ SimModel make_model(const SimConfig& config) {
   m.config = config;
   m.config.initial.state.q_WB.normalize();
   m.dt_s = 1.0 / config.physics_rate_hz;
+  m.mixer = mixer_tables(config.airframe);
+  m.motor_decay = motor_decay(config.airframe.motor, m.dt_s);
   const double f = config.physics_rate_hz;
   m.control_period_ticks = period_ticks(f, config.control_rate_hz, "control_rate_hz");
   m.sensor_periods = {period_ticks(f, config.sensors.truth.rate_hz, "sensors.truth.rate_hz"),
@@ -127,6 +145,7 @@ SimModel make_model(const SimConfig& config) {
                       period_ticks(f, config.sensors.rangefinder.rate_hz, "sensors.rangefinder.rate_hz")};
   if (config.backend == Backend::bullet) {
     m.vehicle_mesh = load_scaled(config.vehicle.mesh_file, config.vehicle.mesh_scale);
+    if (config.world.ground.enabled) validate_ground_extent(config, m.vehicle_mesh);
     for (const Obstacle& o : config.world.obstacles) {
       const auto* mesh = std::get_if<MeshShape>(&o.shape);
       m.obstacle_meshes.push_back(mesh ? load_scaled(mesh->file, mesh->scale) : MeshAsset{});
@@ -148,7 +167,7 @@ void update_command(const SimModel& m, SimData& d, InputSource& input) {
                           d.reference = loop.reference(d.t_s);
                           d.measurement = assemble_measurement(m.config.measurement, d.sensors, d.t_s);
                           d.U = loop.controller(d.reference, d.measurement, m.control_period_ticks * m.dt_s);
-                          d.w_cmd_rad_s = mix(m.config.airframe, d.U).w_cmd_rad_s;
+                          d.w_cmd_rad_s = mix(m.mixer, d.U).w_cmd_rad_s;
                         },
                         [&](const RotorSpeedTable& table) { d.w_cmd_rad_s = table.at(d.t_s); }},
              input);
@@ -161,40 +180,57 @@ bool in_contact(const std::vector<ContactEvent>& events) {
   return false;
 }
 
+const std::string& part_name(const SimModel& m, int part) {
+  static const std::string none;
+  const bool valid = part >= 0 && static_cast<std::size_t>(part) < m.vehicle_mesh.parts.size();
+  return valid ? m.vehicle_mesh.parts[static_cast<std::size_t>(part)].name : none;
+}
+
+// Element n of events, appended if need be, and n advanced. Assigning to a kept element
+// reuses its strings' buffers.
+ContactEvent& next_event(std::vector<ContactEvent>& events, std::size_t& n) {
+  if (n == events.size()) events.emplace_back();
+  return events[n++];
+}
+
 // Pairs touching now begin or persist; pairs that touched last tick and no longer do end.
+// This tick's and last tick's events swap buffers and are overwritten in place, so that
+// a steady contact allocates nothing.
 void update_contacts(const SimModel& m, SimData& d) {
-  std::vector<ContactEvent> previous = std::move(d.contacts);
-  d.contacts.clear();
+  std::swap(d.contacts, d.previous_contacts);
+  const std::vector<ContactEvent>& previous = d.previous_contacts;
+  std::vector<ContactEvent>& events = d.contacts;
   const auto touched_before = [&](const std::string& name) {
     for (const ContactEvent& e : previous) {
       if (e.phase != ContactPhase::end && e.other == name) return true;
     }
     return false;
   };
+  std::size_t n = 0;
   for (const ContactSample& s : d.physics->touching()) {
-    ContactEvent e;
+    ContactEvent& e = next_event(events, n);
     e.t_s = d.t_s;
     e.other = m.body_name(s.other_id);
     e.phase = touched_before(e.other) ? ContactPhase::persist : ContactPhase::begin;
-    e.part = s.part >= 0 && static_cast<std::size_t>(s.part) < m.vehicle_mesh.parts.size()
-                 ? m.vehicle_mesh.parts[static_cast<std::size_t>(s.part)].name
-                 : std::string();
+    e.part = part_name(m, s.part);
     e.p_W_m = s.p_W_m;
     e.n_W = s.n_W;
     e.normal_impulse_N_s = s.normal_impulse_N_s;
     e.relative_speed_m_s = s.relative_speed_m_s;
-    d.contacts.push_back(std::move(e));
   }
-  for (ContactEvent& e : previous) {
+  const std::size_t touching = n;
+  for (const ContactEvent& e : previous) {
     if (e.phase == ContactPhase::end) continue;
     bool still = false;
-    for (const ContactEvent& now : d.contacts) still = still || now.other == e.other;
+    for (std::size_t k = 0; k < touching; ++k) still = still || events[k].other == e.other;
     if (still) continue;
-    e.phase = ContactPhase::end;
-    e.t_s = d.t_s;
-    d.contacts.push_back(std::move(e));
+    ContactEvent& ended = next_event(events, n);
+    ended = e;
+    ended.phase = ContactPhase::end;
+    ended.t_s = d.t_s;
   }
-  for (const ContactEvent& e : d.contacts) {
+  events.resize(n);
+  for (const ContactEvent& e : events) {
     if (e.phase == ContactPhase::persist) continue;
     d.contact_history.push_back(e);
     if (e.phase == ContactPhase::begin && m.config.stop_on_first_contact && d.status.reason == StopReason::none) {
@@ -203,17 +239,24 @@ void update_contacts(const SimModel& m, SimData& d) {
   }
 }
 
+bool within_limits(const RigidBodyState& s, const DivergenceLimits& limits) {
+  return s.p_W.allFinite() && s.v_W.allFinite() && s.q_WB.coeffs().allFinite() && s.w_B.allFinite() &&
+         s.p_W.norm() <= limits.max_position_m && s.w_B.norm() <= limits.max_body_rate_rad_s;
+}
+
 void check_divergence(const SimModel& m, SimData& d) {
+  // Tested first so that a normal tick builds no message (a string stream costs more
+  // than all the rest of the engine's own per-tick work).
+  const DivergenceLimits& limits = m.config.limits;
+  if (within_limits(d.state, limits)) return;
   const RigidBodyState& s = d.state;
   std::ostringstream why;
   if (!s.p_W.allFinite() || !s.v_W.allFinite() || !s.q_WB.coeffs().allFinite() || !s.w_B.allFinite()) {
     why << "non-finite state";
-  } else if (s.p_W.norm() > m.config.limits.max_position_m) {
-    why << "|p_W| = " << s.p_W.norm() << " m exceeds " << m.config.limits.max_position_m << " m";
-  } else if (s.w_B.norm() > m.config.limits.max_body_rate_rad_s) {
-    why << "|w_B| = " << s.w_B.norm() << " rad/s exceeds " << m.config.limits.max_body_rate_rad_s << " rad/s";
+  } else if (s.p_W.norm() > limits.max_position_m) {
+    why << "|p_W| = " << s.p_W.norm() << " m exceeds " << limits.max_position_m << " m";
   } else {
-    return;
+    why << "|w_B| = " << s.w_B.norm() << " rad/s exceeds " << limits.max_body_rate_rad_s << " rad/s";
   }
   d.status = {StopReason::diverged, d.t_s, why.str()};
 }
@@ -248,7 +291,7 @@ void step(const SimModel& m, SimData& d, InputSource& input) {
   const SensorInput now{d.tick, d.t_s, &d.state, d.a_W_m_s2, c.world.g_W_m_s2};
   sample_sensors(c.sensors, m.sensor_periods, m.dt_s, now, *d.physics, d.sensor_state, d.sensors);
   update_command(m, d, input);
-  const MotorStep motor = step_motors(c.airframe.motor, d.w_rad_s, d.w_cmd_rad_s, m.dt_s);
+  const MotorStep motor = step_motors(c.airframe.motor, d.w_rad_s, d.w_cmd_rad_s, m.dt_s, m.motor_decay);
   // Over the tick the rotor speeds run linearly from w(t) to w(t + dt).
   d.physics->step(RotorState{d.w_rad_s, motor.wdot_rad_s2}, m.dt_s);
 

@@ -23,6 +23,7 @@
 #include "engine/sensors.hpp"
 #include "models/airframe.hpp"
 #include "models/force_model.hpp"
+#include "models/mixer.hpp"
 #include "models/rigid_body.hpp"
 
 namespace quadsim {
@@ -64,6 +65,8 @@ struct SimModel {
   double dt_s = 0.0;                       // physics step [s]
   int control_period_ticks = 1;            // [ticks]
   SensorPeriods sensor_periods;            // [ticks]
+  MixerTables mixer;                       // the airframe's, for mix() every control tick
+  double motor_decay = 0.0;                // the motors' lag over one step, exp(-dt / tau) [-]
   MeshAsset vehicle_mesh;                  // scaled by config.vehicle.mesh_scale
   std::vector<MeshAsset> obstacle_meshes;  // per obstacle; empty for primitive shapes
 
@@ -113,8 +116,9 @@ struct SimData {
   SensorReadings sensors;
   FlightMeasurement measurement;
   SensorState sensor_state;
-  std::vector<ContactEvent> contacts;         // this tick's events, every phase
-  std::vector<ContactEvent> contact_history;  // every begin and end event so far
+  std::vector<ContactEvent> contacts;           // this tick's events, every phase
+  std::vector<ContactEvent> previous_contacts;  // last tick's (a buffer step() reuses, not for callers)
+  std::vector<ContactEvent> contact_history;    // every begin and end event so far
   std::vector<LogRow> log;
   RunStatus status;
   std::unique_ptr<PhysicsBackend> physics;

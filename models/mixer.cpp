@@ -64,12 +64,23 @@ double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 
 }  // namespace
 
-MixerOutput mix(const AirframeParams& p, const ControlInput& U_in) {
-  const ControlInput U = U_in.unaryExpr(&finite_or_zero);
-  const double w2_max = p.motor.w_max_rad_s * p.motor.w_max_rad_s;
-  const Eigen::Matrix4d Minv = allocation_inverse(p);
+MixerTables mixer_tables(const AirframeParams& p) {
+  MixerTables t;
+  t.M = allocation_matrix(p);
+  t.M_inv = allocation_inverse(p);
+  t.w2_max_rad2_s2 = p.motor.w_max_rad_s * p.motor.w_max_rad_s;
+  t.thrust_max_N = 4.0 * p.thrust_coeff_N_s2 * t.w2_max_rad2_s2;
+  return t;
+}
 
-  const double thrust_N = std::clamp(U[0], 0.0, 4.0 * p.thrust_coeff_N_s2 * w2_max);
+MixerOutput mix(const AirframeParams& p, const ControlInput& U) { return mix(mixer_tables(p), U); }
+
+MixerOutput mix(const MixerTables& t, const ControlInput& U_in) {
+  const ControlInput U = U_in.unaryExpr(&finite_or_zero);
+  const double w2_max = t.w2_max_rad2_s2;
+  const Eigen::Matrix4d& Minv = t.M_inv;
+
+  const double thrust_N = std::clamp(U[0], 0.0, t.thrust_max_N);
   const RotorVector base = Minv.col(0) * thrust_N;
   const RotorVector roll_pitch = Minv.col(1) * U[1] + Minv.col(2) * U[2];
   const double rp_scale = feasible_fraction(base, roll_pitch, w2_max);
@@ -81,7 +92,7 @@ MixerOutput mix(const AirframeParams& p, const ControlInput& U_in) {
 
   MixerOutput out;
   out.w_cmd_rad_s = w2.cwiseSqrt();
-  out.U_achieved = allocation_matrix(p) * w2;
+  out.U_achieved = t.M * w2;
   out.saturated = thrust_N != U[0] || rp_scale < 1.0 || yaw_scale < 1.0 || U != U_in;
   return out;
 }

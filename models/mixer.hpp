@@ -33,11 +33,24 @@ struct MixerOutput {
   bool saturated;           // true when the command had to be changed to be feasible
 };
 
+// What mix() needs of the airframe, computed once by mixer_tables(), for a caller that
+// mixes every tick.
+struct MixerTables {
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();      // allocation_matrix
+  Eigen::Matrix4d M_inv = Eigen::Matrix4d::Zero();  // allocation_inverse
+  double w2_max_rad2_s2 = 0.0;                      // w_max^2 [rad^2/s^2]
+  double thrust_max_N = 0.0;                        // 4 k w_max^2 [N]
+};
+
+MixerTables mixer_tables(const AirframeParams& params);
+
 // Maps U to rotor speeds. An infeasible command is made feasible by this priority:
 //   1. thrust is clamped to [0, 4 k w_max^2];
 //   2. roll and pitch torque are scaled down together only as far as needed;
 //   3. yaw torque is scaled down first of all (it is given up before roll/pitch).
 // A non-finite component of U is treated as zero. The output is never NaN.
 MixerOutput mix(const AirframeParams& params, const ControlInput& U);
+// The same, bit for bit, from precomputed tables.
+MixerOutput mix(const MixerTables& tables, const ControlInput& U);
 
 }  // namespace quadsim

@@ -13,9 +13,16 @@ RotorVector throttle_to_target_speed(const MotorParams& m, const RotorVector& th
   return target;
 }
 
+double motor_decay(const MotorParams& m, double dt) {
+  return m.time_constant_s > 0.0 ? std::exp(-dt / m.time_constant_s) : 0.0;
+}
+
 MotorStep step_motors(const MotorParams& m, const RotorVector& w, const RotorVector& w_cmd, double dt) {
+  return step_motors(m, w, w_cmd, dt, motor_decay(m, dt));
+}
+
+MotorStep step_motors(const MotorParams& m, const RotorVector& w, const RotorVector& w_cmd, double dt, double decay) {
   const RotorVector target = throttle_to_target_speed(m, w_cmd / m.w_max_rad_s);
-  const double decay = m.time_constant_s > 0.0 ? std::exp(-dt / m.time_constant_s) : 0.0;
   MotorStep out;
   out.w_rad_s = target + (w - target) * decay;
   out.wdot_rad_s2 = (out.w_rad_s - w) / dt;

@@ -22,5 +22,10 @@ RotorVector throttle_to_target_speed(const MotorParams& motor, const RotorVector
 // is the secant, so that w varies linearly over the step for the integrators.
 MotorStep step_motors(const MotorParams& motor, const RotorVector& w_rad_s, const RotorVector& w_cmd_rad_s,
                       double dt_s);
+// The lag's factor over one step, exp(-dt/tau) (0 for an ideal motor) [-].
+double motor_decay(const MotorParams& motor, double dt_s);
+// The same as step_motors, bit for bit, with the decay precomputed for a fixed step.
+MotorStep step_motors(const MotorParams& motor, const RotorVector& w_rad_s, const RotorVector& w_cmd_rad_s, double dt_s,
+                      double decay);
 
 }  // namespace quadsim

@@ -1,1 +1,55 @@
-# tests/cli: owned by that area
+# tests/cli: the quadsim binary end to end (bash scripts beside this file).
+#   - every shipped scenario (assets/scenarios/**.yaml) passes: exit 0, status ok;
+#   - the expected failures in tests/data/cli fail as they should (exit 1 and 3);
+#   - every file of the bad-input corpus tests/data/bad gives its message and exit 2;
+#   - check -j 1 and -j 2 agree byte for byte; reruns are bit-identical; SIGINT leaves a
+#     complete CSV; --help, usage errors, unwritable outputs and overrides;
+#   - test_cli_parts (gtest): clearance geometry, vehicle radius, JSON writer, loader.
+set(CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
+set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(CLI_DATA ${QUADSIM_ROOT}/tests/data)
+set(SCENARIOS ${QUADSIM_ROOT}/assets/scenarios)
+
+function(cli_test name)
+  add_test(NAME cli.${name} COMMAND bash ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
+endfunction()
+
+file(GLOB_RECURSE SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${SCENARIOS}/*.yaml)
+foreach(file ${SHIPPED_SCENARIOS})
+  file(RELATIVE_PATH rel ${SCENARIOS} ${file})
+  string(REGEX REPLACE "\\.yaml$" "" rel ${rel})
+  string(REPLACE "/" "." id ${rel})
+  cli_test(scenario.${id} ${CLI_TESTS}/run_expect.sh $<TARGET_FILE:quadsim> 0 ok ${CLI_WORK}/scenario/${id} ${file})
+endforeach()
+
+cli_test(expected_failure.arch_too_high ${CLI_TESTS}/run_expect.sh $<TARGET_FILE:quadsim> 1 failed_expectations
+         ${CLI_WORK}/arch_too_high ${CLI_DATA}/cli/arch_too_high.yaml)
+cli_test(expected_failure.diverge ${CLI_TESTS}/run_expect.sh $<TARGET_FILE:quadsim> 3 diverged
+         ${CLI_WORK}/diverge ${CLI_DATA}/cli/diverge.yaml)
+
+file(GLOB BAD_INPUTS CONFIGURE_DEPENDS ${CLI_DATA}/bad/*.yaml)
+foreach(file ${BAD_INPUTS} ${CLI_DATA}/bad/nonexistent.yaml)
+  get_filename_component(case ${file} NAME)
+  get_filename_component(id ${file} NAME_WE)
+  cli_test(bad_input.${id} ${CLI_TESTS}/bad_input.sh $<TARGET_FILE:quadsim> ${CLI_DATA}/bad ${case})
+endforeach()
+
+cli_test(check_jobs ${CLI_TESTS}/check_jobs.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/check_jobs ${SCENARIOS}
+         ${CLI_DATA}/cli/arch_too_high.yaml ${CLI_DATA}/cli/diverge.yaml)
+cli_test(determinism ${CLI_TESTS}/determinism.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/determinism
+         ${SCENARIOS}/hover_noisy.yaml)
+cli_test(interrupt ${CLI_TESTS}/interrupt.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/interrupt
+         ${CLI_DATA}/cli/long_hover.yaml)
+cli_test(usage ${CLI_TESTS}/usage.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/usage)
+
+add_executable(test_cli_parts test_cli_parts.cpp)
+target_link_libraries(test_cli_parts PRIVATE quadsim_cli GTest::gtest_main)
+gtest_discover_tests(test_cli_parts TEST_PREFIX cli. DISCOVERY_TIMEOUT 60)
+
+# The paper's study and the flight video (ffprobe from Debian's ffmpeg decodes it).
+cli_test(paper ${CLI_TESTS}/paper.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/paper)
+cli_test(video ${CLI_TESTS}/video.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/video ${SCENARIOS}/hover.yaml
+         ${CLI_DATA}/cli/chase_160x90.yaml 10)
+cli_test(video_interrupt ${CLI_TESTS}/video_interrupt.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/video_interrupt
+         ${CLI_DATA}/cli/long_hover.yaml ${CLI_DATA}/cli/chase_160x90.yaml)

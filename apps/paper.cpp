@@ -1,0 +1,523 @@
+#include "apps/paper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/flight_video.hpp"
+#include "apps/json_writer.hpp"
+#include "apps/plot.hpp"
+#include "apps/suite.hpp"
+
+namespace quadsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The six experiments of Section 3 and the signal each one is judged on.
+struct StudyCase {
+  const char* id;
+  const char* stem;  // file stem without the controller, e.g. s1_altitude
+  TrackedSignal signal;
+  bool step;   // a step response (S1-S3), else sine tracking (S4-S6)
+  int figure;  // the paper's figure
+  const char* y_label;
+};
+
+constexpr StudyCase kCases[] = {
+    {"S1", "s1_altitude", TrackedSignal::z, true, 7, "z [m]"},
+    {"S2", "s2_x", TrackedSignal::x, true, 8, "x [m]"},
+    {"S3", "s3_y", TrackedSignal::y, true, 9, "y [m]"},
+    {"S4", "s4_pitch", TrackedSignal::theta, false, 10, "theta [rad]"},
+    {"S5", "s5_roll", TrackedSignal::phi, false, 11, "phi [rad]"},
+    {"S6", "s6_yaw", TrackedSignal::psi, false, 12, "psi [rad]"},
+};
+constexpr ControllerKind kControllers[] = {ControllerKind::pd, ControllerKind::fuzzy};
+
+// S4-S6 are judged over [2 s, 10 s] (docs/controllers.md).
+constexpr double kSineWindowBegin_s = 2.0;
+constexpr double kSineWindowEnd_s = 10.0;
+// Robustness: the steady-state error of S1-S3 stays within this [m].
+constexpr double kRobustSteadyStateError_m = 0.05;
+// Bullet against analytical: metrics agree within 5 %, or within the resolution below
+// when both are near zero (a relative difference of two tiny numbers means nothing).
+constexpr double kAgreementFraction = 0.05;
+constexpr double kTimeResolution_s = 0.01;
+constexpr double kOvershootResolution_percent = 0.1;
+constexpr double kErrorResolution_m = 1e-3;
+
+enum class Variant { nominal, noise, mass_low, mass_high, analytical };
+constexpr Variant kVariants[] = {Variant::noise, Variant::mass_low, Variant::mass_high, Variant::analytical};
+
+const char* to_string(Variant v) {
+  switch (v) {
+    case Variant::nominal:
+      return "nominal";
+    case Variant::noise:
+      return "sensor noise";
+    case Variant::mass_low:
+      return "mass -20 %";
+    case Variant::mass_high:
+      return "mass +20 %";
+    case Variant::analytical:
+      return "analytical backend";
+  }
+  return "?";
+}
+
+const char* suffix(Variant v) {
+  switch (v) {
+    case Variant::nominal:
+      return "";
+    case Variant::noise:
+      return "+noise";
+    case Variant::mass_low:
+      return "+mass-20";
+    case Variant::mass_high:
+      return "+mass+20";
+    case Variant::analytical:
+      return "+analytical";
+  }
+  return "";
+}
+
+struct RunKey {
+  const StudyCase* study;
+  ControllerKind controller;
+  Variant variant;
+};
+
+// One run's numbers on its case's signal.
+struct CaseMetrics {
+  std::optional<StepMetrics> step;  // S1-S3
+  TrackingMetrics tracking{};       // after the step (S1-S3), or over [2, 10] s (S4-S6)
+  ControlEffort effort{};           // over the same window
+};
+
+struct StudyRun {
+  RunKey key;
+  RunReport report;
+  CaseMetrics metrics;
+};
+
+// --- Building the runs ----------------------------------------------------------------
+
+Expectation robust_steady_state(TrackedSignal signal) {
+  MetricBound bound;
+  bound.signal = signal;
+  bound.metric = MetricKind::steady_state_error;
+  bound.max = kRobustSteadyStateError_m;
+  return {bound, std::string("steady_state_error of ") + to_string(signal) + " <= 0.05"};
+}
+
+Scenario variant_of(const Scenario& nominal, const StudyCase& study, Variant v) {
+  Scenario s = nominal;
+  s.name += suffix(v);
+  s.expectations = {robust_steady_state(study.signal)};
+  switch (v) {
+    case Variant::noise:
+      s.sim.sensors.noise = true;
+      s.sim.measurement = MeasurementSource::sensors;
+      break;
+    case Variant::mass_low:
+      s.controller.mass_error = -0.2;
+      break;
+    case Variant::mass_high:
+      s.controller.mass_error = 0.2;
+      break;
+    case Variant::analytical:
+      s.sim.backend = Backend::analytical;
+      s.expectations.clear();  // judged by agreement with Bullet instead
+      break;
+    case Variant::nominal:
+      break;
+  }
+  return s;
+}
+
+void add_runs(const PaperOptions& options, std::vector<Scenario>& scenarios, std::vector<RunKey>& keys) {
+  for (const StudyCase& study : kCases) {
+    for (ControllerKind c : kControllers) {
+      const fs::path file = options.scenario_dir / (std::string(study.stem) + "_" + to_string(c) + ".yaml");
+      const Scenario nominal = load_scenario(file);
+      scenarios.push_back(nominal);
+      keys.push_back({&study, c, Variant::nominal});
+      if (!study.step) continue;
+      for (Variant v : kVariants) {
+        scenarios.push_back(variant_of(nominal, study, v));
+        keys.push_back({&study, c, v});
+      }
+    }
+  }
+}
+
+// --- Metrics --------------------------------------------------------------------------
+
+// Control effort is what the rotors actually produced, U = M w^2 (models/mixer.hpp), not
+// the command: a saturated command would otherwise count effort that was never spent.
+CaseMetrics case_metrics(const StudyCase& study, const RunReport& report, const AirframeParams& airframe,
+                         double hover_thrust_N) {
+  const SignalSeries s = signal_series(report.log, study.signal);
+  CaseMetrics m;
+  double begin_s = kSineWindowBegin_s, end_s = kSineWindowEnd_s;
+  if (study.step) {
+    m.step = step_metrics(s.t_s, s.reference, s.actual);
+    begin_s = m.step->t_step_s;
+    end_s = s.t_s.back();
+  }
+  m.tracking = tracking_metrics(s.t_s, s.reference, s.actual, begin_s, end_s);
+  std::vector<double> t_s;
+  std::vector<ControlInput> U;
+  const Eigen::Matrix4d M = allocation_matrix(airframe);
+  for (const LogRow& row : report.log) {
+    t_s.push_back(row.t_s);
+    U.push_back(M * row.w_rad_s.cwiseAbs2());
+  }
+  m.effort = control_effort(t_s, U, hover_thrust_N, begin_s, end_s);
+  return m;
+}
+
+const StudyRun* find_run(const std::vector<StudyRun>& runs, const StudyCase& study, ControllerKind c, Variant v) {
+  for (const StudyRun& r : runs) {
+    if (r.key.study == &study && r.key.controller == c && r.key.variant == v) return &r;
+  }
+  return nullptr;
+}
+
+// --- Agreement and claims -------------------------------------------------------------
+
+struct Agreement {
+  const StudyCase* study;
+  ControllerKind controller;
+  std::string metric;
+  double bullet, analytical;
+  bool agrees;
+};
+
+bool agree(double a, double b, double resolution) {
+  if (!std::isfinite(a) || !std::isfinite(b)) return a == b;
+  return std::abs(a - b) <= std::max(kAgreementFraction * std::abs(a), resolution);
+}
+
+std::vector<Agreement> agreements(const std::vector<StudyRun>& runs) {
+  std::vector<Agreement> out;
+  for (const StudyCase& study : kCases) {
+    if (!study.step) continue;
+    for (ControllerKind c : kControllers) {
+      const StudyRun* b = find_run(runs, study, c, Variant::nominal);
+      const StudyRun* a = find_run(runs, study, c, Variant::analytical);
+      const StepMetrics& sb = *b->metrics.step;
+      const StepMetrics& sa = *a->metrics.step;
+      const auto add = [&](const char* name, double vb, double va, double resolution) {
+        out.push_back({&study, c, name, vb, va, agree(vb, va, resolution)});
+      };
+      add("rise_time_s", sb.rise_time_s, sa.rise_time_s, kTimeResolution_s);
+      add("settling_time_s", sb.settling_time_s, sa.settling_time_s, kTimeResolution_s);
+      add("overshoot_percent", sb.overshoot_percent, sa.overshoot_percent, kOvershootResolution_percent);
+      add("steady_state_error", sb.steady_state_error, sa.steady_state_error, kErrorResolution_m);
+      add("rms_error", b->metrics.tracking.rms_error, a->metrics.tracking.rms_error, kErrorResolution_m);
+    }
+  }
+  return out;
+}
+
+struct Claim {
+  std::string text;
+  bool holds;
+  std::string evidence;
+};
+
+std::string fmt(double v, int precision = 3) {
+  std::ostringstream out;
+  out << std::setprecision(precision) << v;
+  return out.str();
+}
+
+std::vector<Claim> claims(const std::vector<StudyRun>& runs) {
+  const StudyCase& s1 = kCases[0];
+  const StudyCase& s3 = kCases[2];
+  const StepMetrics& pd1 = *find_run(runs, s1, ControllerKind::pd, Variant::nominal)->metrics.step;
+  const StepMetrics& fz1 = *find_run(runs, s1, ControllerKind::fuzzy, Variant::nominal)->metrics.step;
+  const StudyRun& pd3 = *find_run(runs, s3, ControllerKind::pd, Variant::nominal);
+  const StudyRun& fz3 = *find_run(runs, s3, ControllerKind::fuzzy, Variant::nominal);
+  std::vector<Claim> out;
+  out.push_back({"PD rises and settles faster on altitude (S1)",
+                 pd1.rise_time_s < fz1.rise_time_s && pd1.settling_time_s < fz1.settling_time_s,
+                 "rise " + fmt(pd1.rise_time_s) + " s PD vs " + fmt(fz1.rise_time_s) + " s fuzzy; settling " +
+                     fmt(pd1.settling_time_s) + " s vs " + fmt(fz1.settling_time_s) + " s"});
+  out.push_back({"Fuzzy has less overshoot and steady-state error on altitude (S1)",
+                 fz1.overshoot_percent < pd1.overshoot_percent && fz1.steady_state_error < pd1.steady_state_error,
+                 "overshoot " + fmt(fz1.overshoot_percent) + " % fuzzy vs " + fmt(pd1.overshoot_percent) +
+                     " % PD; steady-state error " + fmt(fz1.steady_state_error) + " m vs " +
+                     fmt(pd1.steady_state_error) + " m"});
+  const double pd_settle = pd3.metrics.step->settling_time_s, fz_settle = fz3.metrics.step->settling_time_s;
+  out.push_back({"PD does better on y (S3): it settles sooner with a smaller RMS error",
+                 pd_settle < fz_settle && pd3.metrics.tracking.rms_error < fz3.metrics.tracking.rms_error,
+                 "settling " + fmt(pd_settle) + " s PD vs " + fmt(fz_settle) + " s fuzzy; RMS error " +
+                     fmt(pd3.metrics.tracking.rms_error) + " m vs " + fmt(fz3.metrics.tracking.rms_error) + " m"});
+  return out;
+}
+
+bool passed(const StudyRun& r) { return r.key.variant == Variant::analytical || r.report.outcome == Outcome::ok; }
+
+// --- Report files ---------------------------------------------------------------------
+
+struct Study {
+  std::vector<StudyRun> runs;
+  std::vector<Agreement> agreement;
+  std::vector<Claim> claims;
+  bool all_specifications_hold = true;
+};
+
+void write_metrics_json(JsonWriter& j, const CaseMetrics& m) {
+  j.begin_object();
+  if (m.step) {
+    j.member("rise_time_s", m.step->rise_time_s)
+        .member("settling_time_s", m.step->settling_time_s)
+        .member("overshoot_percent", m.step->overshoot_percent)
+        .member("steady_state_error", m.step->steady_state_error);
+  }
+  j.member("rms_error", m.tracking.rms_error)
+      .member("max_error", m.tracking.max_error)
+      .member("thrust_effort_rms_N", m.effort.thrust_rms_N)
+      .member("torque_effort_rms_Nm", m.effort.torque_rms_Nm);
+  j.end_object();
+}
+
+void write_report_json(const Study& study, const fs::path& file) {
+  std::ofstream out(file);
+  JsonWriter j(out);
+  j.begin_object();
+  j.member("all_specifications_hold", study.all_specifications_hold);
+  j.key("runs").begin_array();
+  for (const StudyRun& r : study.runs) {
+    j.begin_object()
+        .member("scenario", r.key.study->id)
+        .member("name", r.report.name)
+        .member("controller", to_string(r.key.controller))
+        .member("variant", to_string(r.key.variant))
+        .member("backend", r.report.backend == Backend::bullet ? "bullet" : "analytical")
+        .member("status", to_string(r.report.outcome))
+        .member("specification_holds", passed(r));
+    j.key("metrics");
+    write_metrics_json(j, r.metrics);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("agreement").begin_array();
+  for (const Agreement& a : study.agreement) {
+    j.begin_object()
+        .member("scenario", a.study->id)
+        .member("controller", to_string(a.controller))
+        .member("metric", a.metric)
+        .member("bullet", a.bullet)
+        .member("analytical", a.analytical)
+        .member("agrees", a.agrees)
+        .end_object();
+  }
+  j.end_array();
+  j.key("claims").begin_array();
+  for (const Claim& c : study.claims) {
+    j.begin_object().member("claim", c.text).member("holds", c.holds).member("evidence", c.evidence).end_object();
+  }
+  j.end_array();
+  j.end_object();
+  out << '\n';
+  if (!out) throw OutputError("cannot write " + file.string());
+}
+
+std::string yes_no(bool b) { return b ? "yes" : "**no**"; }
+
+void write_step_table(std::ostream& md, const Study& study) {
+  md << "## Step responses (S1-S3)\n\n"
+     << "Metrics of the stepped signal; tracking errors and control effort from the step to the end.\n\n"
+     << "| scenario | controller | rise [s] | settling [s] | overshoot [%] | steady-state error [m] | RMS error [m] "
+        "| max error [m] | thrust effort RMS [N] | torque effort RMS [N m] | specification holds |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const StudyRun& r : study.runs) {
+    if (!r.key.study->step || r.key.variant != Variant::nominal) continue;
+    const CaseMetrics& m = r.metrics;
+    md << "| " << r.key.study->id << " | " << to_string(r.key.controller) << " | " << fmt(m.step->rise_time_s) << " | "
+       << fmt(m.step->settling_time_s) << " | " << fmt(m.step->overshoot_percent) << " | "
+       << fmt(m.step->steady_state_error) << " | " << fmt(m.tracking.rms_error) << " | " << fmt(m.tracking.max_error)
+       << " | " << fmt(m.effort.thrust_rms_N) << " | " << fmt(m.effort.torque_rms_Nm) << " | " << yes_no(passed(r))
+       << " |\n";
+  }
+}
+
+void write_sine_table(std::ostream& md, const Study& study) {
+  md << "\n## Attitude tracking (S4-S6)\n\n"
+     << "Sine of 1 rad at 1 rad/s tracked directly, altitude held; errors over [2 s, 10 s].\n\n"
+     << "| scenario | controller | RMS error [rad] | max error [rad] | torque effort RMS [N m] | specification holds "
+        "|\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const StudyRun& r : study.runs) {
+    if (r.key.study->step) continue;
+    md << "| " << r.key.study->id << " | " << to_string(r.key.controller) << " | " << fmt(r.metrics.tracking.rms_error)
+       << " | " << fmt(r.metrics.tracking.max_error) << " | " << fmt(r.metrics.effort.torque_rms_Nm) << " | "
+       << yes_no(passed(r)) << " |\n";
+  }
+}
+
+void write_robustness_table(std::ostream& md, const Study& study) {
+  md << "\n## Robustness (S1-S3)\n\n"
+     << "Steady-state error (mean |e| over the last second) must stay within 5 cm.\n\n"
+     << "| scenario | controller | variant | steady-state error [m] | holds |\n|---|---|---|---|---|\n";
+  for (const StudyRun& r : study.runs) {
+    if (r.key.variant == Variant::nominal || r.key.variant == Variant::analytical) continue;
+    md << "| " << r.key.study->id << " | " << to_string(r.key.controller) << " | " << to_string(r.key.variant) << " | "
+       << fmt(r.metrics.step->steady_state_error) << " | " << yes_no(passed(r)) << " |\n";
+  }
+}
+
+void write_agreement_table(std::ostream& md, const Study& study) {
+  md << "\n## Bullet against the analytical backend (S1-S3)\n\n"
+     << "The same scenario, controller and force model on both backends. A metric agrees within 5 %, or within "
+        "its resolution (0.01 s, 0.1 %, 1 mm) when both are near zero.\n\n"
+     << "| scenario | controller | metric | Bullet | analytical | agrees |\n|---|---|---|---|---|---|\n";
+  for (const Agreement& a : study.agreement) {
+    md << "| " << a.study->id << " | " << to_string(a.controller) << " | " << a.metric << " | " << fmt(a.bullet, 4)
+       << " | " << fmt(a.analytical, 4) << " | " << yes_no(a.agrees) << " |\n";
+  }
+}
+
+void write_report_md(const Study& study, const fs::path& file) {
+  std::ofstream md(file);
+  md << "# The paper's simulation study, reproduced\n\n"
+     << "Bhatia, Jiang and Zhen, Section 3: PD against T-S fuzzy on the Bullet backend, default airframe, noise off, "
+        "1 kHz physics, 500 Hz control. Scenario files: `assets/scenarios/paper/`. Metric definitions: "
+        "`docs/controllers.md`. Plots: `plots/`.\n\n"
+     << "Every specification holds: " << yes_no(study.all_specifications_hold) << "\n\n";
+  write_step_table(md, study);
+  write_sine_table(md, study);
+  write_robustness_table(md, study);
+  write_agreement_table(md, study);
+  md << "\n## The paper's claims\n\n";
+  for (const Claim& c : study.claims) {
+    md << "- " << c.text << ": " << (c.holds ? "holds" : "**does not hold**") << " (" << c.evidence << ")\n";
+  }
+  if (!md) throw OutputError("cannot write " + file.string());
+}
+
+// --- Plots ----------------------------------------------------------------------------
+
+constexpr std::size_t kPlotEvery = 10;  // 100 Hz from the 1 kHz log
+
+PlotSeries series_of(const std::vector<LogRow>& log, TrackedSignal signal, bool reference, std::string title) {
+  const SignalSeries full = signal_series(log, signal);
+  PlotSeries s{std::move(title), {}, {}, reference};
+  for (std::size_t i = 0; i < full.t_s.size(); i += kPlotEvery) {
+    s.x.push_back(full.t_s[i]);
+    s.y.push_back(reference ? full.reference[i] : full.actual[i]);
+  }
+  return s;
+}
+
+void plot_case(const Study& study, const StudyCase& c, const fs::path& dir) {
+  const StudyRun& pd = *find_run(study.runs, c, ControllerKind::pd, Variant::nominal);
+  const StudyRun& fz = *find_run(study.runs, c, ControllerKind::fuzzy, Variant::nominal);
+  PlotPanel panel{
+      c.y_label,
+      {series_of(pd.report.log, c.signal, true, "reference"), series_of(pd.report.log, c.signal, false, "PD"),
+       series_of(fz.report.log, c.signal, false, "fuzzy")}};
+  Figure f;
+  f.title = std::string(c.id) + " (paper Fig. " + std::to_string(c.figure) + "): " + to_string(c.signal) +
+            " tracking, Bullet backend";
+  f.panels = {panel};
+  render_figure(f, dir / (std::string(c.stem) + ".png"));
+}
+
+void plot_rotor_speeds(const StudyRun& run, const fs::path& file) {
+  PlotPanel panel{"rotor speed [rad/s]", {}};
+  for (int k = 0; k < 4; ++k) {
+    PlotSeries s{"w" + std::to_string(k + 1), {}, {}, false};
+    for (std::size_t i = 0; i < run.report.log.size(); i += kPlotEvery) {
+      s.x.push_back(run.report.log[i].t_s);
+      s.y.push_back(run.report.log[i].w_rad_s[k]);
+    }
+    panel.series.push_back(std::move(s));
+  }
+  Figure f;
+  f.title = run.report.name + ": rotor speeds";
+  f.panels = {panel};
+  render_figure(f, file);
+}
+
+void write_plots(const Study& study, const fs::path& dir) {
+  fs::create_directories(dir);
+  for (const StudyCase& c : kCases) plot_case(study, c, dir);
+  plot_rotor_speeds(*find_run(study.runs, kCases[1], ControllerKind::pd, Variant::nominal), dir / "s2_x_pd_rotors.png");
+}
+
+// --- Video ----------------------------------------------------------------------------
+
+void write_video(const PaperOptions& options, const fs::path& file, std::ostream& log) {
+  const Scenario s2 = load_scenario(options.scenario_dir / "s2_x_pd.yaml");
+  const SimModel model = make_model(s2.sim);
+  FlightVideoOptions video;
+  video.scenario_name = s2.name;
+  video.controller_name = "PD";
+  FlightVideo film(model, file, video);
+  RunRequest request;
+  request.stop_flag = options.stop_flag;
+  request.on_tick = [&](const SimData& data) { film.observe(data); };
+  run_scenario(s2, request);
+  film.close();
+  log << "paper: video " << file.string() << " (" << film.frames() << " frames)\n";
+}
+
+}  // namespace
+
+int run_paper_study(const PaperOptions& options, std::ostream& log) {
+  std::vector<Scenario> scenarios;
+  std::vector<RunKey> keys;
+  add_runs(options, scenarios, keys);
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec) throw OutputError("cannot create output directory " + options.out_dir.string() + ": " + ec.message());
+  log << "paper: " << scenarios.size() << " runs on " << options.jobs << " thread(s)\n";
+
+  SuiteOptions suite;
+  suite.jobs = options.jobs;
+  suite.out_dir = options.out_dir / "runs";
+  suite.stop_flag = options.stop_flag;
+  suite.keep_log_every = 1;
+  std::vector<SuiteEntry> entries = run_suite(scenarios, suite);
+
+  Study study;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (!entries[i].report) throw std::runtime_error(entries[i].file.string() + ": " + entries[i].error);
+    RunReport& report = *entries[i].report;
+    if (report.outcome == Outcome::interrupted) return exit_code(Outcome::interrupted);
+    const AirframeParams& airframe = scenarios[i].sim.airframe;
+    const double hover_thrust_N = airframe.mass_kg * -scenarios[i].sim.world.g_W_m_s2.z();
+    const CaseMetrics metrics = case_metrics(*keys[i].study, report, airframe, hover_thrust_N);
+    study.runs.push_back({keys[i], std::move(report), metrics});
+  }
+  study.agreement = agreements(study.runs);
+  study.claims = claims(study.runs);
+  study.all_specifications_hold =
+      std::all_of(study.runs.begin(), study.runs.end(), passed) &&
+      std::all_of(study.agreement.begin(), study.agreement.end(), [](const Agreement& a) { return a.agrees; });
+
+  write_report_md(study, options.out_dir / "report.md");
+  write_report_json(study, options.out_dir / "report.json");
+  log << "paper: report " << (options.out_dir / "report.md").string() << " and report.json\n";
+  if (options.plots) {
+    write_plots(study, options.out_dir / "plots");
+    log << "paper: plots in " << (options.out_dir / "plots").string() << "\n";
+  }
+  if (options.video) write_video(options, options.out_dir / "s2_x_pd.mp4", log);
+  for (const Claim& c : study.claims)
+    log << "  " << (c.holds ? "holds:         " : "does not hold: ") << c.text << "\n";
+  log << "paper: every specification holds: " << (study.all_specifications_hold ? "yes" : "no") << "\n";
+  return study.all_specifications_hold ? 0 : 1;
+}
+
+}  // namespace quadsim

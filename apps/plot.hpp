@@ -1,0 +1,42 @@
+#pragma once
+// Plots through gnuplot (Debian's gnuplot-nox, installed by apps/setup.sh): a figure is
+// written as a self-contained gnuplot script (data inline) next to its PNG, then gnuplot
+// renders it. The script stays, so a user can restyle and re-run it.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace quadsim {
+
+class PlotError : public std::runtime_error {
+ public:
+  using runtime_error::runtime_error;
+};
+
+struct PlotSeries {
+  std::string title;
+  std::vector<double> x, y;  // same length
+  bool dashed = false;       // references are dashed, responses solid
+};
+
+// One stacked panel of a figure, sharing the figure's x axis.
+struct PlotPanel {
+  std::string y_label;
+  std::vector<PlotSeries> series;
+};
+
+struct Figure {
+  std::string title;
+  std::string x_label = "t [s]";
+  std::vector<PlotPanel> panels;
+  int width_px = 1000;
+  int panel_height_px = 300;
+};
+
+// Writes <png without extension>.gp and renders <png> with gnuplot. Throws PlotError
+// naming the file if the script cannot be written, gnuplot is missing, or it fails.
+void render_figure(const Figure& figure, const std::filesystem::path& png);
+
+}  // namespace quadsim

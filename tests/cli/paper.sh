@@ -1,0 +1,29 @@
+#!/bin/bash
+# paper.sh QUADSIM WORK_DIR
+# `quadsim paper`: exit 0 (every specification of the study holds: the paper scenarios'
+# expectations, robustness to noise and to a 20 % mass error, Bullet against analytical
+# within 5 %), report.md and report.json with every run and the three claims judged, and
+# the seven figures.
+set -u
+source "$(dirname "$0")/common.sh"
+quadsim=$1 work=$2
+rm -rf "$work"
+"$quadsim" paper --out "$work" --jobs 2 > "$work.log" 2>&1
+rc=$?
+cat "$work.log"
+[ "$rc" = 0 ] || fail "exit code $rc, expected 0"
+json=$work/report.json
+[ -f "$work/report.md" ] || fail "no report.md"
+[ "$(json_field "$json" all_specifications_hold)" = true ] || fail "report.json: not every specification holds"
+runs=$(grep -c '"variant":' "$json")
+[ "$runs" = 36 ] || fail "$runs runs in report.json, expected 36 (12 nominal + 24 for S1-S3)"
+failing=$(grep -c '"specification_holds": false' "$json")
+[ "$failing" = 0 ] || fail "$failing runs fail their specification"
+disagree=$(grep -c '"agrees": false' "$json")
+[ "$disagree" = 0 ] || fail "$disagree metrics disagree between the backends"
+claims=$(grep -c '"holds":' "$json")
+[ "$claims" = 3 ] || fail "$claims claims judged, expected 3"
+for f in s1_altitude s2_x s3_y s4_pitch s5_roll s6_yaw s2_x_pd_rotors; do
+  [ -s "$work/plots/$f.png" ] || fail "no plots/$f.png"
+done
+echo "ok: paper study, 36 runs, every specification holds"

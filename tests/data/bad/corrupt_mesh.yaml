@@ -1,0 +1,2 @@
+vehicle:
+  mesh: ../meshes/corrupt.stl

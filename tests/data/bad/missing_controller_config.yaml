@@ -1,0 +1,3 @@
+controller:
+  type: fuzzy
+  config: rules/fuzzy_v2.yaml

@@ -1,0 +1,3 @@
+reference:
+  type: axes
+  z: {type: step, t: 1, final: 2}

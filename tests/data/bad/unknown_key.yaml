@@ -1,0 +1,2 @@
+name: unknown_key
+duraton_s: 5

@@ -1,0 +1,3 @@
+airframe:
+  preset: luukkonen2011
+  mas_kg: 0.5

@@ -1,0 +1,3 @@
+world:
+  obstacles:
+    - {name: crate, shape: cube, half_extents_m: [1, 1, 1]}
