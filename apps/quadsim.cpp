@@ -71,13 +71,14 @@ void apply_overrides(const RunArgs& args, Scenario& s) {
   }
 }
 
-void print_report(const RunReport& r, const fs::path& out_dir) {
+void print_report(const RunReport& r, const fs::path& out_dir, bool video) {
   std::cout << r.name << ": " << to_string(r.outcome) << " (" << r.sim_time_s << " s simulated in " << r.wall_time_s
             << " s, " << r.real_time_factor << "x real time)\n";
   for (const ExpectationResult& e : r.expectations) {
     std::cout << "  " << (e.passed ? "PASS  " : "FAIL  ") << e.label << ": " << e.detail << '\n';
   }
-  std::cout << "wrote " << (out_dir / "telemetry.csv").string() << " and summary.json\n";
+  std::cout << "wrote " << (out_dir / "telemetry.csv").string() << ", summary.json" << (video ? " and flight.mp4" : "")
+            << "\n";
 }
 
 int run_command(const RunArgs& args) {
@@ -104,7 +105,7 @@ int run_command(const RunArgs& args) {
     std::cerr << r.name << ": " << to_string(r.outcome) << " at t = " << r.status.t_s << " s: " << r.status.detail
               << "; telemetry up to then is in " << out_dir.string() << '\n';
   }
-  if (!args.quiet) print_report(r, out_dir);
+  if (!args.quiet) print_report(r, out_dir, args.video);
   return exit_code(r.outcome);
 }
 

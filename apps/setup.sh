@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # quadsim set-up on Debian 12: installs what is missing, builds Release, then
-#   run   - runs the main job into quadsim-out/
+#   run   - runs the main job, the paper's study (quadsim paper --video), into quadsim-out/
 #   test  - builds and runs the whole test suite through CTest
 # Usage: bash apps/setup.sh run|test        (as root, or with sudo available)
 set -euo pipefail
@@ -35,5 +35,5 @@ cmake --build "$build" -j "$(nproc)"
 if [ "$mode" = test ]; then
   ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
 else
-  "$build/apps/quadsim-models" quadsim-out
+  "$build/apps/quadsim" paper --out quadsim-out --video
 fi
