@@ -9,10 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "apps/flight_plots.hpp"
 #include "apps/flight_video.hpp"
 #include "apps/json_writer.hpp"
-#include "apps/plot.hpp"
 #include "apps/suite.hpp"
+#include "controllers/fuzzy_controller.hpp"
 
 namespace quadsim {
 
@@ -407,25 +408,13 @@ void write_report_md(const Study& study, const fs::path& file) {
 
 // --- Plots ----------------------------------------------------------------------------
 
-constexpr std::size_t kPlotEvery = 10;  // 100 Hz from the 1 kHz log
-
-PlotSeries series_of(const std::vector<LogRow>& log, TrackedSignal signal, bool reference, std::string title) {
-  const SignalSeries full = signal_series(log, signal);
-  PlotSeries s{std::move(title), {}, {}, reference};
-  for (std::size_t i = 0; i < full.t_s.size(); i += kPlotEvery) {
-    s.x.push_back(full.t_s[i]);
-    s.y.push_back(reference ? full.reference[i] : full.actual[i]);
-  }
-  return s;
-}
-
 void plot_case(const Study& study, const StudyCase& c, const fs::path& dir) {
   const StudyRun& pd = *find_run(study.runs, c, ControllerKind::pd, Variant::nominal);
   const StudyRun& fz = *find_run(study.runs, c, ControllerKind::fuzzy, Variant::nominal);
-  PlotPanel panel{
-      c.y_label,
-      {series_of(pd.report.log, c.signal, true, "reference"), series_of(pd.report.log, c.signal, false, "PD"),
-       series_of(fz.report.log, c.signal, false, "fuzzy")}};
+  PlotPanel panel{c.y_label,
+                  {signal_plot_series(pd.report.log, c.signal, true, "reference"),
+                   signal_plot_series(pd.report.log, c.signal, false, "PD"),
+                   signal_plot_series(fz.report.log, c.signal, false, "fuzzy")}};
   Figure f;
   f.title = std::string(c.id) + " (paper Fig. " + std::to_string(c.figure) + "): " + to_string(c.signal) +
             " tracking, Bullet backend";
@@ -433,26 +422,35 @@ void plot_case(const Study& study, const StudyCase& c, const fs::path& dir) {
   render_figure(f, dir / (std::string(c.stem) + ".png"));
 }
 
-void plot_rotor_speeds(const StudyRun& run, const fs::path& file) {
-  PlotPanel panel{"rotor speed [rad/s]", {}};
-  for (int k = 0; k < 4; ++k) {
-    PlotSeries s{"w" + std::to_string(k + 1), {}, {}, false};
-    for (std::size_t i = 0; i < run.report.log.size(); i += kPlotEvery) {
-      s.x.push_back(run.report.log[i].t_s);
-      s.y.push_back(run.report.log[i].w_rad_s[k]);
-    }
-    panel.series.push_back(std::move(s));
+// The altitude controller's control surface (the paper's Fig. 6): Table 1's output over
+// the error and the climb rate, as CSV and as a surface plot.
+void write_fuzzy_surface(const fs::path& dir) {
+  const AirframeParams airframe = luukkonen2011();
+  const FuzzyConfig config = load_fuzzy_config(asset_path("rules/fuzzy.yaml"), airframe, 9.81);
+  const GridAxis error{-6.0, 6.0, 49}, rate{-10.0, 10.0, 49};
+  std::ofstream csv(dir / "fuzzy_z_surface.csv");
+  write_control_surface_csv(csv, config.z, error, rate);
+  if (!csv) throw OutputError("cannot write " + (dir / "fuzzy_z_surface.csv").string());
+  SurfaceFigure f;
+  f.title = "T-S fuzzy altitude controller: Table 1 output (paper Fig. 6)";
+  f.x_label = "e_z [m]";
+  f.y_label = "dz/dt [m/s]";
+  f.z_label = "rule output";
+  const auto grid = [](const GridAxis& a, int i) { return a.min + (a.max - a.min) * i / (a.samples - 1); };
+  for (int i = 0; i < error.samples; ++i) f.x.push_back(grid(error, i));
+  for (int j = 0; j < rate.samples; ++j) f.y.push_back(grid(rate, j));
+  for (double e : f.x) {
+    for (double r : f.y) f.z.push_back(rule_output(config.z, e, r));
   }
-  Figure f;
-  f.title = run.report.name + ": rotor speeds";
-  f.panels = {panel};
-  render_figure(f, file);
+  render_surface(f, dir / "fuzzy_z_surface.png");
 }
 
 void write_plots(const Study& study, const fs::path& dir) {
   fs::create_directories(dir);
+  write_fuzzy_surface(dir);
   for (const StudyCase& c : kCases) plot_case(study, c, dir);
-  plot_rotor_speeds(*find_run(study.runs, kCases[1], ControllerKind::pd, Variant::nominal), dir / "s2_x_pd_rotors.png");
+  const StudyRun& s2 = *find_run(study.runs, kCases[1], ControllerKind::pd, Variant::nominal);
+  plot_rotor_speeds(s2.report.name + ": rotor speeds", s2.report.log, dir / "s2_x_pd_rotors.png");
 }
 
 // --- Video ----------------------------------------------------------------------------

@@ -78,6 +78,31 @@ std::string script(const Figure& f, const std::filesystem::path& png) {
   return gp.str();
 }
 
+std::string surface_script(const SurfaceFigure& f, const std::filesystem::path& png) {
+  std::ostringstream gp;
+  gp << "$surface << EOD\n";
+  std::string line;
+  for (std::size_t i = 0; i < f.x.size(); ++i) {
+    for (std::size_t j = 0; j < f.y.size(); ++j) {
+      line.clear();
+      for (double v : {f.x[i], f.y[j], f.z[i * f.y.size() + j]}) {
+        append_shortest(line, v);
+        line += ' ';
+      }
+      gp << line << '\n';
+    }
+    gp << '\n';  // gnuplot's grid scans are separated by blank lines
+  }
+  gp << "EOD\n"
+     << "set terminal pngcairo size " << f.width_px << "," << f.height_px << " font 'DejaVu Sans,10'\n"
+     << "set output " << quoted(png.string()) << "\n"
+     << "set title " << quoted(f.title) << "\nset xlabel " << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label)
+     << "\nset zlabel " << quoted(f.z_label) << " rotate parallel\n"
+     << "set xyplane 0\nset pm3d depthorder border lc 'black' lw 0.3\nset view 55, 35\nset palette rgb 33,13,10\n"
+     << "splot $surface using 1:2:3 with pm3d notitle\n";
+  return gp.str();
+}
+
 // Runs `gnuplot script`, its messages into `log`; returns gnuplot's exit status, or -1
 // if it could not be started.
 int run_gnuplot(const std::filesystem::path& script_file, const std::filesystem::path& log) {
@@ -97,14 +122,12 @@ int run_gnuplot(const std::filesystem::path& script_file, const std::filesystem:
   return WEXITSTATUS(status);
 }
 
-}  // namespace
-
-void render_figure(const Figure& figure, const std::filesystem::path& png) {
+void render_script(const std::string& text, const std::filesystem::path& png) {
   std::filesystem::path script_file = png;
   script_file.replace_extension(".gp");
   {
     std::ofstream out(script_file);
-    out << script(figure, png);
+    out << text;
     if (!out) throw PlotError("cannot write plot script " + script_file.string());
   }
   std::filesystem::path log = script_file;
@@ -116,6 +139,14 @@ void render_figure(const Figure& figure, const std::filesystem::path& png) {
                     log.string() + ")");
   }
   std::filesystem::remove(log);
+}
+
+}  // namespace
+
+void render_figure(const Figure& figure, const std::filesystem::path& png) { render_script(script(figure, png), png); }
+
+void render_surface(const SurfaceFigure& figure, const std::filesystem::path& png) {
+  render_script(surface_script(figure, png), png);
 }
 
 }  // namespace quadsim

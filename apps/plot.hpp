@@ -35,8 +35,18 @@ struct Figure {
   int panel_height_px = 300;
 };
 
+// z over a rectangular grid, like the control surface of the paper's Fig. 6.
+struct SurfaceFigure {
+  std::string title, x_label, y_label, z_label;
+  std::vector<double> x, y;  // grid lines
+  std::vector<double> z;     // z[i * y.size() + j] at (x[i], y[j])
+  int width_px = 900;
+  int height_px = 700;
+};
+
 // Writes <png without extension>.gp and renders <png> with gnuplot. Throws PlotError
 // naming the file if the script cannot be written, gnuplot is missing, or it fails.
 void render_figure(const Figure& figure, const std::filesystem::path& png);
+void render_surface(const SurfaceFigure& figure, const std::filesystem::path& png);
 
 }  // namespace quadsim

@@ -11,6 +11,8 @@
 #include <set>
 #include <thread>
 
+#include "apps/compare.hpp"
+#include "apps/flight_plots.hpp"
 #include "apps/flight_video.hpp"
 #include "apps/paper.hpp"
 #include "apps/progress.hpp"
@@ -43,7 +45,14 @@ struct RunArgs {
   std::optional<std::uint64_t> seed;
   bool quiet = false;
   bool video = false;
+  bool no_plots = false;
   fs::path camera = asset_path("cameras/chase_720p.yaml");
+};
+
+struct CompareArgs {
+  fs::path scenario;
+  std::optional<fs::path> out_dir;
+  bool no_plots = false;
 };
 
 struct PaperArgs {
@@ -71,14 +80,14 @@ void apply_overrides(const RunArgs& args, Scenario& s) {
   }
 }
 
-void print_report(const RunReport& r, const fs::path& out_dir, bool video) {
+void print_report(const RunReport& r, const fs::path& out_dir, const RunArgs& args) {
   std::cout << r.name << ": " << to_string(r.outcome) << " (" << r.sim_time_s << " s simulated in " << r.wall_time_s
             << " s, " << r.real_time_factor << "x real time)\n";
   for (const ExpectationResult& e : r.expectations) {
     std::cout << "  " << (e.passed ? "PASS  " : "FAIL  ") << e.label << ": " << e.detail << '\n';
   }
-  std::cout << "wrote " << (out_dir / "telemetry.csv").string() << ", summary.json" << (video ? " and flight.mp4" : "")
-            << "\n";
+  std::cout << "outputs in " << out_dir.string() << ": telemetry.csv, summary.json"
+            << (args.no_plots ? "" : ", tracking.png, rotors.png") << (args.video ? ", flight.mp4" : "") << "\n";
 }
 
 int run_command(const RunArgs& args) {
@@ -86,7 +95,7 @@ int run_command(const RunArgs& args) {
   apply_overrides(args, s);
   const fs::path out_dir = args.out_dir.value_or(fs::path("quadsim-out") / s.name);
   std::optional<FlightVideo> film;
-  RunRequest request{out_dir, &g_stop_requested, {}, {}, 0};
+  RunRequest request{out_dir, &g_stop_requested, {}, {}, args.no_plots ? 0 : 1};
   if (args.video) {
     FlightVideoOptions video;
     video.camera_preset = args.camera;
@@ -101,11 +110,12 @@ int run_command(const RunArgs& args) {
   const RunReport r = run_scenario(s, request);
   bar.finish();
   if (film) film->close();  // also for a diverged or interrupted run: the video so far plays
+  if (!args.no_plots) plot_flight(r.name, r.log, out_dir);
   if (r.outcome == Outcome::diverged || r.outcome == Outcome::interrupted) {
     std::cerr << r.name << ": " << to_string(r.outcome) << " at t = " << r.status.t_s << " s: " << r.status.detail
               << "; telemetry up to then is in " << out_dir.string() << '\n';
   }
-  if (!args.quiet) print_report(r, out_dir, args.video);
+  if (!args.quiet) print_report(r, out_dir, args);
   return exit_code(r.outcome);
 }
 
@@ -162,6 +172,7 @@ void add_run(CLI::App& app, RunArgs& args) {
       ->check(CLI::IsMember({"pd", "fuzzy"}));
   run->add_option("--seed", args.seed, "Sensor-noise seed, replacing the file's")->type_name("N");
   run->add_flag("-q,--quiet", args.quiet, "No progress bar and no report; errors still go to stderr");
+  run->add_flag("--no-plots", args.no_plots, "Skip DIR/tracking.png and DIR/rotors.png (gnuplot)");
   run->add_flag("--video", args.video, "Also render DIR/flight.mp4 (H.264, 30 fps of sim time)");
   run->add_option("--camera", args.camera, "Camera preset for --video (assets/cameras/*.yaml)")->type_name("FILE");
   run->footer(
@@ -184,6 +195,28 @@ void add_check(CLI::App& app, CheckArgs& args) {
   check->footer(
       "Prints one line per scenario, sorted by path. Results do not depend on -j.\n"
       "Exit codes: 0 all passed, 1 any failed or diverged, 2 any bad input (nothing runs), 130 interrupted.");
+}
+
+int compare_subcommand(const CompareArgs& args) {
+  const Scenario s = load_scenario(args.scenario);
+  return compare_command(s, args.out_dir.value_or(fs::path("quadsim-out") / (s.name + "-compare")), !args.no_plots,
+                         std::cout);
+}
+
+void add_compare(CLI::App& app, CompareArgs& args) {
+  CLI::App* compare = app.add_subcommand("compare", "Fly one scenario on Bullet and on the analytical model; compare");
+  compare->add_option("scenario", args.scenario, "Scenario file (YAML, see docs/scenarios.md)")
+      ->required()
+      ->type_name("FILE");
+  compare->add_option("-o,--out", args.out_dir, "Output directory [default: quadsim-out/NAME-compare]")
+      ->type_name("DIR");
+  compare->add_flag("--no-plots", args.no_plots, "Skip DIR/deviation.png (gnuplot)");
+  compare->footer(
+      "Runs the scenario on both backends at its physics rate and at twice it, prints the maximum and RMS "
+      "deviation of position, velocity, attitude and body rates and the ratio for dt/2 (first order: 2), and "
+      "writes DIR/deviation.csv, DIR/compare.json and DIR/deviation.png. Start in the air: the analytical "
+      "backend has no ground.\n"
+      "Exit codes: 0 ok, 2 bad input, 3 a backend diverged.");
 }
 
 int paper_command(const PaperArgs& args) {
@@ -220,8 +253,10 @@ int run_cli(int argc, char** argv) {
   RunArgs run_args;
   CheckArgs check_args;
   PaperArgs paper_args;
+  CompareArgs compare_args;
   add_run(app, run_args);
   add_check(app, check_args);
+  add_compare(app, compare_args);
   add_paper(app, paper_args);
   try {
     app.parse(argc, argv);
@@ -233,6 +268,7 @@ int run_cli(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run_command(run_args);
     if (app.got_subcommand("paper")) return paper_command(paper_args);
+    if (app.got_subcommand("compare")) return compare_subcommand(compare_args);
     return check_command(check_args);
   } catch (const std::exception& e) {
     // ScenarioError, OutputError, or a config the overrides made invalid: all bad input.

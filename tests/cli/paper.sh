@@ -3,7 +3,7 @@
 # `quadsim paper`: exit 0 (every specification of the study holds: the paper scenarios'
 # expectations, robustness to noise and to a 20 % mass error, Bullet against analytical
 # within 5 %), report.md and report.json with every run and the three claims judged, and
-# the seven figures.
+# the figures, with the fuzzy altitude controller's control surface as CSV and PNG.
 set -u
 source "$(dirname "$0")/common.sh"
 quadsim=$1 work=$2
@@ -23,7 +23,10 @@ disagree=$(grep -c '"agrees": false' "$json")
 [ "$disagree" = 0 ] || fail "$disagree metrics disagree between the backends"
 claims=$(grep -c '"holds":' "$json")
 [ "$claims" = 3 ] || fail "$claims claims judged, expected 3"
-for f in s1_altitude s2_x s3_y s4_pitch s5_roll s6_yaw s2_x_pd_rotors; do
+for f in s1_altitude s2_x s3_y s4_pitch s5_roll s6_yaw s2_x_pd_rotors fuzzy_z_surface; do
   [ -s "$work/plots/$f.png" ] || fail "no plots/$f.png"
 done
+surface=$work/plots/fuzzy_z_surface.csv
+[ "$(head -n 1 "$surface")" = "error,rate,output" ] || fail "fuzzy_z_surface.csv has no header"
+[ "$(($(wc -l < "$surface") - 1))" = $((49 * 49)) ] || fail "fuzzy_z_surface.csv is not a 49 x 49 grid"
 echo "ok: paper study, 36 runs, every specification holds"
