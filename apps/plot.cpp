@@ -98,7 +98,7 @@ std::string surface_script(const SurfaceFigure& f, const std::filesystem::path& 
      << "set output " << quoted(png.string()) << "\n"
      << "set title " << quoted(f.title) << "\nset xlabel " << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label)
      << "\nset zlabel " << quoted(f.z_label) << " rotate parallel\n"
-     << "set xyplane 0\nset pm3d depthorder border lc 'black' lw 0.3\nset view 55, 35\nset palette rgb 33,13,10\n"
+     << "set ticslevel 0\nset pm3d depthorder border lc 'black' lw 0.3\nset view 55, 35\nset palette rgb 33,13,10\n"
      << "splot $surface using 1:2:3 with pm3d notitle\n";
   return gp.str();
 }
