@@ -240,6 +240,8 @@ Eigen::Vector3d BulletBackend::rotor_momentum_torque_W(const Eigen::Matrix3d& R_
   const double angle_rad = w1_rad_s * dt_s;
   // Only z_B(t+dt) = R_WB exp(w1_B dt) e_z is needed, not the whole rotation.
   const Eigen::Vector3d dR_z = angle_rad > 0.0 ? rotated_unit_z(angle_rad, w1_B / w1_rad_s) : Eigen::Vector3d::UnitZ();
+  // Named rather than inlined: Eigen would fold h1 into the product, (h1 R_WB) dR_z,
+  // which rounds differently from the whole-rotation form, (R_WB dR).col(2).
   const Eigen::Vector3d z1_W = R_WB * dR_z;
   return -(h1 * z1_W - h0 * R_WB.col(2)) / dt_s;
 }

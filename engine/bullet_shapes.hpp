@@ -17,14 +17,13 @@ namespace quadsim {
 
 // The ground: Bullet's plane z_W = height_m, whose contact with a convex hull is exact
 // and cheap, but with finite bounds. A btStaticPlaneShape's bounding box is infinite, so
-// the broadphase pairs it with the vehicle on every tick and the compound tests each of
-// its hulls against it: that was 85 % of a Bullet step in flight. These bounds are the
-// square |x_W|, |y_W| <= half_size_m, from half_size_m below the surface up to
+// the broadphase paired it with the vehicle on every tick and the compound tested each
+// of its hulls against it: 88 % of a Bullet step's instructions, in flight. These bounds
+// are the square |x_W|, |y_W| <= half_size_m, from half_size_m below the surface up to
 // reach_above_m above it. With reach_above_m at least the vehicle's contact breaking
-// threshold, every hull close enough for Bullet to keep a (speculative) contact point
-// is still tested against the plane, exactly as with infinite bounds; a vehicle higher
-// up costs nothing. Beyond the square there is no ground (make_model keeps the vehicle
-// inside it).
+// threshold, every hull close enough for Bullet to keep a (speculative) contact point is
+// still tested against the plane, as with infinite bounds; higher up the ground costs
+// nothing. Beyond the square there is no ground (make_model keeps the vehicle inside).
 class GroundShape final : public btStaticPlaneShape {
  public:
   GroundShape(const GroundDesc& ground, double reach_above_m)
@@ -75,7 +74,7 @@ inline VehicleShape make_vehicle_shape(const MeshAsset& mesh, double margin_m) {
 
 // World settings. Static bodies never move, so their bounding boxes are not recomputed
 // every step: by default Bullet recomputes them and re-inserts each static proxy into
-// the broadphase's moving set, which cost 1.6 us per step with 100 obstacles.
+// the broadphase's moving set, where it is tested against the others again.
 inline void configure_world(btDiscreteDynamicsWorld& world, const btVector3& g_W_m_s2) {
   // Bullet copies the world gravity into each body as it is added: set it first.
   world.setGravity(g_W_m_s2);

@@ -52,8 +52,9 @@ double NormalRng::operator()() {
   const Ziggurat& z = ziggurat();
   for (;;) {
     const std::uint64_t bits = engine_();
-    const auto i = static_cast<std::size_t>(bits & (kLayers - 1));                  // low 8 bits: the layer
-    const double u = 2.0 * static_cast<double>(bits >> 11) * kTwoPowMinus53 - 1.0;  // top 53 bits: [-1, 1)
+    const auto i = static_cast<std::size_t>(bits & (kLayers - 1));  // low 8 bits: the layer
+    // Top 53 bits: u in [-1, 1). Through int64, which converts in one instruction.
+    const double u = 2.0 * static_cast<double>(static_cast<std::int64_t>(bits >> 11)) * kTwoPowMinus53 - 1.0;
     const double x = u * z.x[i];
     if (std::abs(x) < z.x[i + 1]) return x;  // inside the curve for sure (the common case)
     if (i == 0) return tail(kTailStart, u < 0.0);

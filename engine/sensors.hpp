@@ -2,7 +2,7 @@
 // Sensor models. Each sensor samples at its own rate (which must divide the physics
 // rate) and holds its last reading in between. Noise is seeded, reproducible across
 // standard libraries (mt19937_64 is fully specified; the normal deviates come from our
-// own ziggurat), and off unless SensorsConfig::noise is set.
+// own ziggurat, not a <random> distribution), and off unless SensorsConfig::noise is set.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

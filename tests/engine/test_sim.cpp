@@ -57,6 +57,17 @@ TEST(SimModelErrors, ConfigErrorsNameTheField) {
   EXPECT_NE(error_of(c).find("mass_kg"), std::string::npos) << error_of(c);
 }
 
+TEST(SimModelErrors, GroundMustCoverTheDivergenceLimit) {
+  SimConfig c;
+  c.world.ground.half_size_m = c.limits.max_position_m;  // the vehicle's own size does not fit
+  EXPECT_NE(error_of(c).find("world.ground.half_size_m"), std::string::npos) << error_of(c);
+  c.limits.max_position_m = 100.0;
+  EXPECT_EQ(error_of(c), "");
+  c.world.ground.enabled = false;  // no ground, nothing to leave
+  c.limits.max_position_m = 1e6;
+  EXPECT_EQ(error_of(c), "");
+}
+
 TEST(SimModel, BuildsEveryObstacleKind) {
   SimConfig c = test::config_at({0.0, 0.0, 5.0});
   const auto add = [&](const char* name, ObstacleShape shape, double x) {
