@@ -56,37 +56,28 @@ constexpr double kErrorResolution_m = 1e-3;
 enum class Variant { nominal, noise, mass_low, mass_high, analytical };
 constexpr Variant kVariants[] = {Variant::noise, Variant::mass_low, Variant::mass_high, Variant::analytical};
 
-const char* to_string(Variant v) {
+struct VariantName {
+  const char* label;   // for the report
+  const char* suffix;  // appended to the scenario name, for runs/NAME
+};
+
+VariantName name_of(Variant v) {
   switch (v) {
     case Variant::nominal:
-      return "nominal";
+      return {"nominal", ""};
     case Variant::noise:
-      return "sensor noise";
+      return {"sensor noise", "+noise"};
     case Variant::mass_low:
-      return "mass -20 %";
+      return {"mass -20 %", "+mass-20"};
     case Variant::mass_high:
-      return "mass +20 %";
+      return {"mass +20 %", "+mass+20"};
     case Variant::analytical:
-      return "analytical backend";
+      return {"analytical backend", "+analytical"};
   }
-  return "?";
+  return {"?", ""};
 }
 
-const char* suffix(Variant v) {
-  switch (v) {
-    case Variant::nominal:
-      return "";
-    case Variant::noise:
-      return "+noise";
-    case Variant::mass_low:
-      return "+mass-20";
-    case Variant::mass_high:
-      return "+mass+20";
-    case Variant::analytical:
-      return "+analytical";
-  }
-  return "";
-}
+const char* to_string(Variant v) { return name_of(v).label; }
 
 struct RunKey {
   const StudyCase* study;
@@ -119,7 +110,7 @@ Expectation robust_steady_state(TrackedSignal signal) {
 
 Scenario variant_of(const Scenario& nominal, const StudyCase& study, Variant v) {
   Scenario s = nominal;
-  s.name += suffix(v);
+  s.name += name_of(v).suffix;
   s.expectations = {robust_steady_state(study.signal)};
   switch (v) {
     case Variant::noise:
