@@ -127,7 +127,7 @@ void run(const std::string& video_file) {
     });
   });
 
-  // End-to-end per x264 preset; the default (veryfast) runs last, so its video is kept.
+  // End-to-end per x264 preset, fastest first; the default (veryfast) runs last, so its video is kept.
   VideoSettings settings;
   settings.width_px = chase.intrinsics.width_px;
   settings.height_px = chase.intrinsics.height_px;
@@ -138,7 +138,7 @@ void run(const std::string& video_file) {
     Timing timing;
   };
   std::vector<EndToEnd> end_to_end;
-  for (const std::string& preset : {std::string("superfast"), settings.preset}) {
+  for (const std::string& preset : {std::string("ultrafast"), std::string("superfast"), settings.preset}) {
     EndToEnd run{preset, 0, {}};
     CameraDirector director(chase);
     VideoSettings video = settings;
