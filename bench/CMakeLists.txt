@@ -1,5 +1,5 @@
-# Benchmarks (Google Benchmark). Each prints its figures and ratios; run them from a
-# Release build. Timing never enters the unit tests.
+# Benchmarks. Each prints its figures and ratios; run them from a Release build.
+# Timing never enters the unit tests.
 find_package(benchmark REQUIRED)
 
 add_executable(bench_models bench_models.cpp)
@@ -11,8 +11,5 @@ target_link_libraries(bench_render PRIVATE render)
 
 # engine: (a) bare Bullet, (b) the full tick, their ratio, and (b) with 100 obstacles.
 # (a) calls Bullet directly, so this target links it too.
-if(NOT TARGET benchmark::benchmark)
-  find_package(benchmark REQUIRED)
-endif()
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE engine PkgConfig::BULLET benchmark::benchmark)

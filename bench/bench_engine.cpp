@@ -3,8 +3,8 @@
 //       ground and collision configuration, 1 kHz, a constant force applied in the
 //       pre-tick callback;
 //   (b) the full tick: Bullet, force model, motors, every sensor with noise on at its
-//       default rate, the measurement assembler, a controller call and the mixer each
-//       tick (an inline PD-like hold, standing in for controllers/), a 100 Hz log;
+//       default rate, the measurement assembler, the PD controller and the mixer each
+//       tick, a 100 Hz log (assets/scenarios/bench/full_tick.yaml);
 //   (c) (b) with 100 static obstacles.
 // Targets: (b)/(a) <= 1.3 and (b) >= 1e6 ticks/s.
 //
@@ -24,6 +24,7 @@
 
 #include "engine/bullet_shapes.hpp"
 #include "engine/mesh.hpp"
+#include "engine/scenario.hpp"
 #include "engine/sim.hpp"
 
 namespace {
@@ -78,14 +79,6 @@ void BM_BareBullet(benchmark::State& state) {
   world.removeRigidBody(&ground);
 }
 
-ControllerFn hold_controller(const AirframeParams& a) {
-  return [a](const Reference& r, const FlightMeasurement& m, double) {
-    const double thrust_N = a.mass_kg * (9.81 + 4.0 * (r.p_W.z() - m.p_W.z()) - 3.0 * m.v_W.z());
-    const Eigen::Vector3d tau_Nm = -a.inertia_kg_m2.cwiseProduct(36.0 * m.eta + 12.0 * m.w_B);
-    return ControlInput(thrust_N, tau_Nm.x(), tau_Nm.y(), tau_Nm.z());
-  };
-}
-
 // 100 static obstacles of every primitive kind on a 10 x 10 grid, clear of the vehicle.
 std::vector<Obstacle> obstacle_field() {
   std::vector<Obstacle> out;
@@ -112,21 +105,14 @@ std::vector<Obstacle> obstacle_field() {
   return out;
 }
 
+// (b) and (c) fly the scenario file assets/scenarios/bench/full_tick.yaml: the PD every
+// tick on noisy sensors, a 100 Hz log; (c) adds the obstacle field.
 void BM_FullTick(benchmark::State& state) {
-  SimConfig c;
-  c.initial.state.p_W = {0.0, 0.0, kHoverAltitude_m};
-  c.initial.w_rad_s.setConstant(hover_rotor_speed_rad_s(c.airframe, 9.81));
-  c.control_rate_hz = 1000.0;  // a controller call every tick
-  c.sensors.noise = true;      // at the default rates: truth and IMU 1 kHz, pose 100 Hz, rangefinder 50 Hz
-  c.measurement = MeasurementSource::sensors;
-  c.log_decimation = 10;  // a 100 Hz log, as the CLI writes it
-  if (state.range(0) > 0) c.world.obstacles = obstacle_field();
-  const SimModel model = make_model(c);
+  Scenario scenario = load_scenario(asset_path("scenarios/bench/full_tick.yaml"));
+  if (state.range(0) > 0) scenario.sim.world.obstacles = obstacle_field();
+  const SimModel model = make_model(scenario.sim);
   SimData data(model);
-  InputSource input = ClosedLoop{[](double) {
-                                   return Reference{.p_W = {0.0, 0.0, kHoverAltitude_m}};
-                                 },
-                                 hold_controller(c.airframe)};
+  InputSource input = make_input_source(scenario);
   for (auto _ : state) step(model, data, input);
   benchmark::DoNotOptimize(data.state);
   if (data.status.reason != StopReason::none) state.SkipWithError(data.status.detail.c_str());
