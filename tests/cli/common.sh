@@ -11,3 +11,21 @@ fail() {
 json_field() {
   sed -n "s/^  \"$2\": \(.*\)$/\1/p" "$1" | sed 's/,$//; s/^"\(.*\)"$/\1/' | head -n 1
 }
+
+# interrupt_once_writing WORK_DIR SETTLE_S CMD...: runs CMD in the background, sends it
+# SIGINT SETTLE_S seconds after it has started writing WORK_DIR/telemetry.csv (the
+# handler is installed before that), and sets rc to its exit code.
+interrupt_once_writing() {
+  local work=$1 settle=$2
+  shift 2
+  "$@" &
+  local pid=$!
+  for _ in $(seq 400); do
+    [ -s "$work/.telemetry.csv.partial" ] && break
+    sleep 0.05
+  done
+  sleep "$settle"
+  kill -INT $pid
+  wait $pid
+  rc=$?
+}

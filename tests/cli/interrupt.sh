@@ -6,17 +6,7 @@ set -u
 source "$(dirname "$0")/common.sh"
 quadsim=$1 work=$2 scenario=$3
 rm -rf "$work"
-"$quadsim" run "$scenario" --quiet --out "$work" &
-pid=$!
-# Interrupt once the run has started writing (the handler is installed before that).
-for _ in $(seq 200); do
-  [ -s "$work/.telemetry.csv.partial" ] && break
-  sleep 0.05
-done
-sleep 0.2
-kill -INT $pid
-wait $pid
-rc=$?
+interrupt_once_writing "$work" 0.2 "$quadsim" run "$scenario" --quiet --out "$work"
 [ "$rc" = 130 ] || fail "exit code $rc, expected 130"
 [ "$(json_field "$work/summary.json" status)" = interrupted ] || fail "status is not interrupted"
 csv=$work/telemetry.csv

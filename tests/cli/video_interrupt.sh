@@ -6,16 +6,7 @@ set -u
 source "$(dirname "$0")/common.sh"
 quadsim=$1 work=$2 scenario=$3 camera=$4
 rm -rf "$work"
-"$quadsim" run "$scenario" --quiet --out "$work" --video --camera "$camera" &
-pid=$!
-for _ in $(seq 400); do
-  [ -s "$work/.telemetry.csv.partial" ] && break
-  sleep 0.05
-done
-sleep 0.5
-kill -INT $pid
-wait $pid
-rc=$?
+interrupt_once_writing "$work" 0.5 "$quadsim" run "$scenario" --quiet --out "$work" --video --camera "$camera"
 [ "$rc" = 130 ] || fail "exit code $rc, expected 130"
 mp4=$work/flight.mp4
 [ -f "$mp4" ] || fail "no flight.mp4 after the interruption"
