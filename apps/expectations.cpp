@@ -172,7 +172,7 @@ double distance_to_obstacle_m(const Obstacle& o, const Eigen::Vector3d& p_W) {
   throw std::invalid_argument("no analytic distance to the mesh obstacle " + o.name);
 }
 
-SignalSeries signal_series(const std::vector<LogRow>& log, TrackedSignal signal) {
+SignalSeries signal_series(std::span<const LogRow> log, TrackedSignal signal) {
   SignalSeries s;
   const auto axis = static_cast<int>(signal);
   for (const LogRow& row : log) {

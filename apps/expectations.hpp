@@ -3,6 +3,7 @@
 // the contact history, and the obstacle geometry.
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ struct ExpectationResult {
 };
 
 struct FlightRecord {
-  const std::vector<LogRow>& log;
+  std::span<const LogRow> log;
   const std::vector<ContactEvent>& contacts;  // begin and end events
   double vehicle_radius_m;                    // bounding sphere about the centre of mass [m]
 };
@@ -37,6 +38,6 @@ double distance_to_obstacle_m(const Obstacle& obstacle, const Eigen::Vector3d& p
 struct SignalSeries {
   std::vector<double> t_s, reference, actual;
 };
-SignalSeries signal_series(const std::vector<LogRow>& log, TrackedSignal signal);
+SignalSeries signal_series(std::span<const LogRow> log, TrackedSignal signal);
 
 }  // namespace quadsim

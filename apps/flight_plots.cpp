@@ -8,7 +8,7 @@ namespace {
 constexpr std::size_t kPlotEvery = 10;  // 100 Hz from a 1 kHz log: plenty for a figure
 }  // namespace
 
-PlotSeries signal_plot_series(const std::vector<LogRow>& log, TrackedSignal signal, bool reference, std::string title) {
+PlotSeries signal_plot_series(std::span<const LogRow> log, TrackedSignal signal, bool reference, std::string title) {
   const SignalSeries full = signal_series(log, signal);
   PlotSeries s{std::move(title), {}, {}, reference};
   for (std::size_t i = 0; i < full.t_s.size(); i += kPlotEvery) {
@@ -18,7 +18,7 @@ PlotSeries signal_plot_series(const std::vector<LogRow>& log, TrackedSignal sign
   return s;
 }
 
-void plot_rotor_speeds(const std::string& title, const std::vector<LogRow>& log, const std::filesystem::path& png) {
+void plot_rotor_speeds(const std::string& title, std::span<const LogRow> log, const std::filesystem::path& png) {
   PlotPanel panel{"rotor speed [rad/s]", {}};
   for (int k = 0; k < 4; ++k) {
     PlotSeries s{std::string("w").append(std::to_string(k + 1)), {}, {}, false};
@@ -34,7 +34,7 @@ void plot_rotor_speeds(const std::string& title, const std::vector<LogRow>& log,
   render_figure(f, png);
 }
 
-void plot_flight(const std::string& name, const std::vector<LogRow>& log, const std::filesystem::path& dir) {
+void plot_flight(const std::string& name, std::span<const LogRow> log, const std::filesystem::path& dir) {
   const std::pair<TrackedSignal, const char*> signals[] = {
       {TrackedSignal::x, "x [m]"},       {TrackedSignal::y, "y [m]"},           {TrackedSignal::z, "z [m]"},
       {TrackedSignal::phi, "phi [rad]"}, {TrackedSignal::theta, "theta [rad]"}, {TrackedSignal::psi, "psi [rad]"}};

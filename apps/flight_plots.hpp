@@ -3,6 +3,7 @@
 // feedback signals (like the paper's Figs. 7-12), and the rotor speeds.
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,12 +14,12 @@
 namespace quadsim {
 
 // One signal of the log (every plot_every-th row): the reference (dashed) or the actual value.
-PlotSeries signal_plot_series(const std::vector<LogRow>& log, TrackedSignal signal, bool reference, std::string title);
+PlotSeries signal_plot_series(std::span<const LogRow> log, TrackedSignal signal, bool reference, std::string title);
 
 // rotors.png: w1..w4 over time.
-void plot_rotor_speeds(const std::string& title, const std::vector<LogRow>& log, const std::filesystem::path& png);
+void plot_rotor_speeds(const std::string& title, std::span<const LogRow> log, const std::filesystem::path& png);
 
 // tracking.png (x, y, z, phi, theta, psi against their references) and rotors.png in dir.
-void plot_flight(const std::string& name, const std::vector<LogRow>& log, const std::filesystem::path& dir);
+void plot_flight(const std::string& name, std::span<const LogRow> log, const std::filesystem::path& dir);
 
 }  // namespace quadsim

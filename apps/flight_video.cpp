@@ -61,8 +61,7 @@ void FlightVideo::observe(const SimData& data) {
   for (int due = clock_.take_due(data.t_s); due > 0; --due) {
     const SceneSnapshot s = snapshot(data);
     renderer_.draw(s, camera_.intrinsics, director_.next(s.p_W, s.q_WB, s.t_s));
-    renderer_.read_rgb(frame_);
-    writer_.write(frame_);
+    writer_.write(renderer_.read_rgb());  // moved into the encoder's queue, not copied
   }
 }
 

@@ -53,7 +53,6 @@ class FlightVideo {
   Renderer renderer_;
   Mp4Writer writer_;
   FlightVideoOptions options_;
-  RgbImage frame_;
   Eigen::Vector4d rotor_angle_rad_ = Eigen::Vector4d::Zero();
   std::deque<Eigen::Vector3d> trail_W_;
   std::size_t contacts_seen_ = 0;  // contact_history entries already flashed

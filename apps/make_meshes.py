@@ -5,7 +5,8 @@
 
 Outputs (all lengths in metres, all files in the project's z-up frame once node
 transforms are applied):
-  assets/meshes/quadcopter.obj, quadcopter.mtl   the vehicle, body frame B
+  assets/meshes/quadcopter.glb                   the vehicle, body frame B (binary glTF)
+  assets/meshes/quadcopter.obj, quadcopter.mtl   the same vehicle as OBJ
   assets/meshes/arch.stl                         binary STL obstacle
   assets/meshes/pillar.glb                       binary glTF 2.0 obstacle
   assets/meshes/rock.gltf                        glTF 2.0 with embedded base64 buffer
@@ -322,21 +323,43 @@ def _unit_dist2(a, b):
 
 
 class GltfBuilder:
-    """Minimal glTF 2.0 document with one buffer, one mesh, one material and one node."""
+    """Minimal glTF 2.0 document with one buffer. A root node turns glTF's y-up into z-up;
+    under it, one child node per part, each with its own mesh, and one material per name."""
 
-    def __init__(self, name, rgba):
-        self.name = name
+    def __init__(self, name):
         self.blob = bytearray()
+        self.materials = {}  # name -> index
         self.doc = {
             "asset": {"version": "2.0", "generator": "quadsim apps/make_meshes.py"},
             "scene": 0,
             "scenes": [{"name": name, "nodes": [0]}],
-            "nodes": [{"name": name, "mesh": 0, "rotation": GLTF_Y_UP_TO_Z_UP}],
-            "materials": [{"name": name, "pbrMetallicRoughness": {"baseColorFactor": rgba, "metallicFactor": 0.0}}],
-            "meshes": [{"name": name, "primitives": [{"attributes": {}, "material": 0, "mode": 4}]}],
+            "nodes": [{"name": name, "rotation": GLTF_Y_UP_TO_Z_UP, "children": []}],
+            "materials": [],
+            "meshes": [],
             "bufferViews": [],
             "accessors": [],
         }
+
+    def add_part(self, name, material, rgba, positions, indices=None, normals=None):
+        """A node and mesh called `name`; positions and normals in glTF coordinates (y up)."""
+        attributes = {"POSITION": self._vec3(positions)}
+        if normals is not None:
+            attributes["NORMAL"] = self._vec3(normals)
+        primitive = {"attributes": attributes, "material": self._material(material, rgba), "mode": 4}
+        if indices is not None:
+            primitive["indices"] = self._indices(indices)
+        self.doc["meshes"].append({"name": name, "primitives": [primitive]})
+        self.doc["nodes"].append({"name": name, "mesh": len(self.doc["meshes"]) - 1})
+        self.doc["nodes"][0]["children"].append(len(self.doc["nodes"]) - 1)
+
+    def _material(self, name, rgba):
+        if name not in self.materials:
+            material = {"name": name, "pbrMetallicRoughness": {"baseColorFactor": list(rgba), "metallicFactor": 0.0}}
+            if rgba[3] < 1.0:
+                material["alphaMode"] = "BLEND"
+            self.doc["materials"].append(material)
+            self.materials[name] = len(self.doc["materials"]) - 1
+        return self.materials[name]
 
     def _view(self, data, target):
         while len(self.blob) % 4:
@@ -346,7 +369,7 @@ class GltfBuilder:
         self.blob += data
         return len(self.doc["bufferViews"]) - 1
 
-    def vec3(self, attribute, values):
+    def _vec3(self, values):
         data = b"".join(struct.pack("<3f", *v) for v in values)
         # min/max of the float32 values actually stored, as the spec requires for POSITION.
         stored = [struct.unpack("<3f", struct.pack("<3f", *v)) for v in values]
@@ -359,9 +382,9 @@ class GltfBuilder:
             "max": [max(v[i] for v in stored) for i in range(3)],
         }
         self.doc["accessors"].append(accessor)
-        self.doc["meshes"][0]["primitives"][0]["attributes"][attribute] = len(self.doc["accessors"]) - 1
+        return len(self.doc["accessors"]) - 1
 
-    def indices(self, values):
+    def _indices(self, values):
         data = b"".join(struct.pack("<H", i) for i in values)
         self.doc["accessors"].append({
             "bufferView": self._view(data, 34963),  # ELEMENT_ARRAY_BUFFER
@@ -369,7 +392,7 @@ class GltfBuilder:
             "count": len(values),
             "type": "SCALAR",
         })
-        self.doc["meshes"][0]["primitives"][0]["indices"] = len(self.doc["accessors"]) - 1
+        return len(self.doc["accessors"]) - 1
 
     def _finish_blob(self):
         while len(self.blob) % 4:
@@ -396,18 +419,38 @@ class GltfBuilder:
 
 def write_pillar(path):
     positions, indices = pillar_geometry()
-    gltf = GltfBuilder("pillar", [0.6, 0.6, 0.65, 1.0])
-    gltf.vec3("POSITION", positions)
-    gltf.indices(indices)
+    gltf = GltfBuilder("pillar")
+    gltf.add_part("pillar", "pillar", (0.6, 0.6, 0.65, 1.0), positions, indices=indices)
     gltf.write_glb(path)
 
 
 def write_rock(path):
     positions, normals = rock_geometry()
-    gltf = GltfBuilder("rock", [0.45, 0.4, 0.35, 1.0])
-    gltf.vec3("POSITION", positions)
-    gltf.vec3("NORMAL", normals)
+    gltf = GltfBuilder("rock")
+    gltf.add_part("rock", "rock", (0.45, 0.4, 0.35, 1.0), positions, normals=normals)
     gltf.write_embedded(path)
+
+
+def z_up_to_gltf(v):
+    """Body-frame (z up) coordinates to glTF's (y up): the inverse of the root rotation."""
+    return (v[0], v[2], -v[1])
+
+
+def write_vehicle_glb(path, parts):
+    """The vehicle as binary glTF, part for part the same as the OBJ. The default vehicle:
+    assimp's OBJ importer fills two 16 MiB buffers per file, most of a short run's start-up."""
+    gltf = GltfBuilder("quadcopter")
+    for name, material, solid in parts:
+        corners = {}  # (position index, normal index) -> glTF vertex
+        indices = []
+        for tri in solid.triangles:
+            for corner in tri:
+                indices.append(corners.setdefault(corner, len(corners)))
+        positions = [z_up_to_gltf(solid.positions[p]) for p, _ in corners]
+        normals = [z_up_to_gltf(solid.normals[n]) for _, n in corners]
+        rgb, alpha = MATERIALS[material]
+        gltf.add_part(name, material, (*rgb, alpha), positions, indices=indices, normals=normals)
+    gltf.write_glb(path)
 
 
 # --- Bad meshes for the loader's error tests -------------------------------------------
@@ -433,6 +476,7 @@ def main():
     BAD.mkdir(parents=True, exist_ok=True)
     write_mtl(ASSETS / "quadcopter.mtl")
     triangles = write_obj(ASSETS / "quadcopter.obj", "quadcopter.mtl", vehicle_parts())
+    write_vehicle_glb(ASSETS / "quadcopter.glb", vehicle_parts())
     write_binary_stl(ASSETS / "arch.stl", arch_triangles())
     write_pillar(ASSETS / "pillar.glb")
     write_rock(ASSETS / "rock.gltf")

@@ -36,7 +36,7 @@ const MeshAsset& vehicle_mesh(const SimModel& model, MeshAsset& storage) {
   return storage;
 }
 
-std::vector<SignalMetrics> summarise_tracking(const std::vector<LogRow>& log) {
+std::vector<SignalMetrics> summarise_tracking(std::span<const LogRow> log) {
   std::vector<SignalMetrics> out;
   if (log.size() < 2) return out;
   for (TrackedSignal signal : {TrackedSignal::x, TrackedSignal::y, TrackedSignal::z, TrackedSignal::phi,
@@ -85,7 +85,7 @@ void run_chunked(const SimModel& model, SimData& data, InputSource& input, doubl
   }
 }
 
-std::vector<LogRow> every_nth(const std::vector<LogRow>& log, int n) {
+std::vector<LogRow> every_nth(std::span<const LogRow> log, int n) {
   std::vector<LogRow> out;
   if (n <= 0) return out;
   for (std::size_t i = 0; i < log.size(); i += static_cast<std::size_t>(n)) out.push_back(log[i]);

@@ -1,6 +1,6 @@
 // Rendering throughput, one run printing every figure (see docs/render.md):
 //   1. 1280x720 chase-camera video of a 10 s synthetic circle flight at 30 fps:
-//      raw draw rate vs end-to-end (draw, readback, RGB->YUV, H.264) and real-time factor;
+//      raw draw rate vs end-to-end (draw, readback, RGB->YUV, H.264), real-time factor, file size;
 //   2. 64x48 RGB + range camera frames per second.
 // Usage: bench_render [output.mp4]   (default /tmp/quadsim_bench_render.mp4)
 // Wall-clock timing lives here only; nothing in render/ reads a clock.
@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <functional>
 #include <numbers>
 #include <string>
@@ -96,7 +97,7 @@ Timing measure(Work&& work) {
 }
 
 void print_rate(const char* label, int frames, const Timing& timing) {
-  std::printf("  %-44s %8.1f fps   (%6.2f ms CPU per frame)\n", label, frames / timing.wall_s,
+  std::printf("  %-50s %8.1f fps   (%6.2f ms CPU per frame)\n", label, frames / timing.wall_s,
               1e3 * timing.cpu_s / frames);
 }
 
@@ -127,22 +128,27 @@ void run(const std::string& video_file) {
     });
   });
 
-  // End-to-end per x264 preset, fastest first; the default (veryfast) runs last, so its video is kept.
+  // End-to-end for the fastest x264 preset, for veryfast at CRF 20 (the former default,
+  // of the same quality as the default), and for the default last, so that its video is
+  // the one kept.
   VideoSettings settings;
   settings.width_px = chase.intrinsics.width_px;
   settings.height_px = chase.intrinsics.height_px;
   settings.fps = kFps;
   struct EndToEnd {
-    std::string preset;
+    VideoSettings video;
     int frames = 0;
     Timing timing;
+    std::uintmax_t file_bytes = 0;
   };
   std::vector<EndToEnd> end_to_end;
-  for (const std::string& preset : {std::string("ultrafast"), std::string("superfast"), settings.preset}) {
-    EndToEnd run{preset, 0, {}};
+  VideoSettings ultrafast = settings, veryfast = settings;
+  ultrafast.preset = "ultrafast";
+  veryfast.preset = "veryfast";
+  veryfast.crf = 20;
+  for (const VideoSettings& video : {ultrafast, veryfast, settings}) {
+    EndToEnd run{video, 0, {}, 0};
     CameraDirector director(chase);
-    VideoSettings video = settings;
-    video.preset = preset;
     run.timing = measure([&] {
       Mp4Writer writer(video_file, video);
       run.frames = for_each_video_frame([&](const SceneSnapshot& s) {
@@ -151,6 +157,7 @@ void run(const std::string& video_file) {
       });
       writer.close();
     });
+    run.file_bytes = std::filesystem::file_size(video_file);
     end_to_end.push_back(run);
   }
 
@@ -174,7 +181,9 @@ void run(const std::string& video_file) {
   print_rate("raw draw", raw_frames, raw);
   print_rate("draw + RGB readback", readback_frames, readback);
   for (const EndToEnd& run : end_to_end) {
-    print_rate(("end-to-end (+ yuv420p, x264 " + run.preset + ")").c_str(), run.frames, run.timing);
+    const std::string x264 = run.video.preset + " crf " + std::to_string(run.video.crf);
+    print_rate(("end-to-end (+ yuv420p, x264 " + x264 + ")").c_str(), run.frames, run.timing);
+    std::printf("    %.2f MB, x264 threads %d\n", run.file_bytes / 1e6, run.video.encoder_threads);
     std::printf("    end-to-end / raw draw %.2f (target >= 0.75), real-time factor 720p30 %.2f x (target >= 2)\n",
                 (run.frames / run.timing.wall_s) / (raw_frames / raw.wall_s), kDuration_s / run.timing.wall_s);
   }

@@ -7,6 +7,8 @@
 namespace quadsim {
 
 double wrap_angle(double a) {
+  // The common case first: std::remainder would return a unchanged, at many times the cost.
+  if (a > -std::numbers::pi && a <= std::numbers::pi) return a;
   const double w = std::remainder(a, 2.0 * std::numbers::pi);  // in [-pi, pi]
   return w == -std::numbers::pi ? std::numbers::pi : w;
 }

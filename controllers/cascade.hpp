@@ -47,6 +47,10 @@ double compensated_thrust_N(double u_z_N, const EulerAngles& eta, const VehicleM
 // Euler-angle rates eta' = W_eta^{-1} w_B [rad/s], Eq. (4).
 Eigen::Vector3d euler_rates_rad_s(const FlightMeasurement& meas);
 
+// Whether a law reads its feedback_rate argument. The Euler-angle rates cost a sin, two
+// cos and a tan per step; a law that ignores them (the paper's PD, Eq. 41) gets zeros.
+enum class RateFeedback { used, unused };
+
 // One cascade step. law(channel, error, feedback_rate) returns that channel's output:
 //   x, y: tilt command u [rad];  z: vertical force correction u_z [N];
 //   phi, theta, psi: torque [N m].
@@ -54,7 +58,7 @@ Eigen::Vector3d euler_rates_rad_s(const FlightMeasurement& meas);
 // rate of the feedback signal (v_W for positions, eta' for angles). In attitude-direct
 // mode eta_d comes from the reference; the x and y laws still run (their output unused)
 // so that stateful laws stay current and a later switch back does not kick.
-template <class Law>
+template <RateFeedback kRates, class Law>
 ControlInput cascade_step(const Reference& ref, const FlightMeasurement& meas, const VehicleModel& model,
                           const CascadeLimits& limits, Law&& law) {
   const double u_x = law(Channel::x, ref.p_W.x() - meas.p_W.x(), meas.v_W.x());
@@ -65,7 +69,8 @@ ControlInput cascade_step(const Reference& ref, const FlightMeasurement& meas, c
     eta_d.z() = ref.psi_rad;
   }
   const double u_z = law(Channel::z, ref.p_W.z() - meas.p_W.z(), meas.v_W.z());
-  const Eigen::Vector3d eta_rate = euler_rates_rad_s(meas);
+  Eigen::Vector3d eta_rate = Eigen::Vector3d::Zero();
+  if constexpr (kRates == RateFeedback::used) eta_rate = euler_rates_rad_s(meas);
   ControlInput U;
   U[0] = compensated_thrust_N(u_z, meas.eta, model, limits);
   U[1] = law(Channel::phi, wrap_angle(eta_d.x() - meas.eta.x()), eta_rate.x());

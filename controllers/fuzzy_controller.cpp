@@ -43,7 +43,7 @@ ControlInput fuzzy_step(const Reference& ref, const FlightMeasurement& meas, Fuz
   const auto law = [&](Channel ch, double error, double rate) {
     return channel_command(channel(ch, config), error, rate);
   };
-  return cascade_step(ref, meas, config.model, config.limits, law);
+  return cascade_step<RateFeedback::used>(ref, meas, config.model, config.limits, law);
 }
 
 void write_control_surface_csv(std::ostream& out, const FuzzyChannel& ch, const GridAxis& error, const GridAxis& rate) {

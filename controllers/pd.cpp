@@ -58,7 +58,7 @@ ControlInput pd_step(const Reference& ref, const FlightMeasurement& meas, PdStat
     const ChannelRefs r = channel(ch, state, config);
     return r.gains.kp * error + r.gains.kd * filtered_derivative(r.filter, error, r.gains.derivative_filter_rad_s, dt);
   };
-  return cascade_step(ref, meas, config.model, config.limits, law);
+  return cascade_step<RateFeedback::unused>(ref, meas, config.model, config.limits, law);
 }
 
 }  // namespace quadsim

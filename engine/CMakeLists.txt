@@ -6,7 +6,7 @@ target_link_libraries(engine PUBLIC models PkgConfig::ASSIMP)
 # double-precision define and headers stay inside engine/*.cpp (public headers are
 # Bullet-free); static linking still carries its libraries to consumers.
 target_sources(engine PRIVATE
-  sensors.cpp input.cpp sim.cpp compare.cpp bullet_backend.cpp analytical_backend.cpp)
+  huge_page_allocator.cpp random.cpp sensors.cpp input.cpp sim.cpp compare.cpp bullet_backend.cpp analytical_backend.cpp)
 target_link_libraries(engine PRIVATE PkgConfig::BULLET)
 # Scenario files (scenario.cpp): yaml-cpp stays PRIVATE; the controllers a scenario
 # builds (PD, fuzzy, references) come from the controllers library.

@@ -19,7 +19,7 @@ struct Accumulator {
 };
 
 RunStatus run_backend(SimConfig config, Backend backend, const InputFactory& make_input, double duration_s,
-                      std::vector<LogRow>& log) {
+                      TelemetryLog& log) {
   config.backend = backend;
   const SimModel model = make_model(config);
   SimData data(model);
@@ -31,7 +31,7 @@ RunStatus run_backend(SimConfig config, Backend backend, const InputFactory& mak
 
 }  // namespace
 
-TrajectoryDeviation compare_logs(const std::vector<LogRow>& a, const std::vector<LogRow>& b) {
+TrajectoryDeviation compare_logs(std::span<const LogRow> a, std::span<const LogRow> b) {
   TrajectoryDeviation out;
   Accumulator p, v, att, w;
   const std::size_t n = std::min(a.size(), b.size());

@@ -5,6 +5,7 @@
 // (Bullet's semi-implicit Euler against RK4), so it should shrink linearly with dt.
 
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "engine/input.hpp"
@@ -33,12 +34,12 @@ struct TrajectoryDeviation {
 
 // Compares two logs sample by sample over their common prefix. Throws
 // std::invalid_argument if the logged times differ.
-TrajectoryDeviation compare_logs(const std::vector<LogRow>& a, const std::vector<LogRow>& b);
+TrajectoryDeviation compare_logs(std::span<const LogRow> a, std::span<const LogRow> b);
 
 struct BackendComparison {
   TrajectoryDeviation deviation;  // a = bullet, b = analytical
   RunStatus bullet_status, analytical_status;
-  std::vector<LogRow> bullet_log, analytical_log;
+  TelemetryLog bullet_log, analytical_log;
 };
 
 // A fresh input source for each run (controllers keep state).

@@ -71,7 +71,7 @@ struct WorldDesc {
 // included). The mesh frame is the body frame B; mass and inertia come from the
 // airframe, never from the mesh.
 struct VehicleDesc {
-  std::filesystem::path mesh_file = asset_path("meshes/quadcopter.obj");
+  std::filesystem::path mesh_file = asset_path("meshes/quadcopter.glb");
   double mesh_scale = 1.0;           // [-]
   double collision_margin_m = 1e-3;  // Bullet inflates each hull by this; at most 5 mm [m]
   Material material;

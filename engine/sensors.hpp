@@ -1,38 +1,18 @@
 #pragma once
 // Sensor models. Each sensor samples at its own rate (which must divide the physics
 // rate) and holds its last reading in between. Noise is seeded, reproducible across
-// standard libraries (mt19937_64 is fully specified; the normal deviates come from our
-// own ziggurat, not a <random> distribution), and off unless SensorsConfig::noise is set.
+// standard libraries (engine/random.hpp), and off unless SensorsConfig::noise is set.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
-#include <random>
 
 #include "controllers/interface.hpp"
+#include "engine/random.hpp"
 #include "models/rigid_body.hpp"
 
 namespace quadsim {
-
-// Standard normal deviates from a 64-bit Mersenne Twister by the ziggurat method
-// (Marsaglia and Tsang 2000, with Doornik's 2005 fix: the layer and the abscissa come
-// from disjoint bits). Almost every deviate costs one draw, a table look-up and a
-// comparison; Box-Muller's log, sqrt, sin and cos per pair were most of a noisy tick.
-class NormalRng {
- public:
-  explicit NormalRng(std::uint64_t seed) : engine_(seed) {}
-  double operator()();
-  Eigen::Vector3d vector3() {
-    const double x = (*this)(), y = (*this)(), z = (*this)();
-    return {x, y, z};
-  }
-
- private:
-  double uniform_open0();                         // uniform in (0, 1]
-  double tail(double tail_start, bool negative);  // beyond the base layer, |x| > tail_start
-  std::mt19937_64 engine_;
-};
 
 struct TruthSensorConfig {
   double rate_hz = 1000.0;  // [Hz]
@@ -71,10 +51,12 @@ struct SensorsConfig {
   RangefinderConfig rangefinder;
 };
 
+// The state as the physics has it. No Euler angles: at 1 kHz their atan2s cost more than
+// the rest of the sensor, and only a controller that reads truth needs them, at its own
+// rate (assemble_measurement).
 struct TruthReading {
   double t_s = 0.0;
   RigidBodyState state;
-  EulerAngles eta = EulerAngles::Zero();
 };
 
 struct ImuReading {

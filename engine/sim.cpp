@@ -1,5 +1,6 @@
 #include "engine/sim.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -266,6 +267,17 @@ void record(SimData& d) {
                    d.reference, in_contact(d.contacts)});
 }
 
+// The log's size at end_tick is known: one allocation, instead of doublings that copy the
+// rows and fault in fresh pages each time. Capped (2^20 rows, 336 MiB of address space,
+// only touched as it fills) so that a very long run that a stop flag will end cannot fail
+// here; never below doubling, so that many short run() calls stay amortised O(1) a row.
+void reserve_log(const SimModel& m, SimData& d, std::int64_t end_tick) {
+  constexpr std::int64_t kMaxReservedRows = std::int64_t{1} << 20;
+  const std::int64_t rows_left = std::max<std::int64_t>(end_tick - d.tick, 0) / m.config.log_decimation + 1;
+  const std::size_t needed = d.log.size() + static_cast<std::size_t>(std::min(rows_left, kMaxReservedRows));
+  if (needed > d.log.capacity()) d.log.reserve(std::max(needed, 2 * d.log.capacity()));
+}
+
 std::unique_ptr<PhysicsBackend> make_backend(const SimModel& m) {
   return m.config.backend == Backend::bullet ? make_bullet_backend(m) : make_analytical_backend(m);
 }
@@ -310,6 +322,7 @@ const RunStatus& run(const SimModel& m, SimData& d, InputSource& input, const Ru
   // Reaching a duration or a stop request is not sticky: run may be called again to go on.
   if (d.status.reason == StopReason::duration || d.status.reason == StopReason::stop_requested) d.status = {};
   const auto end_tick = static_cast<std::int64_t>(std::llround(options.duration_s / m.dt_s));
+  reserve_log(m, d, end_tick);
   while (d.status.reason == StopReason::none) {
     if (options.stop_flag && options.stop_flag->load(std::memory_order_relaxed)) {
       d.status = {StopReason::stop_requested, d.t_s, "stop requested"};

@@ -17,6 +17,7 @@
 
 #include "controllers/interface.hpp"
 #include "engine/contact.hpp"
+#include "engine/huge_page_allocator.hpp"
 #include "engine/input.hpp"
 #include "engine/mesh.hpp"
 #include "engine/scene.hpp"
@@ -89,6 +90,10 @@ struct LogRow {
   bool in_contact = false;
 };
 
+// The telemetry log: one row per log_decimation ticks, for the whole run. Readers take a
+// std::span<const LogRow>.
+using TelemetryLog = std::vector<LogRow, HugePageAllocator<LogRow>>;
+
 enum class StopReason { none, duration, stop_requested, contact, diverged };
 
 struct RunStatus {
@@ -119,7 +124,7 @@ struct SimData {
   std::vector<ContactEvent> contacts;           // this tick's events, every phase
   std::vector<ContactEvent> previous_contacts;  // last tick's (a buffer step() reuses, not for callers)
   std::vector<ContactEvent> contact_history;    // every begin and end event so far
-  std::vector<LogRow> log;
+  TelemetryLog log;
   RunStatus status;
   std::unique_ptr<PhysicsBackend> physics;
 };

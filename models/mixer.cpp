@@ -49,18 +49,19 @@ Eigen::Matrix4d allocation_inverse(const AirframeParams& p) {
 
 namespace {
 
-// Largest s in [0, 1] with lo <= base + s * dir <= hi component-wise, given that
-// base itself is within bounds.
+// Largest s in [0, 1] with 0 <= base + s * dir <= hi component-wise, given that base
+// itself is within bounds. A rotor whose full step stays within bounds does not limit s,
+// so the usual unsaturated call divides nothing (a division is ~15 cycles, and mix()
+// runs every control tick).
 double feasible_fraction(const RotorVector& base, const RotorVector& dir, double hi) {
   double s = 1.0;
   for (int i = 0; i < 4; ++i) {
-    if (dir[i] > 0.0) s = std::min(s, (hi - base[i]) / dir[i]);
-    if (dir[i] < 0.0) s = std::min(s, -base[i] / dir[i]);
+    const double end = base[i] + dir[i];
+    if (end > hi) s = std::min(s, (hi - base[i]) / dir[i]);
+    if (end < 0.0) s = std::min(s, -base[i] / dir[i]);
   }
   return std::clamp(s, 0.0, 1.0);
 }
-
-double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 
 }  // namespace
 
@@ -76,7 +77,7 @@ MixerTables mixer_tables(const AirframeParams& p) {
 MixerOutput mix(const AirframeParams& p, const ControlInput& U) { return mix(mixer_tables(p), U); }
 
 MixerOutput mix(const MixerTables& t, const ControlInput& U_in) {
-  const ControlInput U = U_in.unaryExpr(&finite_or_zero);
+  const ControlInput U = U_in.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
   const double w2_max = t.w2_max_rad2_s2;
   const Eigen::Matrix4d& Minv = t.M_inv;
 

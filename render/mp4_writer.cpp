@@ -104,6 +104,7 @@ struct Mp4Writer::Encoder {
     codec->framerate = AVRational{settings.fps, 1};
     codec->pix_fmt = AV_PIX_FMT_YUV420P;
     codec->gop_size = 2 * settings.fps;
+    codec->thread_count = settings.encoder_threads;
     codec->color_range = AVCOL_RANGE_MPEG;
     codec->colorspace = AVCOL_SPC_SMPTE170M;  // swscale's default RGB->YUV matrix (BT.601)
     if (format->oformat->flags & AVFMT_GLOBALHEADER) codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;

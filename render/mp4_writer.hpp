@@ -17,13 +17,19 @@
 
 namespace quadsim {
 
+// The defaults are measured on a 2-core machine (docs/render.md, "Video encoding"):
+// superfast at CRF 23 gives the SSIM and PSNR of veryfast at CRF 20 for half the encoder
+// CPU, in a file 30 % larger.
 struct VideoSettings {
-  int width_px = 1280;              // even (4:2:0 chroma subsampling)
-  int height_px = 720;              // even
-  int fps = 30;                     // frames per second of video and of sim time
-  int crf = 20;                     // x264 constant rate factor: 0 lossless .. 51 worst [-]
-  std::string preset = "veryfast";  // x264 speed preset
-  std::size_t queue_frames = 6;     // frames buffered between renderer and encoder
+  int width_px = 1280;               // even (4:2:0 chroma subsampling)
+  int height_px = 720;               // even
+  int fps = 30;                      // frames per second of video and of sim time
+  int crf = 23;                      // x264 constant rate factor: 0 lossless .. 51 worst [-]
+  std::string preset = "superfast";  // x264 speed preset
+  // x264 threads; 0 lets x264 choose (1.5 per core). One is fastest while the renderer's
+  // rasteriser threads keep every core busy, and makes the file's bytes reproducible.
+  int encoder_threads = 1;
+  std::size_t queue_frames = 6;  // frames buffered between renderer and encoder
 };
 
 class Mp4Writer {

@@ -14,7 +14,7 @@ SceneObstacle scene_obstacle(std::string name, ObstacleShape shape, const Eigen:
 
 SceneDescription default_scene() {
   SceneDescription scene;
-  scene.vehicle = load_mesh(asset_path("meshes/quadcopter.obj"));
+  scene.vehicle = load_mesh(VehicleDesc{}.mesh_file);
   return scene;
 }
 

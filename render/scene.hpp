@@ -33,7 +33,7 @@ struct SceneDescription {
   double shadow_extent_m = 12.0;                    // half width of the shadow-mapped square around the vehicle [m]
 };
 
-// The vehicle from assets/meshes/quadcopter.obj and no obstacles.
+// The default vehicle (VehicleDesc: assets/meshes/quadcopter.glb) and no obstacles.
 SceneDescription default_scene();
 
 struct HudText {

@@ -56,7 +56,7 @@ TEST(Clearance, MeshObstaclesHaveNoAnalyticDistance) {
 
 TEST(Clearance, VehicleRadiusIsTheRotorTip) {
   // The rotor 1 disc's vertex on the +x axis: l + 0.12 m out, 0.038 m up (assets/meshes/README.md).
-  const double radius_m = bounding_radius_m(load_mesh(asset_path("meshes/quadcopter.obj")));
+  const double radius_m = bounding_radius_m(load_mesh(VehicleDesc{}.mesh_file));
   EXPECT_NEAR(radius_m, std::hypot(0.225 + 0.12, 0.038), 1e-6);
 }
 

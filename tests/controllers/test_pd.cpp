@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "controllers/cascade.hpp"
 #include "controllers/pd.hpp"
 #include "models/hover_linear.hpp"
 
@@ -125,6 +126,17 @@ TEST(Pd, YawErrorIsWrapped) {
   r.eta_d = {0.0, 0.0, 3.0};
   const ControlInput U = pd_step(r, at({0.0, 0.0, 0.0}, {0.0, 0.0, -3.0}), s, c, kDt);
   EXPECT_NEAR(U[3], c.psi.kp * (6.0 - 2.0 * std::numbers::pi), 1e-12);  // the short way round
+}
+
+TEST(WrapAngle, MapsToHalfOpenIntervalAndKeepsInRangeValuesExact) {
+  constexpr double pi = std::numbers::pi;
+  EXPECT_EQ(wrap_angle(pi), pi);
+  EXPECT_EQ(wrap_angle(-pi), pi);  // (-pi, pi]: -pi is the same angle as pi
+  EXPECT_EQ(wrap_angle(0.25), 0.25);
+  EXPECT_EQ(wrap_angle(-3.0), -3.0);
+  EXPECT_NEAR(wrap_angle(3.0 * pi + 0.5), -pi + 0.5, 1e-15);
+  EXPECT_NEAR(wrap_angle(-2.0 * pi - 0.5), -0.5, 1e-15);
+  EXPECT_NEAR(wrap_angle(100.0), 100.0 - 32.0 * pi, 1e-13);
 }
 
 TEST(FilteredDerivative, RampResponseIsBackwardEulerClosedForm) {

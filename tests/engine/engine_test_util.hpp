@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <span>
 
 #include "engine/mesh.hpp"
 #include "engine/sim.hpp"
@@ -51,7 +52,7 @@ inline double rest_height_m(const SimConfig& c) {
 }
 
 // FNV-1a over the bit patterns of every logged number.
-inline std::uint64_t hash_log(const std::vector<LogRow>& log) {
+inline std::uint64_t hash_log(std::span<const LogRow> log) {
   std::uint64_t h = 0xcbf29ce484222325ull;
   const auto add = [&](double x) {
     std::uint64_t bits;

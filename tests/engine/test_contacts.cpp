@@ -64,7 +64,7 @@ SimData fly_past_pole(double pole_x_m) {
 }
 
 TEST(Contacts, RotorStrikeOnAThinPoleIsAContactAndFiveCmFurtherOutIsNot) {
-  const MeshAsset mesh = load_mesh(asset_path("meshes/quadcopter.obj"));
+  const MeshAsset mesh = load_mesh(VehicleDesc{}.mesh_file);
   const MeshPart* rotor = find_part(mesh, "rotor_1");
   const MeshPart* hub = find_part(mesh, "hub");
   ASSERT_TRUE(rotor && hub);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/mesh.hpp"
+#include "engine/scene.hpp"
 
 namespace quadsim {
 namespace {
@@ -89,7 +90,7 @@ class MeshQuadcopter : public testing::Test {
  protected:
   // Loaded once: every test reads the same, immutable asset.
   static void SetUpTestSuite() {
-    vehicle_ = std::make_unique<MeshAsset>(load_mesh(asset_path("meshes/quadcopter.obj")));
+    vehicle_ = std::make_unique<MeshAsset>(load_mesh(VehicleDesc{}.mesh_file));
   }
   static void TearDownTestSuite() { vehicle_.reset(); }
   static const MeshPart& part(const std::string& name) {
@@ -188,6 +189,33 @@ TEST_F(MeshQuadcopter, FrontRotorIsRedAndRotorsAreTranslucent) {
   }
   EXPECT_FLOAT_EQ(part("hub").alpha, 1.0f);
   EXPECT_NEAR(part("motor_1").rgb.x(), 0.75f, 1e-6f);
+}
+
+// The default vehicle is binary glTF; the OBJ copy must load to the same parts: names,
+// order, materials, triangle counts and vertex positions.
+TEST_F(MeshQuadcopter, IsTheGlbAndTheObjCopyLoadsToTheSameParts) {
+  EXPECT_EQ(VehicleDesc{}.mesh_file, asset_path("meshes/quadcopter.glb"));
+  const MeshAsset obj = load_mesh(asset_path("meshes/quadcopter.obj"));
+  ASSERT_EQ(obj.parts.size(), vehicle_->parts.size());
+  const auto sorted_positions = [](const MeshPart& p) {
+    std::vector<std::array<float, 3>> out;
+    for (const Eigen::Vector3f& v : p.positions_m) out.push_back({v.x(), v.y(), v.z()});
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  for (std::size_t i = 0; i < obj.parts.size(); ++i) {
+    const MeshPart& a = vehicle_->parts[i];
+    const MeshPart& b = obj.parts[i];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.indices.size(), b.indices.size()) << a.name;
+    EXPECT_TRUE(a.rgb.isApprox(b.rgb, 1e-6f)) << a.name;
+    EXPECT_FLOAT_EQ(a.alpha, b.alpha) << a.name;
+    const auto pa = sorted_positions(a), pb = sorted_positions(b);
+    ASSERT_EQ(pa.size(), pb.size()) << a.name;
+    for (std::size_t k = 0; k < pa.size(); ++k) {
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(pa[k][c], pb[k][c], 1e-6f) << a.name;
+    }
+  }
 }
 
 TEST(MeshObstacles, ArchStlLoadsWithItsBoundingBox) {

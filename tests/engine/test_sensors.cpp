@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/sensors.hpp"
@@ -100,18 +101,36 @@ TEST(Imu, NoiseStandardDeviationMatchesTheDensity) {
               sample_std(accel), accel_expected);
 }
 
+TEST(Xoshiro256pp, MatchesTheReferenceImplementation) {
+  // The first outputs of Blackman and Vigna's xoshiro256plusplus.c from the state {1, 2, 3, 4}.
+  Xoshiro256pp g = Xoshiro256pp::from_state({1, 2, 3, 4});
+  EXPECT_EQ(g(), 41943041u);  // rotl(1 + 4, 23) + 1
+  EXPECT_EQ(g(), 58720359u);
+  EXPECT_EQ(g(), 3588806011781223u);
+  EXPECT_EQ(g(), 3591011842654386u);
+}
+
 TEST(NormalRng, IsStandardNormalAndReproducible) {
   NormalRng a(42), b(42);
   std::vector<double> x;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 400000; ++i) {
     x.push_back(a());
     ASSERT_EQ(x.back(), b());
   }
   double mean = 0.0;
   for (double v : x) mean += v;
   mean /= static_cast<double>(x.size());
-  EXPECT_NEAR(mean, 0.0, 0.03);
-  EXPECT_NEAR(sample_std(x), 1.0, 0.02);
+  EXPECT_NEAR(mean, 0.0, 0.005);
+  EXPECT_NEAR(sample_std(x), 1.0, 0.005);
+  // Two-sided tail masses P(|x| > k) = erfc(k / sqrt 2): k = 1 and 2 test the layers'
+  // wedges, k = 3.6541 (the ziggurat's tail start) the tail sampler. Each within 5 binomial
+  // standard deviations.
+  for (const double k : {1.0, 2.0, 3.6541528853610088}) {
+    const double p = std::erfc(k / std::sqrt(2.0));
+    const double n = static_cast<double>(x.size());
+    const double beyond = static_cast<double>(std::count_if(x.begin(), x.end(), [&](double v) { return std::abs(v) > k; }));
+    EXPECT_NEAR(beyond / n, p, 5.0 * std::sqrt(p * (1.0 - p) / n)) << "k = " << k;
+  }
   EXPECT_NE(NormalRng(43)(), NormalRng(42)());
 }
 

@@ -9,8 +9,10 @@ extern "C" {
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "render/mp4_writer.hpp"
 #include "render/png_writer.hpp"
@@ -38,13 +40,40 @@ RgbImage gradient_frame(int index) {
   return image;
 }
 
+// The first decoded frame's planes, tightly packed, with its colour tags.
+struct DecodedFrame {
+  int width_px = 0;
+  std::vector<std::uint8_t> luma, cb, cr;
+  AVColorSpace colorspace = AVCOL_SPC_UNSPECIFIED;
+  AVColorRange range = AVCOL_RANGE_UNSPECIFIED;
+
+  // Display RGB (0..255) at a pixel through the inverse BT.601 limited-range matrix.
+  Eigen::Vector3d rgb(int u_px, int v_px) const {
+    const std::size_t chroma = static_cast<std::size_t>(v_px / 2) * (width_px / 2) + u_px / 2;
+    const double y = (luma[static_cast<std::size_t>(v_px) * width_px + u_px] - 16.0) / 219.0;
+    const double pb = (cb[chroma] - 128.0) / 224.0, pr = (cr[chroma] - 128.0) / 224.0;
+    const double r = y + 2.0 * (1.0 - 0.299) * pr, b = y + 2.0 * (1.0 - 0.114) * pb;
+    return 255.0 * Eigen::Vector3d(r, (y - 0.299 * r - 0.114 * b) / 0.587, b);
+  }
+};
+
 struct DecodedVideo {
   int frames = 0;
   int width_px = 0, height_px = 0;
   double duration_s = 0.0;
   double fps = 0.0;
   std::string codec;
+  DecodedFrame first;
 };
+
+std::vector<std::uint8_t> plane(const AVFrame& frame, int index, int width_px, int height_px) {
+  std::vector<std::uint8_t> bytes;
+  for (int v = 0; v < height_px; ++v) {
+    const std::uint8_t* row = frame.data[index] + static_cast<std::ptrdiff_t>(v) * frame.linesize[index];
+    bytes.insert(bytes.end(), row, row + width_px);
+  }
+  return bytes;
+}
 
 DecodedVideo decode(const fs::path& file) {
   DecodedVideo video;
@@ -65,6 +94,14 @@ DecodedVideo decode(const fs::path& file) {
   AVFrame* frame = av_frame_alloc();
   const auto drain = [&] {
     while (avcodec_receive_frame(codec, frame) == 0) {
+      if (video.frames == 0) {
+        video.first = {frame->width,
+                       plane(*frame, 0, frame->width, frame->height),
+                       plane(*frame, 1, frame->width / 2, frame->height / 2),
+                       plane(*frame, 2, frame->width / 2, frame->height / 2),
+                       frame->colorspace,
+                       frame->color_range};
+      }
       ++video.frames;
       video.width_px = frame->width;
       video.height_px = frame->height;
@@ -97,6 +134,11 @@ VideoSettings small_video() {
 
 std::vector<fs::path> files_in(const fs::path& dir) { return {fs::directory_iterator(dir), fs::directory_iterator()}; }
 
+std::string file_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 TEST(Mp4Writer, RoundTripHasEveryFrameAtTheRightSizeAndDuration) {
   const fs::path dir = scratch_dir("mp4");
   const fs::path file = dir / "flight.mp4";
@@ -115,8 +157,7 @@ TEST(Mp4Writer, RoundTripHasEveryFrameAtTheRightSizeAndDuration) {
   EXPECT_NEAR(video.fps, kFps, 1e-9);
   EXPECT_NEAR(video.duration_s, double(kFrames) / kFps, 1.0 / kFps);
   // faststart: the index (moov) precedes the media data (mdat).
-  std::ifstream in(file, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = file_bytes(file);
   EXPECT_LT(bytes.find("moov"), bytes.find("mdat"));
   EXPECT_EQ(files_in(dir).size(), 1u) << "no temporary left behind";
   fs::remove_all(dir);
@@ -139,6 +180,61 @@ TEST(Mp4Writer, RenderedFramesEncodeToo) {
     }
   }
   EXPECT_EQ(decode(dir / "rendered.mp4").frames, 10);
+  fs::remove_all(dir);
+}
+
+// Mean display RGB of the 8x8 block with top-left pixel (u, v).
+Eigen::Vector3d block_mean(const std::function<Eigen::Vector3d(int, int)>& rgb_at, int u_px, int v_px) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int dv = 0; dv < 8; ++dv) {
+    for (int du = 0; du < 8; ++du) sum += rgb_at(u_px + du, v_px + dv);
+  }
+  return sum / 64.0;
+}
+
+TEST(Mp4Writer, DecodedColoursAreTheRenderedOnes) {
+  // Sky in the top rows, ground in the bottom rows, encoded with the default settings:
+  // decoded through the colour matrix the file is tagged with, they come back as drawn.
+  const fs::path dir = scratch_dir("mp4_colours");
+  Renderer& renderer = test::shared_renderer();
+  const CameraIntrinsics& intrinsics = test::kSmallCamera;
+  renderer.draw(test::vehicle_at_known_pose(), intrinsics, test::horizon_camera());
+  const RgbImage rendered = renderer.read_rgb();
+  {
+    VideoSettings settings;
+    settings.width_px = intrinsics.width_px;
+    settings.height_px = intrinsics.height_px;
+    Mp4Writer writer(dir / "colours.mp4", settings);
+    for (int i = 0; i < 3; ++i) writer.write(rendered);
+  }
+  const DecodedFrame decoded = decode(dir / "colours.mp4").first;
+  EXPECT_EQ(decoded.colorspace, AVCOL_SPC_SMPTE170M);
+  EXPECT_EQ(decoded.range, AVCOL_RANGE_MPEG);
+  const auto rendered_rgb = [&](int u, int v) {
+    const std::uint8_t* p = rendered.pixel(u, v);
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  const auto decoded_rgb = [&](int u, int v) { return decoded.rgb(u, v); };
+  for (const int v_px : {0, intrinsics.height_px - 8}) {
+    for (int u_px = 0; u_px < intrinsics.width_px; u_px += 40) {
+      const Eigen::Vector3d drawn = block_mean(rendered_rgb, u_px, v_px), seen = block_mean(decoded_rgb, u_px, v_px);
+      EXPECT_LT((seen - drawn).cwiseAbs().maxCoeff(), 3.0) << "block at (" << u_px << ", " << v_px << "): drawn "
+                                                           << drawn.transpose() << ", decoded " << seen.transpose();
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Mp4Writer, SameFramesGiveTheSameFileBytes) {
+  // One x264 thread (the default) makes the encoder deterministic.
+  const fs::path dir = scratch_dir("mp4_bytes");
+  const auto encode = [&](const fs::path& file) {
+    Mp4Writer writer(file, small_video());
+    for (int i = 0; i < 20; ++i) writer.write(gradient_frame(i));
+    writer.close();
+    return file_bytes(file);
+  };
+  EXPECT_EQ(encode(dir / "first.mp4"), encode(dir / "second.mp4"));
   fs::remove_all(dir);
 }
 
