@@ -16,7 +16,7 @@ Eigen::Quaterniond rotation_vector_to_quaternion(const Eigen::Vector3d& theta) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, theta / angle));
 }
 
-void sample_imu(const ImuConfig& c, bool noise, double period_s, const SensorInput& in, SensorState& st,
+void sample_imu(const ImuConfig& c, bool noise, const SensorPeriods& periods, const SensorInput& in, SensorState& st,
                 ImuReading& out) {
   const RigidBodyState& s = *in.state;
   out.t_s = in.t_s;
@@ -24,9 +24,8 @@ void sample_imu(const ImuConfig& c, bool noise, double period_s, const SensorInp
   // Specific force: what a proof mass feels, a - g, in the body frame.
   out.accel_B_m_s2 = s.q_WB.conjugate() * (in.a_W_m_s2 - in.g_W_m_s2);
   if (!noise) return;
-  // Continuous densities to discrete std: white noise sigma / sqrt(T), random walk sigma sqrt(T).
-  const double white = 1.0 / std::sqrt(period_s);
-  const double walk = std::sqrt(period_s);
+  const double white = periods.imu_white_per_density_rthz;
+  const double walk = periods.imu_walk_per_density_rts;
   st.gyro_bias_B_rad_s += c.gyro_bias_walk_rad_s2_rthz * walk * st.imu_rng.vector3();
   st.accel_bias_B_m_s2 += c.accel_bias_walk_m_s3_rthz * walk * st.imu_rng.vector3();
   out.gyro_B_rad_s += st.gyro_bias_B_rad_s + c.gyro_noise_density_rad_s_rthz * white * st.imu_rng.vector3();
@@ -64,13 +63,13 @@ void sample_range(const RangefinderConfig& c, bool noise, const SensorInput& in,
 SensorState::SensorState(std::uint64_t seed)
     : imu_rng(splitmix64(seed, 0)), pose_rng(splitmix64(seed, 1)), range_rng(splitmix64(seed, 2)) {}
 
-void sample_sensors(const SensorsConfig& config, const SensorPeriods& periods, double dt_s, const SensorInput& in,
+void sample_sensors(const SensorsConfig& config, const SensorPeriods& periods, const SensorInput& in,
                     const RayCaster& rays, SensorState& state, SensorReadings& out) {
   if (due(in.tick, periods.truth)) {
     out.truth.t_s = in.t_s;
     out.truth.state = *in.state;
   }
-  if (due(in.tick, periods.imu)) sample_imu(config.imu, config.noise, periods.imu * dt_s, in, state, out.imu);
+  if (due(in.tick, periods.imu)) sample_imu(config.imu, config.noise, periods, in, state, out.imu);
   if (due(in.tick, periods.pose)) sample_pose(config.pose, config.noise, in, state.pose_rng, out.pose);
   if (due(in.tick, periods.rangefinder)) {
     sample_range(config.rangefinder, config.noise, in, rays, state.range_rng, out.range);

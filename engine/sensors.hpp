@@ -95,9 +95,13 @@ struct SensorState {
   Eigen::Vector3d accel_bias_B_m_s2 = Eigen::Vector3d::Zero();
 };
 
-// Sample periods in physics ticks.
+// When each sensor samples, in physics ticks, and the IMU's continuous-to-discrete noise
+// factors for its sample period T: white noise sigma / sqrt(T), random walk sigma sqrt(T).
+// Derived once by make_model, not per sample (a sqrt and a division a tick).
 struct SensorPeriods {
-  int truth = 1, imu = 1, pose = 1, rangefinder = 1;
+  int truth = 1, imu = 1, pose = 1, rangefinder = 1;  // [ticks]
+  double imu_white_per_density_rthz = 1.0;            // 1 / sqrt(T) [1/sqrt(s)]
+  double imu_walk_per_density_rts = 1.0;              // sqrt(T) [sqrt(s)]
 };
 
 // What a sensor sample needs to know about the world at one instant.
@@ -117,7 +121,7 @@ class RayCaster {
 };
 
 // Updates each sensor whose period divides in.tick; the others keep their readings.
-void sample_sensors(const SensorsConfig& config, const SensorPeriods& periods, double dt_s, const SensorInput& in,
+void sample_sensors(const SensorsConfig& config, const SensorPeriods& periods, const SensorInput& in,
                     const RayCaster& rays, SensorState& state, SensorReadings& out);
 
 // Which readings the controller sees.

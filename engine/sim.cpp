@@ -140,10 +140,14 @@ SimModel make_model(const SimConfig& config) {
   m.motor_decay = motor_decay(config.airframe.motor, m.dt_s);
   const double f = config.physics_rate_hz;
   m.control_period_ticks = period_ticks(f, config.control_rate_hz, "control_rate_hz");
-  m.sensor_periods = {period_ticks(f, config.sensors.truth.rate_hz, "sensors.truth.rate_hz"),
-                      period_ticks(f, config.sensors.imu.rate_hz, "sensors.imu.rate_hz"),
-                      period_ticks(f, config.sensors.pose.rate_hz, "sensors.pose.rate_hz"),
-                      period_ticks(f, config.sensors.rangefinder.rate_hz, "sensors.rangefinder.rate_hz")};
+  SensorPeriods& p = m.sensor_periods;
+  p.truth = period_ticks(f, config.sensors.truth.rate_hz, "sensors.truth.rate_hz");
+  p.imu = period_ticks(f, config.sensors.imu.rate_hz, "sensors.imu.rate_hz");
+  p.pose = period_ticks(f, config.sensors.pose.rate_hz, "sensors.pose.rate_hz");
+  p.rangefinder = period_ticks(f, config.sensors.rangefinder.rate_hz, "sensors.rangefinder.rate_hz");
+  const double imu_period_s = p.imu * m.dt_s;
+  p.imu_white_per_density_rthz = 1.0 / std::sqrt(imu_period_s);
+  p.imu_walk_per_density_rts = std::sqrt(imu_period_s);
   if (config.backend == Backend::bullet) {
     m.vehicle_mesh = load_scaled(config.vehicle.mesh_file, config.vehicle.mesh_scale);
     if (config.world.ground.enabled) validate_ground_extent(config, m.vehicle_mesh);
@@ -301,7 +305,7 @@ void step(const SimModel& m, SimData& d, InputSource& input) {
   if (d.status.reason != StopReason::none) return;
   const SimConfig& c = m.config;
   const SensorInput now{d.tick, d.t_s, &d.state, d.a_W_m_s2, c.world.g_W_m_s2};
-  sample_sensors(c.sensors, m.sensor_periods, m.dt_s, now, *d.physics, d.sensor_state, d.sensors);
+  sample_sensors(c.sensors, m.sensor_periods, now, *d.physics, d.sensor_state, d.sensors);
   update_command(m, d, input);
   const MotorStep motor = step_motors(c.airframe.motor, d.w_rad_s, d.w_cmd_rad_s, m.dt_s, m.motor_decay);
   // Over the tick the rotor speeds run linearly from w(t) to w(t + dt).

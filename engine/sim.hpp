@@ -65,7 +65,7 @@ struct SimModel {
   SimConfig config;
   double dt_s = 0.0;                       // physics step [s]
   int control_period_ticks = 1;            // [ticks]
-  SensorPeriods sensor_periods;            // [ticks]
+  SensorPeriods sensor_periods;            // sample periods [ticks], IMU noise factors
   MixerTables mixer;                       // the airframe's, for mix() every control tick
   double motor_decay = 0.0;                // the motors' lag over one step, exp(-dt / tau) [-]
   MeshAsset vehicle_mesh;                  // scaled by config.vehicle.mesh_scale
