@@ -8,7 +8,8 @@ namespace quadsim::huge_pages {
 
 namespace {
 
-std::size_t round_up(std::size_t bytes) { return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes; }
+// The next multiple of the huge page size: of a byte count, or of an address.
+std::uintptr_t round_up(std::uintptr_t n) { return (n + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes; }
 
 }  // namespace
 
@@ -20,7 +21,7 @@ void* allocate(std::size_t bytes) {
   void* raw = mmap(nullptr, size + kHugePageBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) throw std::bad_alloc();
   const auto start = reinterpret_cast<std::uintptr_t>(raw);
-  const std::uintptr_t aligned = (start + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+  const std::uintptr_t aligned = round_up(start);
   const std::size_t head = aligned - start, tail = kHugePageBytes - head;
   if (head > 0) munmap(raw, head);
   if (tail > 0) munmap(reinterpret_cast<void*>(aligned + size), tail);

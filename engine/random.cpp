@@ -23,7 +23,6 @@ Xoshiro256pp Xoshiro256pp::from_state(const std::array<std::uint64_t, 4>& state)
 
 double NormalRng::uniform_open0() {
   // 53 random mantissa bits, shifted by one so that log() never sees 0.
-  constexpr double kTwoPowMinus53 = 1.0 / 9007199254740992.0;
   return static_cast<double>((engine_() >> 11) + 1) * kTwoPowMinus53;
 }
 
@@ -62,7 +61,7 @@ double NormalRng::outside_box(Draw d) {
     const double f_low = z_->f[d.layer], f_high = z_->f[d.layer + 1];
     if (f_high + (f_low - f_high) * uniform_open0() < density(d.x)) return d.x;
     d = draw();
-    if (std::abs(d.x) < z_->x[d.layer + 1]) return d.x;
+    if (inside_box(d)) return d.x;
   }
 }
 

@@ -61,7 +61,7 @@ class NormalRng {
   explicit NormalRng(std::uint64_t seed);
   double operator()() {
     const Draw d = draw();
-    return std::abs(d.x) < z_->x[d.layer + 1] ? d.x : outside_box(d);
+    return inside_box(d) ? d.x : outside_box(d);
   }
   Eigen::Vector3d vector3() {
     const double x = (*this)(), y = (*this)(), z = (*this)();
@@ -74,14 +74,16 @@ class NormalRng {
     double u;           // top 53 bits, uniform in [-1, 1)
     double x;           // u x[layer]
   };
+  static constexpr double kTwoPowMinus53 = 1.0 / 9007199254740992.0;
   Draw draw() {
-    constexpr double kTwoPowMinus53 = 1.0 / 9007199254740992.0;
     const std::uint64_t bits = engine_();
     const auto layer = static_cast<std::size_t>(bits & (Ziggurat::kLayers - 1));
     // Through int64, which converts to double in one instruction.
     const double u = 2.0 * static_cast<double>(static_cast<std::int64_t>(bits >> 11)) * kTwoPowMinus53 - 1.0;
     return {layer, u, u * z_->x[layer]};
   }
+  // Within the layer's inner rectangle, so under the curve for sure (the common case).
+  bool inside_box(const Draw& d) const { return std::abs(d.x) < z_->x[d.layer + 1]; }
   double outside_box(Draw d);                     // the tail, the wedges, and redraws
   double uniform_open0();                         // uniform in (0, 1]
   double tail(double tail_start, bool negative);  // beyond the base layer, |x| > tail_start

@@ -1,8 +1,5 @@
 #include "engine/sensors.hpp"
 
-#include <array>
-#include <cmath>
-
 namespace quadsim {
 
 namespace {
