@@ -1,9 +1,11 @@
 cmake_minimum_required(VERSION 3.22)
-project(quadsim VERSION 0.1.0 LANGUAGES C CXX)
+project(quadsim VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Position-independent: the libraries also go into shared objects (a Python module).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -11,6 +13,8 @@ endif()
 option(QUADSIM_WERROR "Treat warnings as errors" OFF)
 option(QUADSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUADSIM_BENCH "Build the benchmarks in bench/" ON)
+option(QUADSIM_TESTS "Build the tests in tests/" ON)
+option(QUADSIM_APPS "Build the command line in apps/" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(QUADSIM_WERROR)
@@ -21,27 +25,76 @@ if(QUADSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+set(QUADSIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/quadsim)
+set(QUADSIM_INSTALL_ASSETDIR ${CMAKE_INSTALL_DATADIR}/quadsim/assets)
+
 # --- Dependencies (Debian 12 packages; apps/setup.sh installs them) ---------
-find_package(PkgConfig REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(GTest REQUIRED)
-# Bullet in double precision only: bullet-float64.pc carries -DBT_USE_DOUBLE_PRECISION
-# and links the *-float64 libraries. Never mix with the single-precision build.
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+# cmake/quadsimDependencies.cmake finds them, here and for consumers of the installed
+# package alike. Bullet is double precision only (bullet-float64.pc).
+include(${PROJECT_SOURCE_DIR}/cmake/quadsimDependencies.cmake)
 
-# The project's own headers are included as "models/...", "engine/...", etc.
-set(QUADSIM_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
-add_compile_definitions(QUADSIM_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+# quadsim_add_library(NAME [INTERFACE] sources...): the target quadsim_NAME, exported and
+# aliased as quadsim::NAME, with the public headers under include/quadsim/ (the layer
+# folders, linked from include/quadsim/).
+function(quadsim_add_library name)
+  add_library(quadsim_${name} ${ARGN})
+  add_library(quadsim::${name} ALIAS quadsim_${name})
+  set_target_properties(quadsim_${name} PROPERTIES EXPORT_NAME ${name})
+  set(scope PUBLIC)
+  if("${ARGV1}" STREQUAL "INTERFACE")
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(quadsim_${name} ${scope}
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  install(TARGETS quadsim_${name} EXPORT quadsimTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
 
+# The build tree finds its assets at run time as an installed tree does (world/assets.hpp):
+# beside its programs.
+if(NOT PROJECT_BINARY_DIR STREQUAL PROJECT_SOURCE_DIR)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${PROJECT_BINARY_DIR}/assets SYMBOLIC)
+endif()
+
+# The layers, bottom to top; each links only the ones below it.
 add_subdirectory(models)
 add_subdirectory(controllers)
+add_subdirectory(world)
 add_subdirectory(engine)
 add_subdirectory(render)
-add_subdirectory(apps)
+add_subdirectory(scenario)
+
+# quadsim::quadsim: every layer, for consumers that want the whole API (the target is
+# quadsim_all here, since the command line is `quadsim`).
+add_library(quadsim_all INTERFACE)
+add_library(quadsim::quadsim ALIAS quadsim_all)
+set_target_properties(quadsim_all PROPERTIES EXPORT_NAME quadsim)
+target_link_libraries(quadsim_all INTERFACE quadsim_scenario)
+install(TARGETS quadsim_all EXPORT quadsimTargets)
+
+if(QUADSIM_APPS)
+  add_subdirectory(apps)
+endif()
 if(QUADSIM_BENCH)
   add_subdirectory(bench)
 endif()
+if(QUADSIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 
-enable_testing()
-add_subdirectory(tests)
+# --- Install: headers, libraries, assets and the CMake package ---------------
+foreach(layer models controllers world engine render scenario)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadsim/${layer}
+    FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
+endforeach()
+install(FILES ${PROJECT_SOURCE_DIR}/include/quadsim/quadsim.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadsim)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION ${QUADSIM_INSTALL_ASSETDIR})
+install(EXPORT quadsimTargets NAMESPACE quadsim:: DESTINATION ${QUADSIM_INSTALL_CMAKEDIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/quadsimConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/quadsimConfig.cmake INSTALL_DESTINATION ${QUADSIM_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/quadsimConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/quadsimConfig.cmake ${PROJECT_BINARY_DIR}/quadsimConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/quadsimDependencies.cmake DESTINATION ${QUADSIM_INSTALL_CMAKEDIR})

@@ -1,14 +1,10 @@
-# apps: the command-line programs.
+# apps: the command line only. Everything a library user needs lives in the layers below.
 add_executable(quadsim-models model_demo.cpp)
-target_link_libraries(quadsim-models PRIVATE models)
+target_link_libraries(quadsim-models PRIVATE quadsim_models)
 
-# quadsim: scenarios from the shell (run, check). The helpers are a library so that
-# the CLI tests and later subcommands reuse them.
 find_package(CLI11 REQUIRED)
-add_library(quadsim_cli STATIC
-  run_scenario.cpp expectations.cpp telemetry.cpp summary.cpp json_writer.cpp progress.cpp suite.cpp
-  plot.cpp flight_plots.cpp flight_video.cpp paper.cpp compare.cpp)
-target_include_directories(quadsim_cli PUBLIC ${QUADSIM_ROOT})
-target_link_libraries(quadsim_cli PUBLIC engine controllers render)
-add_executable(quadsim quadsim.cpp ${QUADSIM_ROOT}/render/lsan_suppressions.cpp)
-target_link_libraries(quadsim PRIVATE quadsim_cli CLI11::CLI11)
+add_executable(quadsim quadsim.cpp paper.cpp compare.cpp plot.cpp flight_plots.cpp progress.cpp
+  ${PROJECT_SOURCE_DIR}/render/lsan_suppressions.cpp)
+target_include_directories(quadsim PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(quadsim PRIVATE quadsim::quadsim CLI11::CLI11)
+install(TARGETS quadsim quadsim-models RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,13 +1,11 @@
 #pragma once
-// `quadsim compare`: one scenario on both backends (Bullet and RK4 of Newton-Euler) with
-// the same force model, motor, sensors and controller, at the scenario's physics rate
-// and at twice it. Prints the deviation table and the convergence ratio, and writes
-// deviation.csv, deviation.png and compare.json.
+// `quadsim compare`: the scenario layer's backend comparison (scenario/comparison.hpp),
+// its deviation table on the console, and deviation.png.
 
 #include <filesystem>
 #include <ostream>
 
-#include "engine/scenario.hpp"
+#include "quadsim/scenario/scenario.hpp"
 
 namespace quadsim {
 

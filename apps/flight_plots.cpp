@@ -1,30 +1,36 @@
 #include "apps/flight_plots.hpp"
 
-#include "apps/expectations.hpp"
+#include "quadsim/scenario/monitors.hpp"
 
 namespace quadsim {
 
 namespace {
-constexpr std::size_t kPlotEvery = 10;  // 100 Hz from a 1 kHz log: plenty for a figure
+constexpr double kMinPositionSpan_m = 0.01;
+constexpr double kMinAngleSpan_rad = 0.01;
+constexpr double kMinRotorSpan_rad_s = 1.0;
 }  // namespace
 
-PlotSeries signal_plot_series(std::span<const LogRow> log, TrackedSignal signal, bool reference, std::string title) {
-  const SignalSeries full = signal_series(log, signal);
+PlotSeries signal_plot_series(std::span<const LogRow> rows, TrackedSignal signal, bool reference, std::string title) {
   PlotSeries s{std::move(title), {}, {}, reference};
-  for (std::size_t i = 0; i < full.t_s.size(); i += kPlotEvery) {
-    s.x.push_back(full.t_s[i]);
-    s.y.push_back(reference ? full.reference[i] : full.actual[i]);
+  for (const LogRow& row : rows) {
+    const SignalSample x = signal_sample(row, signal);
+    s.x.push_back(x.t_s);
+    s.y.push_back(reference ? x.reference : x.actual);
   }
   return s;
 }
 
-void plot_rotor_speeds(const std::string& title, std::span<const LogRow> log, const std::filesystem::path& png) {
-  PlotPanel panel{"rotor speed [rad/s]", {}};
+double min_tracking_span(TrackedSignal signal) {
+  return static_cast<int>(signal) < 3 ? kMinPositionSpan_m : kMinAngleSpan_rad;
+}
+
+void plot_rotor_speeds(const std::string& title, std::span<const LogRow> rows, const std::filesystem::path& png) {
+  PlotPanel panel{"rotor speed [rad/s]", {}, kMinRotorSpan_rad_s};
   for (int k = 0; k < 4; ++k) {
     PlotSeries s{std::string("w").append(std::to_string(k + 1)), {}, {}, false};
-    for (std::size_t i = 0; i < log.size(); i += kPlotEvery) {
-      s.x.push_back(log[i].t_s);
-      s.y.push_back(log[i].w_rad_s[k]);
+    for (const LogRow& row : rows) {
+      s.x.push_back(row.t_s);
+      s.y.push_back(row.w_rad_s[k]);
     }
     panel.series.push_back(std::move(s));
   }
@@ -34,7 +40,7 @@ void plot_rotor_speeds(const std::string& title, std::span<const LogRow> log, co
   render_figure(f, png);
 }
 
-void plot_flight(const std::string& name, std::span<const LogRow> log, const std::filesystem::path& dir) {
+void plot_flight(const std::string& name, std::span<const LogRow> rows, const std::filesystem::path& dir) {
   const std::pair<TrackedSignal, const char*> signals[] = {
       {TrackedSignal::x, "x [m]"},       {TrackedSignal::y, "y [m]"},           {TrackedSignal::z, "z [m]"},
       {TrackedSignal::phi, "phi [rad]"}, {TrackedSignal::theta, "theta [rad]"}, {TrackedSignal::psi, "psi [rad]"}};
@@ -44,10 +50,11 @@ void plot_flight(const std::string& name, std::span<const LogRow> log, const std
   for (const auto& [signal, label] : signals) {
     f.panels.push_back(
         {label,
-         {signal_plot_series(log, signal, true, "reference"), signal_plot_series(log, signal, false, "actual")}});
+         {signal_plot_series(rows, signal, true, "reference"), signal_plot_series(rows, signal, false, "actual")},
+         min_tracking_span(signal)});
   }
   render_figure(f, dir / "tracking.png");
-  plot_rotor_speeds(std::string(name).append(": rotor speeds"), log, dir / "rotors.png");
+  plot_rotor_speeds(std::string(name).append(": rotor speeds"), rows, dir / "rotors.png");
 }
 
 }  // namespace quadsim

@@ -1,25 +1,28 @@
 #pragma once
-// The plots of one flight, drawn from its log: reference against actual for the six
-// feedback signals (like the paper's Figs. 7-12), and the rotor speeds.
+// The plots of one flight, drawn from its trace (scenario/monitors.hpp: every tenth
+// logged row): reference against actual for the six feedback signals (like the paper's
+// Figs. 7-12), and the rotor speeds.
 
 #include <filesystem>
 #include <span>
 #include <string>
-#include <vector>
 
 #include "apps/plot.hpp"
-#include "engine/scenario.hpp"
-#include "engine/sim.hpp"
+#include "quadsim/engine/recorder.hpp"
+#include "quadsim/scenario/kinds.hpp"
 
 namespace quadsim {
 
-// One signal of the log (every plot_every-th row): the reference (dashed) or the actual value.
-PlotSeries signal_plot_series(std::span<const LogRow> log, TrackedSignal signal, bool reference, std::string title);
+// One signal of the rows: the reference (dashed) or the actual value.
+PlotSeries signal_plot_series(std::span<const LogRow> rows, TrackedSignal signal, bool reference, std::string title);
+
+// The smallest span of a tracking plot's axis: 1 cm for positions, 0.01 rad for angles.
+double min_tracking_span(TrackedSignal signal);
 
 // rotors.png: w1..w4 over time.
-void plot_rotor_speeds(const std::string& title, std::span<const LogRow> log, const std::filesystem::path& png);
+void plot_rotor_speeds(const std::string& title, std::span<const LogRow> rows, const std::filesystem::path& png);
 
 // tracking.png (x, y, z, phi, theta, psi against their references) and rotors.png in dir.
-void plot_flight(const std::string& name, std::span<const LogRow> log, const std::filesystem::path& dir);
+void plot_flight(const std::string& name, std::span<const LogRow> rows, const std::filesystem::path& dir);
 
 }  // namespace quadsim

@@ -8,11 +8,11 @@
 #include <fstream>
 #include <iostream>
 
-#include "models/euler_lagrange.hpp"
-#include "models/hover_linear.hpp"
-#include "models/newton_euler.hpp"
-#include "models/quasi_lpv.hpp"
-#include "models/rk4.hpp"
+#include "quadsim/models/euler_lagrange.hpp"
+#include "quadsim/models/hover_linear.hpp"
+#include "quadsim/models/newton_euler.hpp"
+#include "quadsim/models/quasi_lpv.hpp"
+#include "quadsim/models/rk4.hpp"
 
 namespace {
 

@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "apps/flight_plots.hpp"
-#include "apps/flight_video.hpp"
-#include "apps/json_writer.hpp"
-#include "apps/suite.hpp"
-#include "controllers/fuzzy_controller.hpp"
+#include "quadsim/controllers/fuzzy_controller.hpp"
+#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/json_output.hpp"
+#include "quadsim/scenario/names.hpp"
+#include "quadsim/scenario/suite.hpp"
+#include "quadsim/scenario/video_recorder.hpp"
 
 namespace quadsim {
 
@@ -61,7 +63,7 @@ struct VariantName {
   const char* suffix;  // appended to the scenario name, for runs/NAME
 };
 
-VariantName name_of(Variant v) {
+VariantName variant_name(Variant v) {
   switch (v) {
     case Variant::nominal:
       return {"nominal", ""};
@@ -77,7 +79,7 @@ VariantName name_of(Variant v) {
   return {"?", ""};
 }
 
-const char* to_string(Variant v) { return name_of(v).label; }
+const char* label(Variant v) { return variant_name(v).label; }
 
 struct RunKey {
   const StudyCase* study;
@@ -105,44 +107,51 @@ Expectation robust_steady_state(TrackedSignal signal) {
   bound.signal = signal;
   bound.metric = MetricKind::steady_state_error;
   bound.max = kRobustSteadyStateError_m;
-  return {bound, std::string("steady_state_error of ") + to_string(signal) + " <= 0.05"};
+  return {bound, "steady_state_error of " + std::string(name_of(signal)) + " <= 0.05"};
 }
 
-Scenario variant_of(const Scenario& nominal, const StudyCase& study, Variant v) {
-  Scenario s = nominal;
-  s.name += name_of(v).suffix;
-  s.expectations = {robust_steady_state(study.signal)};
+// A variant is the nominal file with a few values replaced, validated as the file is.
+std::vector<Override> overrides_of(const Scenario& nominal, Variant v) {
+  const std::string origin = std::string("quadsim paper (") + label(v) + ")";
+  std::vector<Override> o{{"name", nominal.name + variant_name(v).suffix, origin}};
   switch (v) {
     case Variant::noise:
-      s.sim.sensors.noise = true;
-      s.sim.measurement = MeasurementSource::sensors;
+      o.push_back({"sensors.noise", "true", origin});
+      o.push_back({"sensors.measurement", "sensors", origin});
       break;
     case Variant::mass_low:
-      s.controller.mass_error = -0.2;
+      o.push_back({"controller.mass_error", "-0.2", origin});
       break;
     case Variant::mass_high:
-      s.controller.mass_error = 0.2;
+      o.push_back({"controller.mass_error", "0.2", origin});
       break;
     case Variant::analytical:
-      s.sim.backend = Backend::analytical;
-      s.expectations.clear();  // judged by agreement with Bullet instead
+      o.push_back({"backend", "analytical", origin});
       break;
     case Variant::nominal:
       break;
   }
+  return o;
+}
+
+Scenario variant_of(const fs::path& file, const Scenario& nominal, const StudyCase& study, Variant v) {
+  Scenario s = load_scenario(file, {overrides_of(nominal, v)});
+  // Judged by agreement with Bullet instead, on the analytical backend.
+  s.expectations.clear();
+  if (v != Variant::analytical) s.expectations = {robust_steady_state(study.signal)};
   return s;
 }
 
 void add_runs(const PaperOptions& options, std::vector<Scenario>& scenarios, std::vector<RunKey>& keys) {
   for (const StudyCase& study : kCases) {
     for (ControllerKind c : kControllers) {
-      const fs::path file = options.scenario_dir / (std::string(study.stem) + "_" + to_string(c) + ".yaml");
+      const fs::path file = options.scenario_dir / (std::string(study.stem) + "_" + std::string(name_of(c)) + ".yaml");
       const Scenario nominal = load_scenario(file);
       scenarios.push_back(nominal);
       keys.push_back({&study, c, Variant::nominal});
       if (!study.step) continue;
       for (Variant v : kVariants) {
-        scenarios.push_back(variant_of(nominal, study, v));
+        scenarios.push_back(variant_of(file, nominal, study, v));
         keys.push_back({&study, c, v});
       }
     }
@@ -151,29 +160,53 @@ void add_runs(const PaperOptions& options, std::vector<Scenario>& scenarios, std
 
 // --- Metrics --------------------------------------------------------------------------
 
-// Control effort is what the rotors actually produced, U = M w^2 (models/mixer.hpp), not
-// the command: a saturated command would otherwise count effort that was never spent.
-CaseMetrics case_metrics(const StudyCase& study, const RunReport& report, const AirframeParams& airframe,
-                         double hover_thrust_N) {
-  const SignalSeries s = signal_series(report.log, study.signal);
-  CaseMetrics m;
-  double begin_s = kSineWindowBegin_s, end_s = kSineWindowEnd_s;
-  if (study.step) {
-    m.step = step_metrics(s.t_s, s.reference, s.actual);
-    begin_s = m.step->t_step_s;
-    end_s = s.t_s.back();
+// One run's numbers on its case's signal, as the run goes. Control effort is what the
+// rotors actually produced, U = M w^2 (models/mixer.hpp), not the command: a saturated
+// command would otherwise count effort that was never spent.
+class CaseMonitor final : public RowSink {
+ public:
+  CaseMonitor(const StudyCase& study, const Scenario& s)
+      : study_(study),
+        M_(allocation_matrix(s.model->config.vehicles.front().airframe)),
+        hover_thrust_N_(s.model->config.vehicles.front().airframe.mass_kg * -s.model->config.world.g_W_m_s2.z()),
+        step_(set_point(final_reference(s, 0), study.signal)) {
+    if (!study.step) start(kSineWindowBegin_s, kSineWindowEnd_s);
   }
-  m.tracking = tracking_metrics(s.t_s, s.reference, s.actual, begin_s, end_s);
-  std::vector<double> t_s;
-  std::vector<ControlInput> U;
-  const Eigen::Matrix4d M = allocation_matrix(airframe);
-  for (const LogRow& row : report.log) {
-    t_s.push_back(row.t_s);
-    U.push_back(M * row.w_rad_s.cwiseAbs2());
+
+  void on_row(int, const LogRow& row) override {
+    const SignalSample x = signal_sample(row, study_.signal);
+    if (study_.step) {
+      step_.add(x.t_s, x.reference, x.actual);
+      // S1-S3: tracking and effort from the step to the end.
+      if (!tracking_ && step_.step_time_s()) start(*step_.step_time_s(), kInfinity);
+    }
+    if (!tracking_) return;
+    tracking_->add(x.t_s, x.reference, x.actual);
+    effort_->add(x.t_s, M_ * row.w_rad_s.cwiseAbs2());
   }
-  m.effort = control_effort(t_s, U, hover_thrust_N, begin_s, end_s);
-  return m;
-}
+
+  CaseMetrics result() const {
+    CaseMetrics m;
+    if (study_.step) m.step = step_.result();
+    m.tracking = tracking_->result();
+    m.effort = effort_->result();
+    return m;
+  }
+
+ private:
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  void start(double begin_s, double end_s) {
+    tracking_.emplace(begin_s, end_s);
+    effort_.emplace(hover_thrust_N_, begin_s, end_s);
+  }
+
+  const StudyCase& study_;
+  Eigen::Matrix4d M_;
+  double hover_thrust_N_;
+  StepAccumulator step_;
+  std::optional<TrackingAccumulator> tracking_;
+  std::optional<EffortAccumulator> effort_;
+};
 
 const StudyRun* find_run(const std::vector<StudyRun>& runs, const StudyCase& study, ControllerKind c, Variant v) {
   for (const StudyRun& r : runs) {
@@ -267,61 +300,48 @@ struct Study {
   bool all_specifications_hold = true;
 };
 
-void write_metrics_json(JsonWriter& j, const CaseMetrics& m) {
-  j.begin_object();
+Json metrics_json(const CaseMetrics& m) {
+  Json j = Json::object();
   if (m.step) {
-    j.member("rise_time_s", m.step->rise_time_s)
-        .member("settling_time_s", m.step->settling_time_s)
-        .member("overshoot_percent", m.step->overshoot_percent)
-        .member("steady_state_error", m.step->steady_state_error);
+    j["rise_time_s"] = m.step->rise_time_s;
+    j["settling_time_s"] = m.step->settling_time_s;
+    j["overshoot_percent"] = m.step->overshoot_percent;
+    j["steady_state_error"] = m.step->steady_state_error;
   }
-  j.member("rms_error", m.tracking.rms_error)
-      .member("max_error", m.tracking.max_error)
-      .member("thrust_effort_rms_N", m.effort.thrust_rms_N)
-      .member("torque_effort_rms_Nm", m.effort.torque_rms_Nm);
-  j.end_object();
+  j["rms_error"] = m.tracking.rms_error;
+  j["max_error"] = m.tracking.max_error;
+  j["thrust_effort_rms_N"] = m.effort.thrust_rms_N;
+  j["torque_effort_rms_Nm"] = m.effort.torque_rms_Nm;
+  return j;
 }
 
 void write_report_json(const Study& study, const fs::path& file) {
-  std::ofstream out(file);
-  JsonWriter j(out);
-  j.begin_object();
-  j.member("all_specifications_hold", study.all_specifications_hold);
-  j.key("runs").begin_array();
+  Json runs = Json::array(), agreement = Json::array(), claims = Json::array();
   for (const StudyRun& r : study.runs) {
-    j.begin_object()
-        .member("scenario", r.key.study->id)
-        .member("name", r.report.name)
-        .member("controller", to_string(r.key.controller))
-        .member("variant", to_string(r.key.variant))
-        .member("backend", r.report.backend == Backend::bullet ? "bullet" : "analytical")
-        .member("status", to_string(r.report.outcome))
-        .member("specification_holds", passed(r));
-    j.key("metrics");
-    write_metrics_json(j, r.metrics);
-    j.end_object();
+    runs.push_back({{"scenario", r.key.study->id},
+                    {"name", r.report.name},
+                    {"controller", name_of(r.key.controller)},
+                    {"variant", label(r.key.variant)},
+                    {"backend", name_of(r.report.backend)},
+                    {"status", name_of(r.report.outcome)},
+                    {"specification_holds", passed(r)},
+                    {"metrics", metrics_json(r.metrics)}});
   }
-  j.end_array();
-  j.key("agreement").begin_array();
   for (const Agreement& a : study.agreement) {
-    j.begin_object()
-        .member("scenario", a.study->id)
-        .member("controller", to_string(a.controller))
-        .member("metric", a.metric)
-        .member("bullet", a.bullet)
-        .member("analytical", a.analytical)
-        .member("agrees", a.agrees)
-        .end_object();
+    agreement.push_back({{"scenario", a.study->id},
+                         {"controller", name_of(a.controller)},
+                         {"metric", a.metric},
+                         {"bullet", a.bullet},
+                         {"analytical", a.analytical},
+                         {"agrees", a.agrees}});
   }
-  j.end_array();
-  j.key("claims").begin_array();
-  for (const Claim& c : study.claims) {
-    j.begin_object().member("claim", c.text).member("holds", c.holds).member("evidence", c.evidence).end_object();
-  }
-  j.end_array();
-  j.end_object();
-  out << '\n';
-  if (!out) throw OutputError("cannot write " + file.string());
+  for (const Claim& c : study.claims)
+    claims.push_back({{"claim", c.text}, {"holds", c.holds}, {"evidence", c.evidence}});
+  write_json_file({{"all_specifications_hold", study.all_specifications_hold},
+                   {"runs", runs},
+                   {"agreement", agreement},
+                   {"claims", claims}},
+                  file);
 }
 
 std::string yes_no(bool b) { return b ? "yes" : "**no**"; }
@@ -335,7 +355,7 @@ void write_step_table(std::ostream& md, const Study& study) {
   for (const StudyRun& r : study.runs) {
     if (!r.key.study->step || r.key.variant != Variant::nominal) continue;
     const CaseMetrics& m = r.metrics;
-    md << "| " << r.key.study->id << " | " << to_string(r.key.controller) << " | " << fmt(m.step->rise_time_s) << " | "
+    md << "| " << r.key.study->id << " | " << name_of(r.key.controller) << " | " << fmt(m.step->rise_time_s) << " | "
        << fmt(m.step->settling_time_s) << " | " << fmt(m.step->overshoot_percent) << " | "
        << fmt(m.step->steady_state_error) << " | " << fmt(m.tracking.rms_error) << " | " << fmt(m.tracking.max_error)
        << " | " << fmt(m.effort.thrust_rms_N) << " | " << fmt(m.effort.torque_rms_Nm) << " | " << yes_no(passed(r))
@@ -351,7 +371,7 @@ void write_sine_table(std::ostream& md, const Study& study) {
      << "|---|---|---|---|---|---|\n";
   for (const StudyRun& r : study.runs) {
     if (r.key.study->step) continue;
-    md << "| " << r.key.study->id << " | " << to_string(r.key.controller) << " | " << fmt(r.metrics.tracking.rms_error)
+    md << "| " << r.key.study->id << " | " << name_of(r.key.controller) << " | " << fmt(r.metrics.tracking.rms_error)
        << " | " << fmt(r.metrics.tracking.max_error) << " | " << fmt(r.metrics.effort.torque_rms_Nm) << " | "
        << yes_no(passed(r)) << " |\n";
   }
@@ -363,7 +383,7 @@ void write_robustness_table(std::ostream& md, const Study& study) {
      << "| scenario | controller | variant | steady-state error [m] | holds |\n|---|---|---|---|---|\n";
   for (const StudyRun& r : study.runs) {
     if (r.key.variant == Variant::nominal || r.key.variant == Variant::analytical) continue;
-    md << "| " << r.key.study->id << " | " << to_string(r.key.controller) << " | " << to_string(r.key.variant) << " | "
+    md << "| " << r.key.study->id << " | " << name_of(r.key.controller) << " | " << label(r.key.variant) << " | "
        << fmt(r.metrics.step->steady_state_error) << " | " << yes_no(passed(r)) << " |\n";
   }
 }
@@ -374,7 +394,7 @@ void write_agreement_table(std::ostream& md, const Study& study) {
         "its resolution (0.01 s, 0.1 %, 1 mm) when both are near zero.\n\n"
      << "| scenario | controller | metric | Bullet | analytical | agrees |\n|---|---|---|---|---|---|\n";
   for (const Agreement& a : study.agreement) {
-    md << "| " << a.study->id << " | " << to_string(a.controller) << " | " << a.metric << " | " << fmt(a.bullet, 4)
+    md << "| " << a.study->id << " | " << name_of(a.controller) << " | " << a.metric << " | " << fmt(a.bullet, 4)
        << " | " << fmt(a.analytical, 4) << " | " << yes_no(a.agrees) << " |\n";
   }
 }
@@ -399,15 +419,18 @@ void write_report_md(const Study& study, const fs::path& file) {
 
 // --- Plots ----------------------------------------------------------------------------
 
+std::span<const LogRow> trace_of(const StudyRun& r) { return r.report.vehicles.front().trace; }
+
 void plot_case(const Study& study, const StudyCase& c, const fs::path& dir) {
   const StudyRun& pd = *find_run(study.runs, c, ControllerKind::pd, Variant::nominal);
   const StudyRun& fz = *find_run(study.runs, c, ControllerKind::fuzzy, Variant::nominal);
   PlotPanel panel{c.y_label,
-                  {signal_plot_series(pd.report.log, c.signal, true, "reference"),
-                   signal_plot_series(pd.report.log, c.signal, false, "PD"),
-                   signal_plot_series(fz.report.log, c.signal, false, "fuzzy")}};
+                  {signal_plot_series(trace_of(pd), c.signal, true, "reference"),
+                   signal_plot_series(trace_of(pd), c.signal, false, "PD"),
+                   signal_plot_series(trace_of(fz), c.signal, false, "fuzzy")},
+                  min_tracking_span(c.signal)};
   Figure f;
-  f.title = std::string(c.id) + " (paper Fig. " + std::to_string(c.figure) + "): " + to_string(c.signal) +
+  f.title = std::string(c.id) + " (paper Fig. " + std::to_string(c.figure) + "): " + std::string(name_of(c.signal)) +
             " tracking, Bullet backend";
   f.panels = {panel};
   render_figure(f, dir / (std::string(c.stem) + ".png"));
@@ -437,25 +460,26 @@ void write_fuzzy_surface(const fs::path& dir) {
 }
 
 void write_plots(const Study& study, const fs::path& dir) {
-  fs::create_directories(dir);
+  create_output_directory(dir);
   write_fuzzy_surface(dir);
   for (const StudyCase& c : kCases) plot_case(study, c, dir);
   const StudyRun& s2 = *find_run(study.runs, kCases[1], ControllerKind::pd, Variant::nominal);
-  plot_rotor_speeds(s2.report.name + ": rotor speeds", s2.report.log, dir / "s2_x_pd_rotors.png");
+  plot_rotor_speeds(s2.report.name + ": rotor speeds", trace_of(s2), dir / "s2_x_pd_rotors.png");
 }
 
 // --- Video ----------------------------------------------------------------------------
 
 void write_video(const PaperOptions& options, const fs::path& file, std::ostream& log) {
   const Scenario s2 = load_scenario(options.scenario_dir / "s2_x_pd.yaml");
-  const SimModel model = make_model(s2.sim);
-  FlightVideoOptions video;
+  VideoOptions video;
+  video.camera = load_camera_preset(asset_path("cameras/chase_720p.yaml"));
   video.scenario_name = s2.name;
   video.controller_name = "PD";
-  FlightVideo film(model, file, video);
+  video.end_s = s2.duration_s;
+  VideoRecorder film(*s2.model, file, video);
   RunRequest request;
   request.stop_flag = options.stop_flag;
-  request.on_tick = [&](const SimData& data) { film.observe(data); };
+  request.observers = {&film};
   run_scenario(s2, request);
   film.close();
   log << "paper: video " << file.string() << " (" << film.frames() << " frames)\n";
@@ -467,16 +491,17 @@ int run_paper_study(const PaperOptions& options, std::ostream& log) {
   std::vector<Scenario> scenarios;
   std::vector<RunKey> keys;
   add_runs(options, scenarios, keys);
-  std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  if (ec) throw OutputError("cannot create output directory " + options.out_dir.string() + ": " + ec.message());
+  create_output_directory(options.out_dir);
   log << "paper: " << scenarios.size() << " runs on " << options.jobs << " thread(s)\n";
 
+  std::vector<CaseMonitor> monitors;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) monitors.emplace_back(*keys[i].study, scenarios[i]);
   SuiteOptions suite;
   suite.jobs = options.jobs;
   suite.out_dir = options.out_dir / "runs";
   suite.stop_flag = options.stop_flag;
-  suite.keep_log_every = 1;
+  suite.trace = true;
+  suite.prepare = [&](std::size_t i, RunRequest& request) { request.row_sinks.push_back(&monitors[i]); };
   std::vector<SuiteEntry> entries = run_suite(scenarios, suite);
 
   Study study;
@@ -484,10 +509,7 @@ int run_paper_study(const PaperOptions& options, std::ostream& log) {
     if (!entries[i].report) throw std::runtime_error(entries[i].file.string() + ": " + entries[i].error);
     RunReport& report = *entries[i].report;
     if (report.outcome == Outcome::interrupted) return exit_code(Outcome::interrupted);
-    const AirframeParams& airframe = scenarios[i].sim.airframe;
-    const double hover_thrust_N = airframe.mass_kg * -scenarios[i].sim.world.g_W_m_s2.z();
-    const CaseMetrics metrics = case_metrics(*keys[i].study, report, airframe, hover_thrust_N);
-    study.runs.push_back({keys[i], std::move(report), metrics});
+    study.runs.push_back({keys[i], std::move(report), monitors[i].result()});
   }
   study.agreement = agreements(study.runs);
   study.claims = claims(study.runs);

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <ostream>
 
-#include "engine/mesh.hpp"
+#include "quadsim/world/assets.hpp"
 
 namespace quadsim {
 

@@ -4,8 +4,10 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 extern char** environ;
@@ -50,7 +52,33 @@ std::string data_block(const std::string& name, const PlotSeries& s) {
   return out + "EOD\n";
 }
 
-std::string script(const Figure& f, const std::filesystem::path& png) {
+// The terminal for the image's extension, without gnuplot's enhanced text mode (which
+// would read _ ^ { } @ & in names as markup).
+std::string terminal(const std::filesystem::path& image, int width_px, int height_px) {
+  std::ostringstream out;
+  out << "set terminal " << (image.extension() == ".svg" ? "svg" : "pngcairo") << " noenhanced size " << width_px << ","
+      << height_px << " font 'DejaVu Sans,10'\n"
+      << "set output " << quoted(image.string()) << "\n";
+  return out.str();
+}
+
+// "set yrange [...]" to at least min_span around the middle of the panel's data, else
+// autoscaling.
+std::string y_range(const PlotPanel& panel) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const PlotSeries& s : panel.series) {
+    for (double y : s.y) lo = std::min(lo, y), hi = std::max(hi, y);
+  }
+  if (!(panel.min_span > 0.0) || !(hi >= lo) || hi - lo >= panel.min_span) return "set autoscale y\n";
+  const double middle = 0.5 * (lo + hi);
+  std::string out = "set yrange [";
+  append_shortest(out, middle - 0.5 * panel.min_span);
+  out += ':';
+  append_shortest(out, middle + 0.5 * panel.min_span);
+  return out + "]\n";
+}
+
+std::string script(const Figure& f, const std::filesystem::path& image) {
   std::ostringstream gp;
   const int height_px = f.panel_height_px * static_cast<int>(f.panels.size());
   for (std::size_t p = 0; p < f.panels.size(); ++p) {
@@ -58,13 +86,11 @@ std::string script(const Figure& f, const std::filesystem::path& png) {
       gp << data_block(block_name(p, s), f.panels[p].series[s]);
     }
   }
-  gp << "set terminal pngcairo size " << f.width_px << "," << height_px << " font 'DejaVu Sans,10'\n"
-     << "set output " << quoted(png.string()) << "\n"
-     << "set grid\nset key top right\n"
+  gp << terminal(image, f.width_px, height_px) << "set grid\nset key top right\n"
      << "set multiplot layout " << f.panels.size() << ",1 title " << quoted(f.title) << "\n";
   for (std::size_t p = 0; p < f.panels.size(); ++p) {
     const PlotPanel& panel = f.panels[p];
-    gp << "set ylabel " << quoted(panel.y_label) << "\n"
+    gp << y_range(panel) << "set ylabel " << quoted(panel.y_label) << "\n"
        << "set xlabel " << quoted(p + 1 == f.panels.size() ? f.x_label : "") << "\n"
        << "plot ";
     for (std::size_t s = 0; s < panel.series.size(); ++s) {
@@ -78,7 +104,7 @@ std::string script(const Figure& f, const std::filesystem::path& png) {
   return gp.str();
 }
 
-std::string surface_script(const SurfaceFigure& f, const std::filesystem::path& png) {
+std::string surface_script(const SurfaceFigure& f, const std::filesystem::path& image) {
   std::ostringstream gp;
   gp << "$surface << EOD\n";
   std::string line;
@@ -94,10 +120,9 @@ std::string surface_script(const SurfaceFigure& f, const std::filesystem::path& 
     gp << '\n';  // gnuplot's grid scans are separated by blank lines
   }
   gp << "EOD\n"
-     << "set terminal pngcairo size " << f.width_px << "," << f.height_px << " font 'DejaVu Sans,10'\n"
-     << "set output " << quoted(png.string()) << "\n"
-     << "set title " << quoted(f.title) << "\nset xlabel " << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label)
-     << "\nset zlabel " << quoted(f.z_label) << " rotate parallel\n"
+     << terminal(image, f.width_px, f.height_px) << "set title " << quoted(f.title) << "\nset xlabel "
+     << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label) << "\nset zlabel " << quoted(f.z_label)
+     << " rotate parallel\n"
      << "set ticslevel 0\nset pm3d depthorder border lc 'black' lw 0.3\nset view 55, 35\nset palette rgb 33,13,10\n"
      << "splot $surface using 1:2:3 with pm3d notitle\n";
   return gp.str();
@@ -122,8 +147,8 @@ int run_gnuplot(const std::filesystem::path& script_file, const std::filesystem:
   return WEXITSTATUS(status);
 }
 
-void render_script(const std::string& text, const std::filesystem::path& png) {
-  std::filesystem::path script_file = png;
+void render_script(const std::string& text, const std::filesystem::path& image) {
+  std::filesystem::path script_file = image;
   script_file.replace_extension(".gp");
   {
     std::ofstream out(script_file);
@@ -133,7 +158,7 @@ void render_script(const std::string& text, const std::filesystem::path& png) {
   std::filesystem::path log = script_file;
   log += ".log";
   const int status = run_gnuplot(script_file, log);
-  if (status < 0) throw PlotError("cannot run gnuplot for " + png.string() + " (is gnuplot installed?)");
+  if (status < 0) throw PlotError("cannot run gnuplot for " + image.string() + " (is gnuplot installed?)");
   if (status != 0) {
     throw PlotError("gnuplot failed on " + script_file.string() + " (exit " + std::to_string(status) + ", see " +
                     log.string() + ")");
@@ -143,10 +168,12 @@ void render_script(const std::string& text, const std::filesystem::path& png) {
 
 }  // namespace
 
-void render_figure(const Figure& figure, const std::filesystem::path& png) { render_script(script(figure, png), png); }
+void render_figure(const Figure& figure, const std::filesystem::path& image) {
+  render_script(script(figure, image), image);
+}
 
-void render_surface(const SurfaceFigure& figure, const std::filesystem::path& png) {
-  render_script(surface_script(figure, png), png);
+void render_surface(const SurfaceFigure& figure, const std::filesystem::path& image) {
+  render_script(surface_script(figure, image), image);
 }
 
 }  // namespace quadsim

@@ -25,6 +25,9 @@ struct PlotSeries {
 struct PlotPanel {
   std::string y_label;
   std::vector<PlotSeries> series;
+  // The y axis spans at least this much around the data's middle, in the axis' unit, so
+  // that rounding noise on a held value does not look like a manoeuvre; 0: autoscale.
+  double min_span = 0.0;
 };
 
 struct Figure {
@@ -44,9 +47,11 @@ struct SurfaceFigure {
   int height_px = 700;
 };
 
-// Writes <png without extension>.gp and renders <png> with gnuplot. Throws PlotError
-// naming the file if the script cannot be written, gnuplot is missing, or it fails.
-void render_figure(const Figure& figure, const std::filesystem::path& png);
-void render_surface(const SurfaceFigure& figure, const std::filesystem::path& png);
+// Writes <image without extension>.gp and renders the image with gnuplot: PNG, or SVG if
+// the file ends in .svg. Every title, label and key is shown as written (no gnuplot
+// "enhanced text": s2_x_pd is not "s2" with a subscript). Throws PlotError naming the
+// file if the script cannot be written, gnuplot is missing, or it fails.
+void render_figure(const Figure& figure, const std::filesystem::path& image);
+void render_surface(const SurfaceFigure& figure, const std::filesystem::path& image);
 
 }  // namespace quadsim

@@ -1,11 +1,14 @@
 // quadsim: the command line. `run` flies one scenario and writes its telemetry and
-// summary; `check` runs scenario files and folders as a test suite.
+// summary; `check` runs scenario files and folders as a test suite; `compare` sets the
+// Bullet backend against the analytical model; `paper` is the paper's study. Everything
+// but the console lives in the libraries below apps/.
 //
 // Exit codes: 0 ok, 1 failed expectations, 2 bad input, 3 diverged, 130 interrupted.
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <set>
@@ -13,12 +16,13 @@
 
 #include "apps/compare.hpp"
 #include "apps/flight_plots.hpp"
-#include "apps/flight_video.hpp"
 #include "apps/paper.hpp"
 #include "apps/progress.hpp"
-#include "apps/run_scenario.hpp"
-#include "apps/suite.hpp"
-#include "engine/scenario.hpp"
+#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/names.hpp"
+#include "quadsim/scenario/run.hpp"
+#include "quadsim/scenario/suite.hpp"
+#include "quadsim/scenario/video_recorder.hpp"
 
 namespace quadsim {
 
@@ -38,20 +42,55 @@ extern "C" void on_sigint(int) {
   std::signal(SIGINT, SIG_DFL);
 }
 
+// Options that replace values of a scenario: validated like the file's own values, and an
+// error in one names the option.
+struct ScenarioOptions {
+  std::optional<std::string> backend, controller;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;  // KEY=VALUE
+
+  LoadOptions load_options() const {
+    LoadOptions o;
+    if (backend) o.overrides.push_back({"backend", *backend, "command line --backend " + *backend});
+    if (seed) o.overrides.push_back({"seed", std::to_string(*seed), "command line --seed " + std::to_string(*seed)});
+    if (controller) {
+      o.overrides.push_back({"controller", "{type: " + *controller + "}", "command line --controller " + *controller});
+    }
+    for (const std::string& set : sets) {
+      const std::size_t eq = set.find('=');
+      o.overrides.push_back(
+          {set.substr(0, eq), eq == std::string::npos ? "" : set.substr(eq + 1), "command line --set " + set});
+    }
+    return o;
+  }
+
+  void add_to(CLI::App& app) {
+    app.add_option("--backend", backend, "Physics backend, replacing the file's")
+        ->check(CLI::IsMember(
+            std::vector<std::string>(EnumNames<Backend>::names.begin(), EnumNames<Backend>::names.end())));
+    app.add_option("--controller", controller, "Controller, replacing the file's (with its default config)")
+        ->check(CLI::IsMember({"pd", "fuzzy"}));
+    app.add_option("--seed", seed, "Sensor-noise seed, replacing the file's")->type_name("N");
+    app.add_option("--set", sets,
+                   "Replace one value: KEY is a key path (airframe.mass_kg, initial.p_W_m[2]), VALUE YAML")
+        ->type_name("KEY=VALUE");
+  }
+};
+
 struct RunArgs {
   fs::path scenario;
   std::optional<fs::path> out_dir;
-  std::optional<std::string> backend, controller;
-  std::optional<std::uint64_t> seed;
+  ScenarioOptions options;
   bool quiet = false;
   bool video = false;
   bool no_plots = false;
-  fs::path camera = asset_path("cameras/chase_720p.yaml");
+  std::optional<fs::path> camera;
 };
 
 struct CompareArgs {
   fs::path scenario;
   std::optional<fs::path> out_dir;
+  ScenarioOptions options;
   bool no_plots = false;
 };
 
@@ -66,22 +105,12 @@ struct CheckArgs {
   std::vector<fs::path> paths;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::optional<fs::path> junit, out_dir;
+  ScenarioOptions options;
   bool quiet = false;
 };
 
-// Command-line choices replace the file's; a different controller kind uses its default config.
-void apply_overrides(const RunArgs& args, Scenario& s) {
-  if (args.backend) s.sim.backend = *args.backend == "bullet" ? Backend::bullet : Backend::analytical;
-  if (args.seed) s.sim.seed = *args.seed;
-  if (args.controller) {
-    const ControllerKind kind = *args.controller == "pd" ? ControllerKind::pd : ControllerKind::fuzzy;
-    if (kind != s.controller.kind) s.controller.config_file.clear();
-    s.controller.kind = kind;
-  }
-}
-
 void print_report(const RunReport& r, const fs::path& out_dir, const RunArgs& args) {
-  std::cout << r.name << ": " << to_string(r.outcome) << " (" << r.sim_time_s << " s simulated in " << r.wall_time_s
+  std::cout << r.name << ": " << name_of(r.outcome) << " (" << r.sim_time_s << " s simulated in " << r.wall_time_s
             << " s, " << r.real_time_factor << "x real time)\n";
   for (const ExpectationResult& e : r.expectations) {
     std::cout << "  " << (e.passed ? "PASS  " : "FAIL  ") << e.label << ": " << e.detail << '\n';
@@ -90,29 +119,31 @@ void print_report(const RunReport& r, const fs::path& out_dir, const RunArgs& ar
             << (args.no_plots ? "" : ", tracking.png, rotors.png") << (args.video ? ", flight.mp4" : "") << "\n";
 }
 
+std::unique_ptr<VideoRecorder> open_video(const RunArgs& args, const Scenario& s, const fs::path& out_dir) {
+  if (!args.video) return nullptr;
+  VideoOptions video;
+  video.camera = load_camera_preset(args.camera.value_or(asset_path("cameras/chase_720p.yaml")));
+  video.scenario_name = s.name;
+  video.controller_name = std::string(name_of(s.pilots.front().controller.kind));
+  video.end_s = s.duration_s;
+  create_output_directory(out_dir);
+  return std::make_unique<VideoRecorder>(*s.model, out_dir / "flight.mp4", std::move(video));
+}
+
 int run_command(const RunArgs& args) {
-  Scenario s = load_scenario(args.scenario);
-  apply_overrides(args, s);
+  const Scenario s = load_scenario(args.scenario, args.options.load_options());
   const fs::path out_dir = args.out_dir.value_or(fs::path("quadsim-out") / s.name);
-  std::optional<FlightVideo> film;
-  RunRequest request{out_dir, &g_stop_requested, {}, {}, args.no_plots ? 0 : 1};
-  if (args.video) {
-    FlightVideoOptions video;
-    video.camera_preset = args.camera;
-    video.scenario_name = s.name;
-    video.controller_name = to_string(s.controller.kind);
-    fs::create_directories(out_dir);
-    film.emplace(make_model(s.sim), out_dir / "flight.mp4", video);
-    request.on_tick = [&](const SimData& data) { film->observe(data); };
-  }
+  std::unique_ptr<VideoRecorder> film = open_video(args, s, out_dir);
+  RunRequest request{out_dir, &g_stop_requested, {}, {}, {}, !args.no_plots};
+  if (film) request.observers.push_back(film.get());
   ProgressBar bar(s.name, s.duration_s, !args.quiet);
   request.on_progress = [&](double t_s) { bar.update(t_s); };
   const RunReport r = run_scenario(s, request);
   bar.finish();
   if (film) film->close();  // also for a diverged or interrupted run: the video so far plays
-  if (!args.no_plots) plot_flight(r.name, r.log, out_dir);
+  if (!args.no_plots) plot_flight(r.name, r.vehicles.front().trace, out_dir);
   if (r.outcome == Outcome::diverged || r.outcome == Outcome::interrupted) {
-    std::cerr << r.name << ": " << to_string(r.outcome) << " at t = " << r.status.t_s << " s: " << r.status.detail
+    std::cerr << r.name << ": " << name_of(r.outcome) << " at t = " << r.status.t_s << " s: " << r.status.detail
               << "; telemetry up to then is in " << out_dir.string() << '\n';
   }
   if (!args.quiet) print_report(r, out_dir, args);
@@ -120,13 +151,14 @@ int run_command(const RunArgs& args) {
 }
 
 // Loads every file first: one bad file stops the suite before anything runs.
-std::optional<std::vector<Scenario>> load_suite(const std::vector<fs::path>& files, bool unique_names) {
+std::optional<std::vector<Scenario>> load_suite(const std::vector<fs::path>& files, const LoadOptions& options,
+                                                bool unique_names) {
   std::vector<Scenario> scenarios;
   bool ok = true;
   std::set<std::string> names;
   for (const fs::path& file : files) {
     try {
-      scenarios.push_back(load_scenario(file));
+      scenarios.push_back(load_scenario(file, options));
       if (unique_names && !names.insert(scenarios.back().name).second) {
         std::cerr << file.string() << ": another scenario is also named '" << scenarios.back().name
                   << "'; with --out, names must be unique\n";
@@ -141,16 +173,40 @@ std::optional<std::vector<Scenario>> load_suite(const std::vector<fs::path>& fil
   return scenarios;
 }
 
+// One line per scenario: result, name, expectations passed, and the first problem.
+void print_suite_table(std::ostream& out, const std::vector<SuiteEntry>& entries) {
+  std::size_t name_width = 8;
+  for (const SuiteEntry& e : entries) name_width = std::max(name_width, e.file.string().size());
+  out << std::left << std::setw(12) << "RESULT" << std::setw(static_cast<int>(name_width) + 2) << "SCENARIO"
+      << std::setw(14) << "EXPECTATIONS"
+      << "DETAIL\n";
+  std::size_t passed = 0;
+  for (const SuiteEntry& e : entries) {
+    const std::string word = result_word(e);
+    passed += word == "PASS" ? 1 : 0;
+    std::string counts = "-";
+    if (e.report) {
+      const auto& x = e.report->expectations;
+      counts = std::to_string(std::count_if(x.begin(), x.end(), [](const auto& r) { return r.passed; })) + "/" +
+               std::to_string(x.size());
+    }
+    out << std::setw(12) << word << std::setw(static_cast<int>(name_width) + 2) << e.file.string() << std::setw(14)
+        << counts << first_problem(e) << '\n';
+  }
+  out << passed << " of " << entries.size() << " scenarios passed\n";
+}
+
 int check_command(const CheckArgs& args) {
   const std::vector<fs::path> files = collect_scenario_files(args.paths);
   if (files.empty()) {
     std::cerr << "no scenario files (*.yaml, *.yml) found\n";
     return kBadInput;
   }
-  const auto scenarios = load_suite(files, args.out_dir.has_value());
+  const auto scenarios = load_suite(files, args.options.load_options(), args.out_dir.has_value());
   if (!scenarios) return kBadInput;
   if (args.junit) write_junit(*args.junit, {});  // fails now, not after the runs, if unwritable
-  const std::vector<SuiteEntry> entries = run_suite(*scenarios, {args.jobs, args.out_dir, &g_stop_requested});
+  const std::vector<SuiteEntry> entries =
+      run_suite(*scenarios, {args.jobs, args.out_dir, &g_stop_requested, false, {}});
   if (!args.quiet) print_suite_table(std::cout, entries);
   for (const SuiteEntry& e : entries) {
     if (!e.report) std::cerr << e.file.string() << ": " << e.error << '\n';
@@ -166,15 +222,12 @@ void add_run(CLI::App& app, RunArgs& args) {
       ->type_name("FILE");
   run->add_option("-o,--out", args.out_dir, "Output directory (created if missing) [default: quadsim-out/NAME]")
       ->type_name("DIR");
-  run->add_option("--backend", args.backend, "Physics backend, replacing the file's")
-      ->check(CLI::IsMember({"bullet", "analytical"}));
-  run->add_option("--controller", args.controller, "Controller, replacing the file's (with its default config)")
-      ->check(CLI::IsMember({"pd", "fuzzy"}));
-  run->add_option("--seed", args.seed, "Sensor-noise seed, replacing the file's")->type_name("N");
+  args.options.add_to(*run);
   run->add_flag("-q,--quiet", args.quiet, "No progress bar and no report; errors still go to stderr");
   run->add_flag("--no-plots", args.no_plots, "Skip DIR/tracking.png and DIR/rotors.png (gnuplot)");
   run->add_flag("--video", args.video, "Also render DIR/flight.mp4 (H.264, 30 fps of sim time)");
-  run->add_option("--camera", args.camera, "Camera preset for --video (assets/cameras/*.yaml)")->type_name("FILE");
+  run->add_option("--camera", args.camera, "Camera preset for --video [default: assets/cameras/chase_720p.yaml]")
+      ->type_name("FILE");
   run->footer(
       "Exit codes: 0 ok, 1 failed expectations, 2 bad input, 3 diverged, 130 interrupted (Ctrl-C; the telemetry "
       "written so far is complete).");
@@ -191,6 +244,7 @@ void add_check(CLI::App& app, CheckArgs& args) {
   check->add_option("--junit", args.junit, "Write a JUnit XML report to this file")->type_name("FILE");
   check->add_option("-o,--out", args.out_dir, "Write each scenario's telemetry.csv and summary.json to DIR/NAME")
       ->type_name("DIR");
+  args.options.add_to(*check);
   check->add_flag("-q,--quiet", args.quiet, "No table; errors still go to stderr");
   check->footer(
       "Prints one line per scenario, sorted by path. Results do not depend on -j.\n"
@@ -198,7 +252,7 @@ void add_check(CLI::App& app, CheckArgs& args) {
 }
 
 int compare_subcommand(const CompareArgs& args) {
-  const Scenario s = load_scenario(args.scenario);
+  const Scenario s = load_scenario(args.scenario, args.options.load_options());
   return compare_command(s, args.out_dir.value_or(fs::path("quadsim-out") / (s.name + "-compare")), !args.no_plots,
                          std::cout);
 }
@@ -210,6 +264,7 @@ void add_compare(CLI::App& app, CompareArgs& args) {
       ->type_name("FILE");
   compare->add_option("-o,--out", args.out_dir, "Output directory [default: quadsim-out/NAME-compare]")
       ->type_name("DIR");
+  args.options.add_to(*compare);
   compare->add_flag("--no-plots", args.no_plots, "Skip DIR/deviation.png (gnuplot)");
   compare->footer(
       "Runs the scenario on both backends at its physics rate and at twice it, prints the maximum and RMS "
@@ -250,6 +305,9 @@ int run_cli(int argc, char** argv) {
   CLI::App app{"quadsim: quadcopter flight simulation with Bullet and the analytical model"};
   app.require_subcommand(1);
   app.footer("Run 'quadsim SUBCOMMAND --help' for a subcommand's options. Scenario format: docs/scenarios.md.");
+  std::optional<fs::path> assets;
+  app.add_option("--assets", assets, "The asset folder [default: found beside the program, or $QUADSIM_ASSETS]")
+      ->type_name("DIR");
   RunArgs run_args;
   CheckArgs check_args;
   PaperArgs paper_args;
@@ -266,12 +324,13 @@ int run_cli(int argc, char** argv) {
   }
   std::signal(SIGINT, on_sigint);
   try {
+    if (assets) set_asset_root(*assets);
     if (app.got_subcommand("run")) return run_command(run_args);
     if (app.got_subcommand("paper")) return paper_command(paper_args);
     if (app.got_subcommand("compare")) return compare_subcommand(compare_args);
     return check_command(check_args);
   } catch (const std::exception& e) {
-    // ScenarioError, OutputError, or a config the overrides made invalid: all bad input.
+    // ScenarioError, OutputError, AssetError, a bad camera preset: all bad input.
     std::cerr << e.what() << '\n';
     return kBadInput;
   }

@@ -1,15 +1,16 @@
 # Benchmarks. Each prints its figures and ratios; run them from a Release build.
-# Timing never enters the unit tests.
+# Timing never enters the unit tests. Each rejects options it does not know.
 find_package(benchmark REQUIRED)
+find_package(CLI11 REQUIRED)
 
 add_executable(bench_models bench_models.cpp)
-target_link_libraries(bench_models PRIVATE models benchmark::benchmark)
+target_link_libraries(bench_models PRIVATE quadsim_models benchmark::benchmark)
 
 # render: 720p video and 64x48 camera throughput (plain timing, prints its own figures).
-add_executable(bench_render bench_render.cpp)
-target_link_libraries(bench_render PRIVATE render)
+add_executable(bench_render bench_render.cpp ${PROJECT_SOURCE_DIR}/render/lsan_suppressions.cpp)
+target_link_libraries(bench_render PRIVATE quadsim_scenario CLI11::CLI11)
 
-# engine: (a) bare Bullet, (b) the full tick, their ratio, and (b) with 100 obstacles.
-# (a) calls Bullet directly, so this target links it too.
+# engine: (a) bare Bullet, (b) the full tick with a recorder, (b0) without, (c) 100
+# obstacles. (a) calls Bullet directly, so this target links it too.
 add_executable(bench_engine bench_engine.cpp)
-target_link_libraries(bench_engine PRIVATE engine PkgConfig::BULLET benchmark::benchmark)
+target_link_libraries(bench_engine PRIVATE quadsim_scenario PkgConfig::BULLET benchmark::benchmark)

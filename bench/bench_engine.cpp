@@ -3,14 +3,15 @@
 //       ground and collision configuration, 1 kHz, a constant force applied in the
 //       pre-tick callback;
 //   (b) the full tick: Bullet, force model, motors, every sensor with noise on at its
-//       default rate, the measurement assembler, the PD controller and the mixer each
-//       tick, a 100 Hz log (assets/scenarios/bench/full_tick.yaml);
+//       default rate, the measurement, the PD controller and the mixer each tick
+//       (assets/scenarios/bench/full_tick.yaml), with a 100 Hz recorder attached;
+//   (b0) the same tick with no observer;
 //   (c) (b) with 100 static obstacles.
-// Targets: (b)/(a) <= 1.3 and (b) >= 1e6 ticks/s.
+// Targets: (b) >= 1.1e6 ticks/s; (b)/(a) and (b)/(b0) are printed.
 //
 // (a) steps Bullet directly: it is the baseline the engine's own overhead is measured
 // against, so it must not go through the engine's tick. It builds its shapes and world
-// settings with the backend's own functions (engine/bullet_shapes.hpp), so that it
+// settings with the backend's own functions (engine/detail/bullet_shapes.hpp), so that it
 // cannot drift from the engine's collision configuration.
 
 #include <benchmark/benchmark.h>
@@ -22,10 +23,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/bullet_shapes.hpp"
-#include "engine/mesh.hpp"
-#include "engine/scenario.hpp"
-#include "engine/sim.hpp"
+#include "quadsim/engine/detail/bullet_shapes.hpp"
+#include "quadsim/engine/input.hpp"
+#include "quadsim/engine/recorder.hpp"
+#include "quadsim/scenario/scenario.hpp"
+#include "quadsim/world/mesh.hpp"
 
 namespace {
 
@@ -47,8 +49,8 @@ void BM_BareBullet(benchmark::State& state) {
   const VehicleDesc vehicle;
   const VehicleShape shape = make_vehicle_shape(load_mesh(vehicle.mesh_file, static_cast<float>(vehicle.mesh_scale)),
                                                 vehicle.collision_margin_m);
-  const std::unique_ptr<GroundShape> ground_shape = make_ground_shape(world_desc.ground, *shape.compound);
-  btRigidBody ground(btRigidBody::btRigidBodyConstructionInfo(0.0, nullptr, ground_shape.get()));
+  GroundShape ground_shape(world_desc.ground, ground_reach_m(*shape.compound));
+  btRigidBody ground(btRigidBody::btRigidBodyConstructionInfo(0.0, nullptr, &ground_shape));
   world.addRigidBody(&ground);
 
   const Eigen::Vector3d& I = a.inertia_kg_m2;
@@ -80,48 +82,49 @@ void BM_BareBullet(benchmark::State& state) {
 }
 
 // 100 static obstacles of every primitive kind on a 10 x 10 grid, clear of the vehicle.
-std::vector<Obstacle> obstacle_field() {
-  std::vector<Obstacle> out;
+std::vector<Override> obstacle_field() {
+  const char* shapes[] = {"box", "sphere", "cylinder", "capsule"};
+  std::string list = "[";
   for (int i = 0; i < 100; ++i) {
-    Obstacle o;
-    o.name = "obstacle_" + std::to_string(i);
-    o.p_W_m = {3.0 * (i % 10) - 13.5, 3.0 * (i / 10) - 13.5, 0.5};
-    switch (i % 4) {
-      case 0:
-        o.shape = BoxShape{};
-        break;
-      case 1:
-        o.shape = SphereShape{};
-        break;
-      case 2:
-        o.shape = CylinderShape{};
-        break;
-      default:
-        o.shape = CapsuleShape{};
-        break;
-    }
-    out.push_back(o);
+    list += (i ? ", " : "") + std::string("{name: obstacle_") + std::to_string(i) + ", shape: " + shapes[i % 4] +
+            ", p_W_m: [" + std::to_string(3.0 * (i % 10) - 13.5) + ", " + std::to_string(3.0 * (i / 10) - 13.5) +
+            ", 0.5]}";
   }
-  return out;
+  return {{"world.obstacles", list + "]", "bench_engine (c)"}};
 }
 
-// (b) and (c) fly the scenario file assets/scenarios/bench/full_tick.yaml: the PD every
-// tick on noisy sensors, a 100 Hz log; (c) adds the obstacle field.
-void BM_FullTick(benchmark::State& state) {
-  Scenario scenario = load_scenario(asset_path("scenarios/bench/full_tick.yaml"));
-  if (state.range(0) > 0) scenario.sim.world.obstacles = obstacle_field();
-  const SimModel model = make_model(scenario.sim);
+// Discards the rows: the recorder's own cost (a row per vehicle every tenth tick) is
+// what (b) measures, not a file's.
+class NullSink final : public RowSink {
+ public:
+  void on_row(int, const LogRow& row) override { benchmark::DoNotOptimize(row); }
+};
+
+enum class Logging { none, recorder_100_hz };
+
+// (b), (b0) and (c) fly the scenario file assets/scenarios/bench/full_tick.yaml: the PD
+// every tick on noisy sensors; (c) adds the obstacle field.
+void BM_FullTick(benchmark::State& state, Logging logging, bool obstacles) {
+  const Scenario scenario = load_scenario(asset_path("scenarios/bench/full_tick.yaml"),
+                                          {obstacles ? obstacle_field() : std::vector<Override>{}});
+  const SimModel& model = *scenario.model;
   SimData data(model);
-  InputSource input = make_input_source(scenario);
-  for (auto _ : state) step(model, data, input);
+  std::vector<InputSource> inputs = make_inputs(scenario);
+  NullSink sink;
+  Recorder recorder(scenario.telemetry_decimation, {&sink});
+  if (logging == Logging::recorder_100_hz) attach(model, data, recorder);
+  for (auto _ : state) step(model, data, inputs);
   benchmark::DoNotOptimize(data.state);
   if (data.status.reason != StopReason::none) state.SkipWithError(data.status.detail.c_str());
   state.counters["ticks/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 BENCHMARK(BM_BareBullet)->Name("a_bare_bullet")->MinTime(1.0);
-BENCHMARK(BM_FullTick)->Name("b_full_tick")->Arg(0)->MinTime(1.0);
-BENCHMARK(BM_FullTick)->Name("c_full_tick_100_obstacles")->Arg(100)->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_FullTick, recorder, Logging::recorder_100_hz, false)->Name("b_full_tick_recorder")->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_FullTick, none, Logging::none, false)->Name("b0_full_tick_no_observer")->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_FullTick, obstacles, Logging::recorder_100_hz, true)
+    ->Name("c_full_tick_100_obstacles")
+    ->MinTime(1.0);
 
 // Keeps each benchmark's CPU time per tick (the median with --benchmark_repetitions)
 // for the summary. CPU time, because the machine is shared: wall time counts waiting.
@@ -141,19 +144,25 @@ class SummaryReporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const auto get = [&](const std::string& name) {
     const auto it = reporter.ns_per_tick.find(name);
     return it == reporter.ns_per_tick.end() ? 0.0 : it->second;
   };
-  const double a = get("a_bare_bullet"), b = get("b_full_tick"), c = get("c_full_tick_100_obstacles");
-  if (a > 0.0 && b > 0.0) {
-    std::printf("\nCPU time per tick:\n(a) bare Bullet            %8.1f ns/tick  %10.0f ticks/s\n", a, 1e9 / a);
-    std::printf("(b) full tick              %8.1f ns/tick  %10.0f ticks/s  (target >= 1e6)\n", b, 1e9 / b);
-    if (c > 0.0) std::printf("(c) full tick, 100 obst.   %8.1f ns/tick  %10.0f ticks/s\n", c, 1e9 / c);
-    std::printf("(b)/(a) = %.3f  (target <= 1.3)\n", b / a);
-  }
+  const double a = get("a_bare_bullet"), b = get("b_full_tick_recorder"), b0 = get("b0_full_tick_no_observer"),
+               c = get("c_full_tick_100_obstacles");
+  const auto line = [](const char* label, double ns, const char* note) {
+    if (ns > 0.0) std::printf("%-34s %8.1f ns/tick  %10.0f ticks/s  %s\n", label, ns, 1e9 / ns, note);
+  };
+  std::printf("\nCPU time per tick:\n");
+  line("(a)  bare Bullet", a, "");
+  line("(b)  full tick, 100 Hz recorder", b, "(target >= 1.1e6)");
+  line("(b0) full tick, no observer", b0, "");
+  line("(c)  (b) with 100 obstacles", c, "");
+  if (a > 0.0 && b > 0.0) std::printf("(b)/(a) = %.3f\n", b / a);
+  if (b0 > 0.0 && b > 0.0) std::printf("(b)/(b0) = %.3f  (the recorder's share)\n", b / b0);
   benchmark::Shutdown();
   return 0;
 }

@@ -2,8 +2,8 @@
 // Run: ./build/bench/bench_models
 #include <benchmark/benchmark.h>
 
-#include "models/airframe.hpp"
-#include "models/newton_euler.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/newton_euler.hpp"
 
 namespace {
 

@@ -2,9 +2,10 @@
 //   1. 1280x720 chase-camera video of a 10 s synthetic circle flight at 30 fps:
 //      raw draw rate vs end-to-end (draw, readback, RGB->YUV, H.264), real-time factor, file size;
 //   2. 64x48 RGB + range camera frames per second.
-// Usage: bench_render [output.mp4]   (default /tmp/quadsim_bench_render.mp4)
+// Usage: bench_render [--out FILE.mp4]   (default /tmp/quadsim_bench_render.mp4)
 // Wall-clock timing lives here only; nothing in render/ reads a clock.
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,12 +16,12 @@
 #include <string>
 #include <vector>
 
-#include "render/camera.hpp"
-#include "render/camera_preset.hpp"
-#include "render/frame_clock.hpp"
-#include "render/mp4_writer.hpp"
-#include "render/renderer.hpp"
-#include "render/rotor_spin.hpp"
+#include "quadsim/render/camera.hpp"
+#include "quadsim/render/frame_clock.hpp"
+#include "quadsim/render/mp4_writer.hpp"
+#include "quadsim/render/renderer.hpp"
+#include "quadsim/render/rotor_spin.hpp"
+#include "quadsim/scenario/config_files.hpp"
 
 namespace quadsim {
 namespace {
@@ -197,6 +198,10 @@ void run(const std::string& video_file) {
 }  // namespace quadsim
 
 int main(int argc, char** argv) {
-  quadsim::run(argc > 1 ? argv[1] : "/tmp/quadsim_bench_render.mp4");
+  CLI::App app{"bench_render: video and camera-frame throughput of render/"};
+  std::string video_file = "/tmp/quadsim_bench_render.mp4";
+  app.add_option("--out", video_file, "Where the benchmark video goes")->type_name("FILE.mp4");
+  CLI11_PARSE(app, argc, argv);
+  quadsim::run(video_file);
   return 0;
 }

@@ -1,9 +1,12 @@
-# controllers: PD cascade, Takagi-Sugeno fuzzy inference and rule bases, reference
-# generators and tracking metrics. Pure functions of (reference, measurement, state,
-# config); no Bullet. Configs and rule tables are data in assets/rules/ (yaml-cpp, CSV).
-find_package(yaml-cpp REQUIRED)
-add_library(controllers
-  cascade.cpp filtered_derivative.cpp pd.cpp fuzzy.cpp rule_table.cpp fuzzy_controller.cpp
-  reference.cpp metrics.cpp yaml_config.cpp)
-target_include_directories(controllers PUBLIC ${QUADSIM_ROOT})
-target_link_libraries(controllers PUBLIC models PRIVATE yaml-cpp)
+# controllers: the PD cascade, Takagi-Sugeno fuzzy inference, reference generators and
+# tracking metrics. Pure functions of (reference, measurement, state, config): no Bullet,
+# no files (scenario/ reads the configs and rule tables).
+#
+# controller_interface: the contract between the world and a controller
+# (controllers/interface.hpp). The engine links only this, not the controllers.
+quadsim_add_library(controller_interface INTERFACE)
+target_link_libraries(quadsim_controller_interface INTERFACE quadsim_models)
+
+quadsim_add_library(controllers
+  cascade.cpp filtered_derivative.cpp pd.cpp fuzzy.cpp fuzzy_controller.cpp reference.cpp metrics.cpp)
+target_link_libraries(quadsim_controllers PUBLIC quadsim_controller_interface quadsim_models)

@@ -1,4 +1,4 @@
-#include "controllers/cascade.hpp"
+#include "quadsim/controllers/cascade.hpp"
 
 #include <algorithm>
 #include <cmath>

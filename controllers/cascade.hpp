@@ -7,14 +7,14 @@
 
 #include <Eigen/Core>
 
-#include "controllers/interface.hpp"
-#include "models/mixer.hpp"
+#include "quadsim/controllers/interface.hpp"
+#include "quadsim/models/mixer.hpp"
 
 namespace quadsim {
 
 // What the controller believes about the vehicle (may differ from the airframe, e.g.
 // in the mass-error robustness runs). Set from the believed airframe by
-// pd_config_from_design and load_fuzzy_config.
+// pd_config_from_design and load_fuzzy_config (scenario/config_files.hpp).
 struct VehicleModel {
   double mass_kg = 0.0;        // m [kg]
   double gravity_m_s2 = 9.81;  // |g| [m/s^2]

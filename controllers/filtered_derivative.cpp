@@ -1,4 +1,4 @@
-#include "controllers/filtered_derivative.hpp"
+#include "quadsim/controllers/filtered_derivative.hpp"
 
 namespace quadsim {
 

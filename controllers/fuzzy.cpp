@@ -1,4 +1,4 @@
-#include "controllers/fuzzy.hpp"
+#include "quadsim/controllers/fuzzy.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "controllers/fuzzy_controller.hpp"
+#include "quadsim/controllers/fuzzy_controller.hpp"
 
 #include <array>
 #include <stdexcept>

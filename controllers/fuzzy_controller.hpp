@@ -4,13 +4,12 @@
 // so twelve feedback signals in all, wired as in cascade.hpp. The altitude rule base is
 // the paper's Table 1 (assets/rules/z.csv); rule bases and membership functions are data.
 
-#include <filesystem>
 #include <ostream>
 
-#include "controllers/cascade.hpp"
-#include "controllers/fuzzy.hpp"
-#include "controllers/interface.hpp"
-#include "models/airframe.hpp"
+#include "quadsim/controllers/cascade.hpp"
+#include "quadsim/controllers/fuzzy.hpp"
+#include "quadsim/controllers/interface.hpp"
+#include "quadsim/models/airframe.hpp"
 
 namespace quadsim {
 
@@ -46,12 +45,6 @@ double channel_command(const FuzzyChannel& channel, double error, double feedbac
 
 ControlInput fuzzy_step(const Reference& ref, const FlightMeasurement& meas, FuzzyState& state,
                         const FuzzyConfig& config, double dt_s);
-
-// Reads the controller from YAML (format in assets/rules/fuzzy.yaml and docs/controllers.md);
-// rule-table paths are relative to the YAML file. The airframe's mass becomes the model.
-// Throws std::runtime_error naming the file, and the line where known.
-FuzzyConfig load_fuzzy_config(const std::filesystem::path& yaml_path, const AirframeParams& airframe,
-                              double gravity_m_s2);
 
 struct GridAxis {
   double min = -1.0;

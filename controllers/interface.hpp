@@ -5,18 +5,18 @@
 
 #include <Eigen/Core>
 
-#include "models/mixer.hpp"
-#include "models/rigid_body.hpp"
+#include "quadsim/models/mixer.hpp"
+#include "quadsim/models/rigid_body.hpp"
 
 namespace quadsim {
 
 // The controller's view of the vehicle, built from sensor readings (truth, IMU, mocap).
 struct FlightMeasurement {
-  double t_s = 0.0;                                 // sample time [s]
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();    // position, inertial frame [m]
-  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();    // velocity, inertial frame [m/s]
-  EulerAngles eta = EulerAngles::Zero();            // (phi, theta, psi), ZYX [rad]
-  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();    // body rates (p, q, r) [rad/s]
+  double t_s = 0.0;                               // sample time [s]
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // position, inertial frame [m]
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  // velocity, inertial frame [m/s]
+  EulerAngles eta = EulerAngles::Zero();          // (phi, theta, psi), ZYX [rad]
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  // body rates (p, q, r) [rad/s]
 };
 
 // The set point at one instant, from a reference generator.
@@ -26,7 +26,7 @@ struct Reference {
   // When true, the attitude loops track eta_d directly (the paper's S4-S6) and the
   // position loops only hold altitude p_W.z(); eta_d.z() replaces psi_rad.
   bool attitude_direct = false;
-  EulerAngles eta_d = EulerAngles::Zero();        // attitude set point [rad]
+  EulerAngles eta_d = EulerAngles::Zero();  // attitude set point [rad]
 };
 
 }  // namespace quadsim

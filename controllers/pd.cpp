@@ -1,4 +1,4 @@
-#include "controllers/pd.hpp"
+#include "quadsim/controllers/pd.hpp"
 
 namespace quadsim {
 

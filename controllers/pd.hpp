@@ -4,12 +4,10 @@
 // the error signals (Simulink's N-filter), not measured rates. The gains come from pole
 // placement on the corrected hover-linear model (models/hover_linear.hpp, docs/controllers.md).
 
-#include <filesystem>
-
-#include "controllers/cascade.hpp"
-#include "controllers/filtered_derivative.hpp"
-#include "controllers/interface.hpp"
-#include "models/airframe.hpp"
+#include "quadsim/controllers/cascade.hpp"
+#include "quadsim/controllers/filtered_derivative.hpp"
+#include "quadsim/controllers/interface.hpp"
+#include "quadsim/models/airframe.hpp"
 
 namespace quadsim {
 
@@ -63,10 +61,6 @@ PdGains pd_gains_from_poles(const SecondOrderPlant& plant, const LoopDesign& loo
 
 // The gains of every loop for this airframe (its mass becomes the controller's model).
 PdConfig pd_config_from_design(const PdDesign& design, const AirframeParams& airframe, double gravity_m_s2);
-
-// Reads a PdDesign from YAML (format in assets/rules/pd.yaml and docs/controllers.md).
-// Throws std::runtime_error naming the file, and the line where known.
-PdDesign load_pd_design(const std::filesystem::path& yaml_path);
 
 // U = [T, tau_phi, tau_theta, tau_psi] for the reference at this instant. dt_s is the
 // time since the previous call (the control period).

@@ -1,4 +1,4 @@
-#include "controllers/reference.hpp"
+#include "quadsim/controllers/reference.hpp"
 
 #include <algorithm>
 #include <cmath>

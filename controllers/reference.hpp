@@ -1,14 +1,14 @@
 #pragma once
 // Reference generators: pure functions of time t [s] that give the set point
-// (controllers/interface.hpp Reference). Built from data (YAML) by parse_reference.
+// (controllers/interface.hpp Reference). Scenario files describe them
+// (scenario/config_files.hpp reads them).
 
 #include <Eigen/Core>
-#include <filesystem>
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "controllers/interface.hpp"
+#include "quadsim/controllers/interface.hpp"
 
 namespace quadsim {
 
@@ -88,11 +88,5 @@ using ReferenceSpec = std::variant<AxisReference, WaypointReference, HelixRefere
 HelixReference circle(const Eigen::Vector3d& center_W, double radius_m, double angular_rate_rad_s, double t_start_s);
 
 Reference reference_at(const ReferenceSpec& spec, double t_s);
-
-// Reads a reference from a YAML file (format in docs/controllers.md). Throws
-// std::runtime_error naming the file, and the line where known.
-ReferenceSpec load_reference(const std::filesystem::path& yaml_path);
-// The same, from YAML text; `source` names it in error messages.
-ReferenceSpec parse_reference(const std::string& yaml_text, const std::string& source);
 
 }  // namespace quadsim

@@ -1,8 +1,9 @@
-// The analytical backend: RK4 of the Newton-Euler ODE (models/newton_euler), same force
-// model as Bullet. It has no world: no ground, obstacles, contacts or ray hits.
+// The analytical backend: RK4 of the Newton-Euler ODE (models/newton_euler), the same
+// force model as Bullet, each vehicle on its own. It has no world: no ground, obstacles,
+// contacts or ray hits.
 
-#include "engine/physics.hpp"
-#include "models/newton_euler.hpp"
+#include "quadsim/engine/detail/physics.hpp"
+#include "quadsim/models/newton_euler.hpp"
 
 namespace quadsim {
 
@@ -10,22 +11,32 @@ namespace {
 
 class AnalyticalBackend final : public PhysicsBackend {
  public:
-  explicit AnalyticalBackend(const SimModel& model)
-      : airframe_(model.config.airframe), g_W_(model.config.world.g_W_m_s2), state_(model.config.initial.state) {}
+  explicit AnalyticalBackend(const SimModel& model) : g_W_(model.config.world.g_W_m_s2) {
+    for (const VehicleConfig& v : model.config.vehicles) {
+      airframes_.push_back(v.airframe);
+      states_.push_back(v.initial.state);
+    }
+  }
 
-  RigidBodyState state() const override { return state_; }
-  void step(const RotorState& rotors, double dt_s) override {
-    state_ = newton_euler::step(airframe_, g_W_, state_, rotors, dt_s);
+  void reset(std::span<const RigidBodyState> states) override { states_.assign(states.begin(), states.end()); }
+  void set_state(int vehicle, const RigidBodyState& state) override {
+    states_[static_cast<std::size_t>(vehicle)] = state;
+  }
+  RigidBodyState state(int vehicle) const override { return states_[static_cast<std::size_t>(vehicle)]; }
+  void step(std::span<const RotorState> rotors, double dt_s) override {
+    for (std::size_t v = 0; v < states_.size(); ++v) {
+      states_[v] = newton_euler::step(airframes_[v], g_W_, states_[v], rotors[v], dt_s);
+    }
   }
   const std::vector<ContactSample>& touching() const override { return none_; }
-  std::optional<double> cast_ray_m(const Eigen::Vector3d&, const Eigen::Vector3d&) const override {
+  std::optional<double> cast_ray_m(int, const Eigen::Vector3d&, const Eigen::Vector3d&) const override {
     return std::nullopt;
   }
 
  private:
-  AirframeParams airframe_;
   Eigen::Vector3d g_W_;
-  RigidBodyState state_;
+  std::vector<AirframeParams> airframes_;
+  std::vector<RigidBodyState> states_;
   std::vector<ContactSample> none_;
 };
 

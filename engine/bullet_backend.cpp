@@ -1,7 +1,11 @@
 // The Bullet backend: a btDiscreteDynamicsWorld in double precision, stepped exactly
-// once per tick with one fixed internal step. The force model's wrench goes on the
-// vehicle in the pre-tick callback; Bullet adds gravity, its implicit w x (I w) term,
-// and the contact impulses, then integrates semi-implicit Euler.
+// once per tick with one fixed internal step. The force model's wrench goes on each
+// vehicle in the pre-tick callback; Bullet adds gravity, its implicit w x (I w) term, and
+// the contact impulses, then integrates semi-implicit Euler.
+//
+// The shapes (the vehicles' hulls, the ground, the obstacles and their BVHs) belong to
+// the model (CollisionAssets) and are shared by every SimData's world; a world holds only
+// bodies, which reset() takes out and puts back so that the world starts as if new.
 
 #include <btBulletDynamicsCommon.h>
 
@@ -9,11 +13,19 @@
 #include <cmath>
 #include <type_traits>
 
-#include "engine/bullet_convert.hpp"
-#include "engine/bullet_shapes.hpp"
-#include "engine/physics.hpp"
+#include "quadsim/engine/detail/bullet_convert.hpp"
+#include "quadsim/engine/detail/bullet_shapes.hpp"
+#include "quadsim/engine/detail/physics.hpp"
 
 namespace quadsim {
+
+// The static world's shapes and every vehicle's compound, immutable once built.
+struct CollisionAssets {
+  std::vector<VehicleShape> vehicles;                            // per vehicle
+  std::unique_ptr<GroundShape> ground;                           // null without a ground
+  std::vector<std::unique_ptr<btTriangleMesh>> triangle_meshes;  // referenced by the BVH shapes
+  std::vector<std::unique_ptr<btCollisionShape>> obstacles;      // per obstacle
+};
 
 namespace {
 
@@ -45,14 +57,6 @@ std::unique_ptr<btCollisionShape> primitive_shape(const ObstacleShape& shape) {
       shape);
 }
 
-// The third column of the rotation by angle_rad about the unit axis n (Rodrigues), with
-// Eigen's AngleAxis::toRotationMatrix arithmetic, so that it is that column bit for bit.
-Eigen::Vector3d rotated_unit_z(double angle_rad, const Eigen::Vector3d& n) {
-  const double s = std::sin(angle_rad), c = std::cos(angle_rad);
-  const Eigen::Vector3d cos1_n = (1.0 - c) * n;
-  return {cos1_n.x() * n.z() + s * n.y(), cos1_n.y() * n.z() - s * n.x(), cos1_n.z() * n.z() + c};
-}
-
 std::unique_ptr<btTriangleMesh> triangle_mesh(const MeshAsset& asset) {
   auto mesh = std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/false);
   for (const MeshPart& part : asset.parts) {
@@ -64,6 +68,26 @@ std::unique_ptr<btTriangleMesh> triangle_mesh(const MeshAsset& asset) {
   return mesh;
 }
 
+// The third column of the rotation by angle_rad about the unit axis n (Rodrigues), with
+// Eigen's AngleAxis::toRotationMatrix arithmetic, so that it is that column bit for bit.
+Eigen::Vector3d rotated_unit_z(double angle_rad, const Eigen::Vector3d& n) {
+  const double s = std::sin(angle_rad), c = std::cos(angle_rad);
+  const Eigen::Vector3d cos1_n = (1.0 - c) * n;
+  return {cos1_n.x() * n.z() + s * n.y(), cos1_n.y() * n.z() - s * n.x(), cos1_n.z() * n.z() + c};
+}
+
+// A ray that hits everything but one body: the sensing vehicle's own.
+struct RayExcept final : btCollisionWorld::ClosestRayResultCallback {
+  RayExcept(const btVector3& from, const btVector3& to, const btCollisionObject* self)
+      : ClosestRayResultCallback(from, to), self_(self) {}
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    return proxy->m_clientObject != self_ && ClosestRayResultCallback::needsCollision(proxy);
+  }
+
+ private:
+  const btCollisionObject* self_;
+};
+
 class BulletBackend final : public PhysicsBackend {
  public:
   explicit BulletBackend(const SimModel& model);
@@ -71,37 +95,46 @@ class BulletBackend final : public PhysicsBackend {
   BulletBackend(const BulletBackend&) = delete;
   BulletBackend& operator=(const BulletBackend&) = delete;
 
-  RigidBodyState state() const override;
-  void step(const RotorState& rotors, double dt_s) override;
+  void reset(std::span<const RigidBodyState> states) override;
+  void set_state(int vehicle, const RigidBodyState& state) override;
+  RigidBodyState state(int vehicle) const override;
+  void step(std::span<const RotorState> rotors, double dt_s) override;
   const std::vector<ContactSample>& touching() const override { return touching_; }
-  std::optional<double> cast_ray_m(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const override;
+  std::optional<double> cast_ray_m(int vehicle, const Eigen::Vector3d& from_W,
+                                   const Eigen::Vector3d& to_W) const override;
 
  private:
-  static void pre_tick(btDynamicsWorld* world, btScalar dt_s);
-  void apply_wrench(double dt_s);
-  Eigen::Vector3d rotor_momentum_torque_W(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_B,
-                                          const BodyWrench& wrench, double dt_s) const;
-  void add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& X_WO, const Material& material, int id);
-  void add_vehicle(const SimModel& model, std::unique_ptr<btCompoundShape> compound);
-  void collect_contacts();
+  struct Vehicle {
+    AirframeParams airframe;
+    AirframeParams airframe_without_rotor_inertia;  // for body_wrench without the rotor terms
+    Material material;
+    int body_id = 0;
+    std::unique_ptr<btRigidBody> body;
+    RotorState rotors;           // this tick's rotor speeds, linear over the tick
+    btVector3 p0_W, v0_W, w0_W;  // motion at the start of the tick, for contact speeds
+  };
 
-  AirframeParams airframe_;
-  AirframeParams airframe_without_rotor_inertia_;  // for body_wrench without the rotor terms
+  static void pre_tick(btDynamicsWorld* world, btScalar dt_s);
+  void apply_wrench(Vehicle& v, double dt_s) const;
+  Eigen::Vector3d rotor_momentum_torque_W(const Vehicle& v, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_B,
+                                          const BodyWrench& wrench, double dt_s) const;
+  void add_static(btCollisionShape* shape, const btTransform& X_WO, const Material& material, int id);
+  std::unique_ptr<btRigidBody> vehicle_body(int vehicle, const RigidBodyState& s) const;
+  void add_all();
+  void remove_all();
+  void collect_contacts();
+  void add_point(int vehicle, const btManifoldPoint& pt, bool vehicle_is_a, int other_id);
+
+  std::shared_ptr<const CollisionAssets> assets_;  // shapes outlive the bodies that use them
   btDefaultCollisionConfiguration collision_config_;
   btCollisionDispatcher dispatcher_{&collision_config_};
   btDbvtBroadphase broadphase_;
   btSequentialImpulseConstraintSolver solver_;
   btDiscreteDynamicsWorld world_{&dispatcher_, &broadphase_, &solver_, &collision_config_};
-  // Owned here, referenced by Bullet: meshes outlive shapes, shapes outlive bodies.
-  std::vector<std::unique_ptr<btTriangleMesh>> triangle_meshes_;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
-  std::vector<std::unique_ptr<btRigidBody>> bodies_;
-  btRigidBody* vehicle_ = nullptr;
-
-  RotorState rotors_;              // this tick's rotor speeds, linear over the tick
+  std::vector<std::unique_ptr<btRigidBody>> statics_;  // ground, then the obstacles
+  std::vector<Vehicle> vehicles_;
   double substep_offset_s_ = 0.0;  // time into the tick of the current internal step [s]
-  // Vehicle motion at the start of the tick, for contact speeds (all in W).
-  btVector3 p0_W_, v0_W_, w0_W_;
+
   // The representative point of a pair: the largest impulse, then the deepest.
   struct PointRank {
     double impulse_N_s;
@@ -110,117 +143,145 @@ class BulletBackend final : public PhysicsBackend {
       return impulse_N_s > o.impulse_N_s || (impulse_N_s == o.impulse_N_s && distance_m < o.distance_m);
     }
   };
-  std::vector<ContactSample> touching_;  // sorted by other_id
+  std::vector<ContactSample> touching_;  // sorted by vehicle, then other_id
   std::vector<PointRank> best_;          // parallel to touching_
 };
 
-BulletBackend::BulletBackend(const SimModel& model)
-    : airframe_(model.config.airframe), airframe_without_rotor_inertia_(model.config.airframe) {
-  airframe_without_rotor_inertia_.rotor_inertia_kg_m2 = 0.0;
+BulletBackend::BulletBackend(const SimModel& model) : assets_(model.collision) {
   const SimConfig& c = model.config;
   configure_world(world_, to_bt(c.world.g_W_m_s2));
   world_.setInternalTickCallback(&BulletBackend::pre_tick, this, /*isPreTick=*/true);
-
-  // The vehicle's shape comes first because the ground's bounds depend on it; the
-  // vehicle body is still added last.
-  VehicleShape vehicle = make_vehicle_shape(model.vehicle_mesh, c.vehicle.collision_margin_m);
-  if (c.world.ground.enabled) {
-    add_static(make_ground_shape(c.world.ground, *vehicle.compound), btTransform::getIdentity(),
-               c.world.ground.material, 0);
-  }
+  if (assets_->ground) add_static(assets_->ground.get(), btTransform::getIdentity(), c.world.ground.material, 0);
   for (std::size_t i = 0; i < c.world.obstacles.size(); ++i) {
     const Obstacle& o = c.world.obstacles[i];
-    std::unique_ptr<btCollisionShape> shape = primitive_shape(o.shape);
-    if (!shape) {
-      triangle_meshes_.push_back(triangle_mesh(model.obstacle_meshes[i]));
-      shape =
-          std::make_unique<btBvhTriangleMeshShape>(triangle_meshes_.back().get(), /*useQuantizedAabbCompression=*/true);
-    }
-    add_static(std::move(shape), to_bt(o.q_WO, o.p_W_m), o.material, static_cast<int>(i) + 1);
+    add_static(assets_->obstacles[i].get(), to_bt(o.q_WO, o.p_W_m), o.material, static_cast<int>(i) + 1);
   }
-  for (auto& hull : vehicle.hulls) shapes_.push_back(std::move(hull));
-  add_vehicle(model, std::move(vehicle.compound));
+  for (int v = 0; v < model.vehicle_count(); ++v) {
+    const VehicleConfig& vc = c.vehicles[static_cast<std::size_t>(v)];
+    Vehicle& vehicle = vehicles_.emplace_back();
+    vehicle.airframe = vc.airframe;
+    vehicle.airframe_without_rotor_inertia = vc.airframe;
+    vehicle.airframe_without_rotor_inertia.rotor_inertia_kg_m2 = 0.0;
+    vehicle.material = vc.vehicle.material;
+    vehicle.body_id = model.vehicle_body_id(v);
+    vehicle.body = vehicle_body(v, vc.initial.state);
+  }
+  for (Vehicle& v : vehicles_) world_.addRigidBody(v.body.get());
 }
 
-BulletBackend::~BulletBackend() {
-  // The world's destructor would touch bodies still in it; ours are destroyed first.
-  for (auto& body : bodies_) world_.removeRigidBody(body.get());
-}
+BulletBackend::~BulletBackend() { remove_all(); }
 
-void BulletBackend::add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& X_WO,
-                               const Material& material, int id) {
-  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+void BulletBackend::add_static(btCollisionShape* shape, const btTransform& X_WO, const Material& material, int id) {
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
   info.m_startWorldTransform = X_WO;
   info.m_friction = material.friction;
   info.m_restitution = material.restitution;
   auto body = std::make_unique<btRigidBody>(info);
   body->setUserIndex(id);
-  world_.addRigidBody(body.get());  // mass 0: StaticFilter group, which the rangefinder ray sees
-  shapes_.push_back(std::move(shape));
-  bodies_.push_back(std::move(body));
+  world_.addRigidBody(body.get());  // mass 0: the StaticFilter group
+  statics_.push_back(std::move(body));
 }
 
-void BulletBackend::add_vehicle(const SimModel& model, std::unique_ptr<btCompoundShape> compound) {
-  const SimConfig& c = model.config;
-  const RigidBodyState& s0 = c.initial.state;
+std::unique_ptr<btRigidBody> BulletBackend::vehicle_body(int v, const RigidBodyState& s) const {
+  const Vehicle& vehicle = vehicles_[static_cast<std::size_t>(v)];
+  btCompoundShape* compound = assets_->vehicles[static_cast<std::size_t>(v)].compound.get();
   // Mass and principal inertia from the airframe, never from the mesh.
-  btRigidBody::btRigidBodyConstructionInfo info(c.airframe.mass_kg, nullptr, compound.get(),
-                                                to_bt(c.airframe.inertia_kg_m2));
-  info.m_startWorldTransform = to_bt(s0.q_WB, s0.p_W);
+  btRigidBody::btRigidBodyConstructionInfo info(vehicle.airframe.mass_kg, nullptr, compound,
+                                                to_bt(vehicle.airframe.inertia_kg_m2));
+  info.m_startWorldTransform = to_bt(s.q_WB, s.p_W);
   info.m_linearDamping = 0.0;
   info.m_angularDamping = 0.0;
-  info.m_friction = c.vehicle.material.friction;
-  info.m_restitution = c.vehicle.material.restitution;
+  info.m_friction = vehicle.material.friction;
+  info.m_restitution = vehicle.material.restitution;
   auto body = std::make_unique<btRigidBody>(info);
-  body->setUserIndex(-1);
+  body->setUserIndex(vehicle.body_id);
   body->setActivationState(DISABLE_DEACTIVATION);
   // Implicit w x (I w) in the body frame (Bullet's default, stated here because the
   // force model relies on it: body_wrench adds only the rotor term).
   body->setFlags(BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
-  body->setLinearVelocity(to_bt(s0.v_W));
-  body->setAngularVelocity(to_bt(s0.q_WB * s0.w_B));  // Bullet's angular velocity is in W
-  vehicle_ = body.get();
-  world_.addRigidBody(vehicle_);
-  shapes_.push_back(std::move(compound));
-  bodies_.push_back(std::move(body));
+  body->setLinearVelocity(to_bt(s.v_W));
+  body->setAngularVelocity(to_bt(s.q_WB * s.w_B));  // Bullet's angular velocity is in W
+  return body;
 }
 
-RigidBodyState BulletBackend::state() const {
+void BulletBackend::remove_all() {
+  // In reverse order of adding; the world's destructor would touch bodies still in it.
+  for (auto v = vehicles_.rbegin(); v != vehicles_.rend(); ++v) world_.removeRigidBody(v->body.get());
+  for (auto s = statics_.rbegin(); s != statics_.rend(); ++s) world_.removeRigidBody(s->get());
+}
+
+void BulletBackend::add_all() {
+  for (auto& s : statics_) world_.addRigidBody(s.get());
+  for (Vehicle& v : vehicles_) world_.addRigidBody(v.body.get());
+}
+
+void BulletBackend::reset(std::span<const RigidBodyState> states) {
+  // Out with every body, so that the broadphase, pair cache and contact manifolds are
+  // empty and the broadphase's counters can start again; new vehicle bodies; back in the
+  // order of construction. The world, its pools and the model's shapes and BVHs stay: the
+  // next episode runs as on a new world, bit for bit.
+  remove_all();
+  broadphase_.resetPool(&dispatcher_);
+  solver_.reset();
+  for (std::size_t v = 0; v < vehicles_.size(); ++v) vehicles_[v].body = vehicle_body(static_cast<int>(v), states[v]);
+  add_all();
+  touching_.clear();
+  best_.clear();
+}
+
+void BulletBackend::set_state(int vehicle, const RigidBodyState& s) {
+  btRigidBody& body = *vehicles_[static_cast<std::size_t>(vehicle)].body;
+  world_.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(body.getBroadphaseHandle(), &dispatcher_);
+  body.setCenterOfMassTransform(to_bt(s.q_WB, s.p_W));
+  body.setInterpolationWorldTransform(body.getCenterOfMassTransform());
+  body.setLinearVelocity(to_bt(s.v_W));
+  body.setAngularVelocity(to_bt(s.q_WB * s.w_B));
+  body.setInterpolationLinearVelocity(body.getLinearVelocity());
+  body.setInterpolationAngularVelocity(body.getAngularVelocity());
+  body.clearForces();
+  world_.updateSingleAabb(&body);
+}
+
+RigidBodyState BulletBackend::state(int vehicle) const {
+  const btRigidBody& body = *vehicles_[static_cast<std::size_t>(vehicle)].body;
   // The body's own transform, not an interpolated motion state.
-  const btTransform& X_WB = vehicle_->getCenterOfMassTransform();
+  const btTransform& X_WB = body.getCenterOfMassTransform();
   RigidBodyState s;
   s.p_W = to_eigen(X_WB.getOrigin());
   s.q_WB = to_eigen(X_WB.getRotation());
   if (s.q_WB.w() < 0.0) s.q_WB.coeffs() = -s.q_WB.coeffs();  // one sign for the same rotation
-  s.v_W = to_eigen(vehicle_->getLinearVelocity());
-  s.w_B = to_eigen(X_WB.getBasis().transpose() * vehicle_->getAngularVelocity());
+  s.v_W = to_eigen(body.getLinearVelocity());
+  s.w_B = to_eigen(X_WB.getBasis().transpose() * body.getAngularVelocity());
   return s;
 }
 
 void BulletBackend::pre_tick(btDynamicsWorld* world, btScalar dt_s) {
-  static_cast<BulletBackend*>(world->getWorldUserInfo())->apply_wrench(dt_s);
+  auto* self = static_cast<BulletBackend*>(world->getWorldUserInfo());
+  for (Vehicle& v : self->vehicles_) self->apply_wrench(v, dt_s);
+  self->substep_offset_s_ += dt_s;
 }
 
-void BulletBackend::apply_wrench(double dt_s) {
-  const btTransform& X_WB = vehicle_->getCenterOfMassTransform();
+void BulletBackend::apply_wrench(Vehicle& v, double dt_s) const {
+  btRigidBody& body = *v.body;
+  const btTransform& X_WB = body.getCenterOfMassTransform();
   const Eigen::Matrix3d R_WB = to_eigen(X_WB.getBasis());
-  const Eigen::Vector3d v_W = to_eigen(vehicle_->getLinearVelocity());
-  const Eigen::Vector3d w_B = R_WB.transpose() * to_eigen(vehicle_->getAngularVelocity());
-  const RotorState rotors = rotors_at(rotors_, substep_offset_s_);
+  const Eigen::Vector3d v_W = to_eigen(body.getLinearVelocity());
+  const Eigen::Vector3d w_B = R_WB.transpose() * to_eigen(body.getAngularVelocity());
+  const RotorState rotors = rotors_at(v.rotors, substep_offset_s_);
   // Thrust, drag and the rotors' drag torque: the force model without rotor inertia.
-  const BodyWrench wrench = body_wrench(airframe_without_rotor_inertia_, R_WB, v_W, w_B, rotors);
-  const Eigen::Vector3d tau_W_Nm = R_WB * wrench.tau_B_Nm + rotor_momentum_torque_W(R_WB, w_B, wrench, dt_s);
+  const BodyWrench wrench = body_wrench(v.airframe_without_rotor_inertia, R_WB, v_W, w_B, rotors);
+  const Eigen::Vector3d tau_W_Nm = R_WB * wrench.tau_B_Nm + rotor_momentum_torque_W(v, R_WB, w_B, wrench, dt_s);
   // Bullet clears forces only once per stepSimulation: start each internal step from
   // gravity alone, so that the wrench is never accumulated twice.
-  vehicle_->clearForces();
-  vehicle_->applyGravity();
-  vehicle_->applyCentralForce(to_bt(wrench.f_W_N));
-  vehicle_->applyTorque(to_bt(tau_W_Nm));  // Bullet torques are in W
-  substep_offset_s_ += dt_s;
+  body.clearForces();
+  body.applyGravity();
+  body.applyCentralForce(to_bt(wrench.f_W_N));
+  body.applyTorque(to_bt(tau_W_Nm));  // Bullet torques are in W
 }
 
-Eigen::Vector3d BulletBackend::rotor_momentum_torque_W(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_B,
-                                                       const BodyWrench& wrench, double dt_s) const {
+Eigen::Vector3d BulletBackend::rotor_momentum_torque_W(const Vehicle& v, const Eigen::Matrix3d& R_WB,
+                                                       const Eigen::Vector3d& w_B, const BodyWrench& wrench,
+                                                       double dt_s) const {
   // The force model's rotor terms -w_B x (h e_z) - (dh/dt) e_z are the reaction to the
   // change of the rotors' angular momentum h z_B in W. Applied at the step's start they
   // would be explicit Euler on a rotation, which pumps |L| at first order (0.3 % over 5 s
@@ -229,10 +290,10 @@ Eigen::Vector3d BulletBackend::rotor_momentum_torque_W(const Eigen::Matrix3d& R_
   // with R_WB(t+dt) = R_WB exp(w_B(t+dt) dt) as Bullet will integrate it, and w_B(t+dt)
   // from one explicit step of I w' = tau_B - w x (I w + h e_z) - h' e_z. As dt -> 0 this
   // is the force model's torque; per step it conserves body + rotor momentum.
-  const RotorState now = rotors_at(rotors_, substep_offset_s_);
-  const double h0 = rotor_angular_momentum(airframe_, now.w_rad_s);
-  const double h1 = rotor_angular_momentum(airframe_, now.w_rad_s + now.wdot_rad_s2 * dt_s);
-  const Eigen::Vector3d& I = airframe_.inertia_kg_m2;
+  const RotorState now = rotors_at(v.rotors, substep_offset_s_);
+  const double h0 = rotor_angular_momentum(v.airframe, now.w_rad_s);
+  const double h1 = rotor_angular_momentum(v.airframe, now.w_rad_s + now.wdot_rad_s2 * dt_s);
+  const Eigen::Vector3d& I = v.airframe.inertia_kg_m2;
   const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d tau_B = wrench.tau_B_Nm - w_B.cross(h0 * e_z) - (h1 - h0) / dt_s * e_z;
   const Eigen::Vector3d w1_B = w_B + dt_s * (tau_B - w_B.cross(I.cwiseProduct(w_B))).cwiseQuotient(I);
@@ -246,12 +307,15 @@ Eigen::Vector3d BulletBackend::rotor_momentum_torque_W(const Eigen::Matrix3d& R_
   return -(h1 * z1_W - h0 * R_WB.col(2)) / dt_s;
 }
 
-void BulletBackend::step(const RotorState& rotors, double dt_s) {
-  rotors_ = rotors;
+void BulletBackend::step(std::span<const RotorState> rotors, double dt_s) {
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+    Vehicle& v = vehicles_[i];
+    v.rotors = rotors[i];
+    v.p0_W = v.body->getCenterOfMassPosition();
+    v.v0_W = v.body->getLinearVelocity();
+    v.w0_W = v.body->getAngularVelocity();
+  }
   substep_offset_s_ = 0.0;
-  p0_W_ = vehicle_->getCenterOfMassPosition();
-  v0_W_ = vehicle_->getLinearVelocity();
-  w0_W_ = vehicle_->getAngularVelocity();
   // maxSubSteps = 0: exactly one internal step of dt_s, with no time accumulator whose
   // round-off could skip or double a step.
   world_.stepSimulation(dt_s, 0, dt_s);
@@ -263,43 +327,72 @@ void BulletBackend::collect_contacts() {
   best_.clear();
   for (int i = 0; i < dispatcher_.getNumManifolds(); ++i) {
     const btPersistentManifold* manifold = dispatcher_.getManifoldByIndexInternal(i);
-    const bool vehicle_is_a = manifold->getBody0() == vehicle_;
-    if (!vehicle_is_a && manifold->getBody1() != vehicle_) continue;
-    const int other_id = (vehicle_is_a ? manifold->getBody1() : manifold->getBody0())->getUserIndex();
+    const int id0 = manifold->getBody0()->getUserIndex(), id1 = manifold->getBody1()->getUserIndex();
+    const int first_vehicle_id = vehicles_.front().body_id;
+    const bool vehicle_is_a = id0 >= first_vehicle_id;
+    if (!vehicle_is_a && id1 < first_vehicle_id) continue;
+    const int vehicle = (vehicle_is_a ? id0 : id1) - first_vehicle_id;
     for (int j = 0; j < manifold->getNumContacts(); ++j) {
-      const btManifoldPoint& pt = manifold->getContactPoint(j);
-      // Touching: penetrating, or a speculative point the solver had to push on.
-      const PointRank rank{pt.getAppliedImpulse(), pt.getDistance()};
-      if (rank.distance_m > 0.0 && rank.impulse_N_s <= 0.0) continue;
-      const auto pos = std::lower_bound(touching_.begin(), touching_.end(), other_id,
-                                        [](const ContactSample& c, int id) { return c.other_id < id; });
-      const auto k = static_cast<std::size_t>(pos - touching_.begin());
-      if (pos == touching_.end() || pos->other_id != other_id) {
-        touching_.insert(pos, ContactSample{.other_id = other_id});
-        best_.insert(best_.begin() + static_cast<std::ptrdiff_t>(k), PointRank{-1.0, 0.0});
-      }
-      ContactSample& c = touching_[k];
-      c.normal_impulse_N_s += rank.impulse_N_s;
-      if (!rank.beats(best_[k])) continue;
-      best_[k] = rank;
-      // m_normalWorldOnB points from B to A.
-      c.n_W = to_eigen(vehicle_is_a ? pt.m_normalWorldOnB : -pt.m_normalWorldOnB);
-      c.p_W_m = to_eigen(vehicle_is_a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
-      c.part = vehicle_is_a ? pt.m_index0 : pt.m_index1;  // compound child index = mesh part index
-      c.relative_speed_m_s = (v0_W_ + w0_W_.cross(to_bt(c.p_W_m) - p0_W_)).norm();
+      add_point(vehicle, manifold->getContactPoint(j), vehicle_is_a, vehicle_is_a ? id1 : id0);
     }
   }
 }
 
-std::optional<double> BulletBackend::cast_ray_m(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
-  btCollisionWorld::ClosestRayResultCallback hit(to_bt(from_W), to_bt(to_W));
-  hit.m_collisionFilterMask = btBroadphaseProxy::StaticFilter;  // the world, not the vehicle itself
+void BulletBackend::add_point(int vehicle, const btManifoldPoint& pt, bool vehicle_is_a, int other_id) {
+  // Touching: penetrating, or a speculative point the solver had to push on.
+  const PointRank rank{pt.getAppliedImpulse(), pt.getDistance()};
+  if (rank.distance_m > 0.0 && rank.impulse_N_s <= 0.0) return;
+  const auto pos = std::lower_bound(
+      touching_.begin(), touching_.end(), std::pair(vehicle, other_id),
+      [](const ContactSample& c, const std::pair<int, int>& key) { return std::pair(c.vehicle, c.other_id) < key; });
+  const auto k = static_cast<std::size_t>(pos - touching_.begin());
+  if (pos == touching_.end() || pos->vehicle != vehicle || pos->other_id != other_id) {
+    touching_.insert(pos, ContactSample{.vehicle = vehicle, .other_id = other_id});
+    best_.insert(best_.begin() + static_cast<std::ptrdiff_t>(k), PointRank{-1.0, 0.0});
+  }
+  ContactSample& c = touching_[k];
+  c.normal_impulse_N_s += rank.impulse_N_s;
+  if (!rank.beats(best_[k])) return;
+  best_[k] = rank;
+  const Vehicle& v = vehicles_[static_cast<std::size_t>(vehicle)];
+  // m_normalWorldOnB points from B to A.
+  c.n_W = to_eigen(vehicle_is_a ? pt.m_normalWorldOnB : -pt.m_normalWorldOnB);
+  c.p_W_m = to_eigen(vehicle_is_a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
+  c.part = vehicle_is_a ? pt.m_index0 : pt.m_index1;  // compound child index = mesh part index
+  c.relative_speed_m_s = (v.v0_W + v.w0_W.cross(to_bt(c.p_W_m) - v.p0_W)).norm();
+}
+
+std::optional<double> BulletBackend::cast_ray_m(int vehicle, const Eigen::Vector3d& from_W,
+                                                const Eigen::Vector3d& to_W) const {
+  RayExcept hit(to_bt(from_W), to_bt(to_W), vehicles_[static_cast<std::size_t>(vehicle)].body.get());
   world_.rayTest(hit.m_rayFromWorld, hit.m_rayToWorld, hit);
   if (!hit.hasHit()) return std::nullopt;
   return hit.m_closestHitFraction * (to_W - from_W).norm();
 }
 
 }  // namespace
+
+std::shared_ptr<const CollisionAssets> make_collision_assets(const SimModel& model) {
+  auto assets = std::make_shared<CollisionAssets>();
+  const SimConfig& c = model.config;
+  double reach_m = 0.0;
+  for (int v = 0; v < model.vehicle_count(); ++v) {
+    const auto i = static_cast<std::size_t>(v);
+    assets->vehicles.push_back(make_vehicle_shape(*model.vehicles[i].mesh, c.vehicles[i].vehicle.collision_margin_m));
+    reach_m = std::max(reach_m, ground_reach_m(*assets->vehicles.back().compound));
+  }
+  if (c.world.ground.enabled) assets->ground = std::make_unique<GroundShape>(c.world.ground, reach_m);
+  for (std::size_t i = 0; i < c.world.obstacles.size(); ++i) {
+    std::unique_ptr<btCollisionShape> shape = primitive_shape(c.world.obstacles[i].shape);
+    if (!shape) {
+      assets->triangle_meshes.push_back(triangle_mesh(*model.obstacle_meshes[i]));
+      shape = std::make_unique<btBvhTriangleMeshShape>(assets->triangle_meshes.back().get(),
+                                                       /*useQuantizedAabbCompression=*/true);
+    }
+    assets->obstacles.push_back(std::move(shape));
+  }
+  return assets;
+}
 
 std::unique_ptr<PhysicsBackend> make_bullet_backend(const SimModel& model) {
   return std::make_unique<BulletBackend>(model);

@@ -1,4 +1,4 @@
-#include "engine/compare.hpp"
+#include "quadsim/engine/compare.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,57 +6,84 @@
 
 namespace quadsim {
 
+DeviationSample deviation(double t_s, int vehicle, const RigidBodyState& a, const RigidBodyState& b) {
+  return {t_s,
+          vehicle,
+          (a.p_W - b.p_W).norm(),
+          (a.v_W - b.v_W).norm(),
+          a.q_WB.angularDistance(b.q_WB),  // angle of R_a^T R_b
+          (a.w_B - b.w_B).norm()};
+}
+
+void DeviationAccumulator::Stat::add(double x) {
+  max = std::max(max, x);
+  sum_sq += x * x;
+}
+
+DeviationStats DeviationAccumulator::Stat::stats(std::size_t n) const {
+  return {max, n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0};
+}
+
+void DeviationAccumulator::add(const DeviationSample& s) {
+  position_.add(s.position_m);
+  velocity_.add(s.velocity_m_s);
+  attitude_.add(s.attitude_rad);
+  body_rate_.add(s.body_rate_rad_s);
+  ++n_;
+}
+
+TrajectoryDeviation DeviationAccumulator::result() const {
+  return {position_.stats(n_), velocity_.stats(n_), attitude_.stats(n_), body_rate_.stats(n_), n_};
+}
+
 namespace {
 
-struct Accumulator {
-  double max = 0.0, sum_sq = 0.0;
-  void add(double x, std::vector<double>& series) {
-    max = std::max(max, x);
-    sum_sq += x * x;
-    series.push_back(x);
-  }
-  DeviationStats stats(std::size_t n) const { return {max, n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0}; }
-};
+struct Side {
+  const SimModel& model;
+  SimData data;
+  std::vector<InputSource> inputs;
+  bool running = true;
 
-RunStatus run_backend(SimConfig config, Backend backend, const InputFactory& make_input, double duration_s,
-                      TelemetryLog& log) {
-  config.backend = backend;
-  const SimModel model = make_model(config);
-  SimData data(model);
-  InputSource input = make_input();
-  RunStatus status = run(model, data, input, {.duration_s = duration_s});
-  log = std::move(data.log);
-  return status;
-}
+  Side(const SimModel& m, std::vector<InputSource> in) : model(m), data(m), inputs(std::move(in)) {}
+  void advance(std::int64_t end_tick) {
+    if (!running) return;
+    step(model, data, inputs);
+    running = data.status.reason == StopReason::none && data.tick < end_tick;
+  }
+  RunStatus final_status() const {
+    if (data.status.reason != StopReason::none) return data.status;
+    return {StopReason::duration, data.t_s, "duration reached"};
+  }
+};
 
 }  // namespace
 
-TrajectoryDeviation compare_logs(std::span<const LogRow> a, std::span<const LogRow> b) {
-  TrajectoryDeviation out;
-  Accumulator p, v, att, w;
-  const std::size_t n = std::min(a.size(), b.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    const RigidBodyState& sa = a[i].state;
-    const RigidBodyState& sb = b[i].state;
-    if (std::abs(a[i].t_s - b[i].t_s) > 1e-12) throw std::invalid_argument("compare_logs: logged times differ");
-    out.series.t_s.push_back(a[i].t_s);
-    p.add((sa.p_W - sb.p_W).norm(), out.series.position_m);
-    v.add((sa.v_W - sb.v_W).norm(), out.series.velocity_m_s);
-    att.add(sa.q_WB.angularDistance(sb.q_WB), out.series.attitude_rad);  // angle of R_a^T R_b
-    w.add((sa.w_B - sb.w_B).norm(), out.series.body_rate_rad_s);
+BackendComparison compare_backends(const SimModel& bullet, const SimModel& analytical, const InputFactory& make_inputs,
+                                   double duration_s, int compare_every_ticks, const DeviationSink& sink) {
+  if (bullet.dt_s != analytical.dt_s) throw std::invalid_argument("compare_backends: the models' physics rates differ");
+  Side a(bullet, make_inputs()), b(analytical, make_inputs());
+  std::vector<DeviationAccumulator> accumulators(static_cast<std::size_t>(bullet.vehicle_count()));
+  const auto compare = [&] {
+    for (int v = 0; v < bullet.vehicle_count(); ++v) {
+      const auto i = static_cast<std::size_t>(v);
+      const DeviationSample s = deviation(a.data.t_s, v, a.data.state[i], b.data.state[i]);
+      accumulators[i].add(s);
+      if (sink) sink(s);
+    }
+  };
+  const std::int64_t end_tick = ticks_in(bullet, duration_s);
+  a.running = b.running = end_tick > 0;
+  compare();
+  while (a.running || b.running) {
+    const bool both = a.running && b.running;
+    a.advance(end_tick);
+    b.advance(end_tick);
+    if (both && a.data.tick % compare_every_ticks == 0) compare();
   }
-  out.position_m = p.stats(n);
-  out.velocity_m_s = v.stats(n);
-  out.attitude_rad = att.stats(n);
-  out.body_rate_rad_s = w.stats(n);
-  return out;
-}
-
-BackendComparison compare_backends(const SimConfig& config, const InputFactory& make_input, double duration_s) {
   BackendComparison out;
-  out.bullet_status = run_backend(config, Backend::bullet, make_input, duration_s, out.bullet_log);
-  out.analytical_status = run_backend(config, Backend::analytical, make_input, duration_s, out.analytical_log);
-  out.deviation = compare_logs(out.bullet_log, out.analytical_log);
+  for (const DeviationAccumulator& acc : accumulators) out.deviation.push_back(acc.result());
+  out.bullet_status = a.final_status();
+  out.analytical_status = b.final_status();
   return out;
 }
 

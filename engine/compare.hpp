@@ -1,52 +1,70 @@
 #pragma once
-// Bullet against the analytical model: the same config, input and initial state run
-// through both backends, and the logged trajectories compared tick by tick. With the
-// same force model, motor and input on both sides, the gap measures the integrators
-// (Bullet's semi-implicit Euler against RK4), so it should shrink linearly with dt.
+// Bullet against the analytical model: the same config, inputs and initial states run
+// through both backends in lockstep, and every vehicle's trajectories compared at the
+// same ticks as they go (so a flight of any length is compared in bounded memory). With
+// the same force model, motors and inputs on both sides, the gap measures the
+// integrators (Bullet's semi-implicit Euler against RK4), so it shrinks linearly with dt.
 
 #include <functional>
-#include <span>
 #include <vector>
 
-#include "engine/input.hpp"
-#include "engine/sim.hpp"
+#include "quadsim/engine/input.hpp"
+#include "quadsim/engine/sim.hpp"
 
 namespace quadsim {
 
 struct DeviationStats {
-  double max = 0.0;  // over the common logged samples
+  double max = 0.0;  // over the compared samples
   double rms = 0.0;
 };
 
-// Deviations at each common logged time.
-struct DeviationSeries {
-  std::vector<double> t_s;
-  std::vector<double> position_m;       // |p_a - p_b| [m]
-  std::vector<double> velocity_m_s;     // |v_a - v_b| [m/s]
-  std::vector<double> attitude_rad;     // angle of R_a^T R_b [rad]
-  std::vector<double> body_rate_rad_s;  // |w_a - w_b| [rad/s]
+// One vehicle at one compared tick: a = Bullet, b = analytical.
+struct DeviationSample {
+  double t_s = 0.0;
+  int vehicle = 0;
+  double position_m = 0.0;       // |p_a - p_b| [m]
+  double velocity_m_s = 0.0;     // |v_a - v_b| [m/s]
+  double attitude_rad = 0.0;     // angle of R_a^T R_b [rad]
+  double body_rate_rad_s = 0.0;  // |w_a - w_b| [rad/s]
 };
+
+DeviationSample deviation(double t_s, int vehicle, const RigidBodyState& a, const RigidBodyState& b);
 
 struct TrajectoryDeviation {
   DeviationStats position_m, velocity_m_s, attitude_rad, body_rate_rad_s;
-  DeviationSeries series;
+  std::size_t samples = 0;
 };
 
-// Compares two logs sample by sample over their common prefix. Throws
-// std::invalid_argument if the logged times differ.
-TrajectoryDeviation compare_logs(std::span<const LogRow> a, std::span<const LogRow> b);
+// Max and RMS of a stream of samples of one vehicle.
+class DeviationAccumulator {
+ public:
+  void add(const DeviationSample& s);
+  TrajectoryDeviation result() const;
+
+ private:
+  struct Stat {
+    double max = 0.0, sum_sq = 0.0;
+    void add(double x);
+    DeviationStats stats(std::size_t n) const;
+  };
+  Stat position_, velocity_, attitude_, body_rate_;
+  std::size_t n_ = 0;
+};
 
 struct BackendComparison {
-  TrajectoryDeviation deviation;  // a = bullet, b = analytical
+  std::vector<TrajectoryDeviation> deviation;  // per vehicle, over the ticks both backends reached
   RunStatus bullet_status, analytical_status;
-  TelemetryLog bullet_log, analytical_log;
 };
 
-// A fresh input source for each run (controllers keep state).
-using InputFactory = std::function<InputSource()>;
+// Fresh inputs, one per vehicle, for each run (controllers keep state).
+using InputFactory = std::function<std::vector<InputSource>()>;
+using DeviationSink = std::function<void(const DeviationSample&)>;
 
-// Runs config with each backend for duration_s and compares the logs. Start in the air:
-// the analytical backend has no ground.
-BackendComparison compare_backends(const SimConfig& config, const InputFactory& make_input, double duration_s);
+// Runs the two models (the same config but the backend; same physics rate) side by side
+// for duration_s, comparing every vehicle at t = 0 and every compare_every_ticks-th tick
+// while both run; each sample also goes to `sink`. Start in the air: the analytical
+// backend has no ground. Throws std::invalid_argument if the models' rates differ.
+BackendComparison compare_backends(const SimModel& bullet, const SimModel& analytical, const InputFactory& make_inputs,
+                                   double duration_s, int compare_every_ticks, const DeviationSink& sink = {});
 
 }  // namespace quadsim

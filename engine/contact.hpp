@@ -1,9 +1,8 @@
 #pragma once
-// Contacts between the vehicle and the static world, as events.
+// Contacts between a vehicle and the rest of the world, as events.
 
 #include <Eigen/Core>
 #include <string>
-#include <vector>
 
 namespace quadsim {
 
@@ -19,7 +18,9 @@ enum class ContactPhase {
 struct ContactEvent {
   double t_s = 0.0;  // end of the tick [s]
   ContactPhase phase = ContactPhase::begin;
-  std::string other;                                // obstacle name, or "ground"
+  int vehicle = 0;                                  // index into SimConfig::vehicles
+  int other_id = 0;                                 // body id of the other body (SimModel::body_name)
+  std::string other;                                // its name: an obstacle's, or "ground"
   std::string part;                                 // the vehicle mesh part, e.g. "rotor_1"
   Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();  // contact point on the other body [m]
   Eigen::Vector3d n_W = Eigen::Vector3d::Zero();    // unit normal from the other body toward the vehicle

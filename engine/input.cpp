@@ -1,4 +1,4 @@
-#include "engine/input.hpp"
+#include "quadsim/engine/input.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -7,6 +7,11 @@
 namespace quadsim {
 
 namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
 
 void check_row(const RotorSpeedRow& row, std::size_t i, double previous_t_s) {
   std::ostringstream msg;
@@ -38,6 +43,43 @@ RotorVector RotorSpeedTable::at(double t_s) const {
   const RotorSpeedRow& a = *(after - 1);
   const double s = (t_s - a.t_s) / (after->t_s - a.t_s);
   return a.w_rad_s + s * (after->w_rad_s - a.w_rad_s);
+}
+
+void apply_input(const SimModel& m, SimData& d, int vehicle, InputSource& input) {
+  const auto v = static_cast<std::size_t>(vehicle);
+  std::visit(Overloaded{[&](ClosedLoop& loop) {
+                          if (d.tick % m.control_period_ticks != 0) return;
+                          d.reference[v] = loop.reference(d.t_s);
+                          d.U[v] = loop.controller(d.reference[v], measurement(m, d, vehicle),
+                                                   m.control_period_ticks * m.dt_s);
+                          d.command[v] = CommandKind::control_input;
+                        },
+                        [&](const RotorSpeedTable& table) {
+                          d.w_cmd_rad_s[v] = table.at(static_cast<double>(d.tick + 1) * m.dt_s);
+                          d.command[v] = CommandKind::rotor_speeds;
+                        }},
+             input);
+}
+
+void step(const SimModel& m, SimData& d, std::span<InputSource> inputs) {
+  sense(m, d);
+  for (std::size_t v = 0; v < inputs.size(); ++v) apply_input(m, d, static_cast<int>(v), inputs[v]);
+  act(m, d);
+}
+
+const RunStatus& run(const SimModel& m, SimData& d, std::span<InputSource> inputs, const RunOptions& options) {
+  if (d.status.reason == StopReason::duration || d.status.reason == StopReason::stop_requested) d.status = {};
+  const std::int64_t end_tick = ticks_in(m, options.duration_s);
+  while (d.status.reason == StopReason::none) {
+    if (options.stop_flag && options.stop_flag->load(std::memory_order_relaxed)) {
+      d.status = {StopReason::stop_requested, d.t_s, "stop requested"};
+    } else if (d.tick >= end_tick) {
+      d.status = {StopReason::duration, d.t_s, "duration reached"};
+    } else {
+      step(m, d, inputs);
+    }
+  }
+  return d.status;
 }
 
 }  // namespace quadsim

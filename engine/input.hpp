@@ -1,13 +1,18 @@
 #pragma once
-// Who drives the vehicle. The world is the same either way: the input source only
-// produces rotor speed commands, which then go through the same motor model.
+// Who flies a vehicle, as a convenience on top of the tick's commands (sim.hpp): a closed
+// loop (a reference and a controller, at the control rate) or an open-loop table of rotor
+// speeds. Either one only writes the vehicle's commands into SimData; the world does not
+// know who drives it.
 
+#include <atomic>
 #include <functional>
+#include <span>
 #include <variant>
 #include <vector>
 
-#include "controllers/interface.hpp"
-#include "models/mixer.hpp"
+#include "quadsim/controllers/interface.hpp"
+#include "quadsim/engine/sim.hpp"
+#include "quadsim/models/mixer.hpp"
 
 namespace quadsim {
 
@@ -16,8 +21,8 @@ using ReferenceFn = std::function<Reference(double t_s)>;
 // is the control period [s]. It may keep state (filters, integrators).
 using ControllerFn = std::function<ControlInput(const Reference&, const FlightMeasurement&, double dt_s)>;
 
-// Closed loop: reference(t) and controller run at the control rate; mix() turns U into
-// rotor speed commands.
+// Closed loop: on every control tick, reference(t) and the controller's U, which act()
+// mixes into rotor speed commands.
 struct ClosedLoop {
   ReferenceFn reference;
   ControllerFn controller;
@@ -25,11 +30,11 @@ struct ClosedLoop {
 
 struct RotorSpeedRow {
   double t_s = 0.0;                           // [s]
-  RotorVector w_rad_s = RotorVector::Zero();  // rotor speed commands 1..4 [rad/s]
+  RotorVector w_rad_s = RotorVector::Zero();  // rotor speeds 1..4 [rad/s]
 };
 
-// Open loop: rotor speed commands from a table, linearly interpolated between rows,
-// held before the first row and after the last. Evaluated at every physics tick.
+// Open loop: rotor speeds from a table, linear between rows, held before the first row
+// and after the last.
 class RotorSpeedTable {
  public:
   // Throws std::invalid_argument unless the rows are non-empty, finite, with strictly
@@ -43,5 +48,25 @@ class RotorSpeedTable {
 };
 
 using InputSource = std::variant<ClosedLoop, RotorSpeedTable>;
+
+// Writes vehicle v's commands for the coming tick. A closed loop, on a control tick:
+// reference(t), measurement() and the controller give data.reference and data.U
+// (CommandKind::control_input); between control ticks the commands are held. A table,
+// every tick: its speeds at t + dt (CommandKind::rotor_speeds), the speeds the motors
+// head for over the tick, so that ideal motors follow the table exactly.
+void apply_input(const SimModel& model, SimData& data, int vehicle, InputSource& input);
+
+// sense, apply_input for every vehicle (one input each), act.
+void step(const SimModel& model, SimData& data, std::span<InputSource> inputs);
+
+struct RunOptions {
+  double duration_s = 1.0;                       // stop at this sim time [s]
+  const std::atomic<bool>* stop_flag = nullptr;  // set (e.g. from SIGINT) to stop cleanly
+};
+
+// Steps until the duration, the stop flag, a divergence or (if configured) a contact.
+// Reaching the duration or the flag is not final: run may be called again to go on.
+// Returns data.status.
+const RunStatus& run(const SimModel& model, SimData& data, std::span<InputSource> inputs, const RunOptions& options);
 
 }  // namespace quadsim

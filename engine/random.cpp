@@ -1,4 +1,4 @@
-#include "engine/random.hpp"
+#include "quadsim/engine/random.hpp"
 
 #include <cmath>
 

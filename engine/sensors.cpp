@@ -1,4 +1,4 @@
-#include "engine/sensors.hpp"
+#include "quadsim/engine/sensors.hpp"
 
 namespace quadsim {
 
@@ -57,8 +57,11 @@ void sample_range(const RangefinderConfig& c, bool noise, const SensorInput& in,
 
 }  // namespace
 
-SensorState::SensorState(std::uint64_t seed)
-    : imu_rng(splitmix64(seed, 0)), pose_rng(splitmix64(seed, 1)), range_rng(splitmix64(seed, 2)) {}
+// Streams 3 v, 3 v + 1 and 3 v + 2 of the seed: vehicle 0 keeps the streams it had alone.
+SensorState::SensorState(std::uint64_t seed, int vehicle)
+    : imu_rng(splitmix64(seed, 3 * static_cast<std::uint64_t>(vehicle))),
+      pose_rng(splitmix64(seed, 3 * static_cast<std::uint64_t>(vehicle) + 1)),
+      range_rng(splitmix64(seed, 3 * static_cast<std::uint64_t>(vehicle) + 2)) {}
 
 void sample_sensors(const SensorsConfig& config, const SensorPeriods& periods, const SensorInput& in,
                     const RayCaster& rays, SensorState& state, SensorReadings& out) {

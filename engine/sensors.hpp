@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "controllers/interface.hpp"
-#include "engine/random.hpp"
-#include "models/rigid_body.hpp"
+#include "quadsim/controllers/interface.hpp"
+#include "quadsim/engine/random.hpp"
+#include "quadsim/models/rigid_body.hpp"
 
 namespace quadsim {
 
@@ -35,7 +35,7 @@ struct PoseSensorConfig {
   double attitude_noise_rad = 2e-3;  // std per axis of a body-frame rotation vector [rad]
 };
 
-// Points along -z_B from p_B_m; sees the ground and every static obstacle.
+// Points along -z_B from p_B_m; sees the ground, every obstacle and the other vehicles.
 struct RangefinderConfig {
   double rate_hz = 50.0;                            // [Hz]
   Eigen::Vector3d p_B_m = Eigen::Vector3d::Zero();  // mounting point in the body frame [m]
@@ -86,10 +86,11 @@ struct SensorReadings {
   RangeReading range;
 };
 
-// Mutable sensor state: one random stream per sensor (so enabling one sensor's noise
-// does not shift another's), and the IMU biases.
+// Mutable sensor state: one random stream per sensor of each vehicle (so enabling one
+// sensor's noise does not shift another's, and adding a vehicle shifts nobody's), and the
+// IMU biases.
 struct SensorState {
-  explicit SensorState(std::uint64_t seed);
+  SensorState(std::uint64_t seed, int vehicle);
   NormalRng imu_rng, pose_rng, range_rng;
   Eigen::Vector3d gyro_bias_B_rad_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias_B_m_s2 = Eigen::Vector3d::Zero();
@@ -113,7 +114,8 @@ struct SensorInput {
   Eigen::Vector3d g_W_m_s2 = Eigen::Vector3d::Zero();  // gravity [m/s^2]
 };
 
-// Distance [m] from from_W to the first static surface on the segment to to_W, if any.
+// Distance [m] from from_W to the first surface on the segment to to_W, if any: the
+// ground, an obstacle or another vehicle, never the sensing vehicle itself.
 class RayCaster {
  public:
   virtual ~RayCaster() = default;

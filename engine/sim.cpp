@@ -1,28 +1,40 @@
-#include "engine/sim.hpp"
+#include "quadsim/engine/sim.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
-#include <stdexcept>
 
-#include "engine/physics.hpp"
-#include "models/mixer.hpp"
-#include "models/motor.hpp"
+#include "quadsim/engine/detail/physics.hpp"
+#include "quadsim/models/config_error.hpp"
+#include "quadsim/models/motor.hpp"
+#include "quadsim/world/geometry.hpp"
 
 namespace quadsim {
 
 namespace {
 
-[[noreturn]] void reject(const std::string& field, const std::string& why) {
-  throw std::invalid_argument("sim config: " + field + " " + why);
+constexpr double kMaxPhysicsRate_hz = 1e6;
+constexpr double kMaxMeshScale = 1e6;
+// Beyond 2^53 ticks, tick * dt no longer tells consecutive ticks apart.
+constexpr double kMaxTicks = 9007199254740992.0;
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
 }
 
 void require_positive(double value, const std::string& field) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    std::ostringstream why;
-    why << "must be finite and > 0 (got " << value << ")";
-    reject(field, why.str());
+    throw ConfigError(field, "must be finite and > 0 (got " + number(value) + ")");
+  }
+}
+
+// Meshes are single precision: a scale stays well inside float's range.
+void require_scale(double scale, const std::string& field) {
+  if (!(scale > 0.0 && scale <= kMaxMeshScale)) {
+    throw ConfigError(field, "must be in (0, 1e6] (got " + number(scale) + ")");
   }
 }
 
@@ -32,17 +44,20 @@ int period_ticks(double physics_rate_hz, double rate_hz, const std::string& fiel
   const double ratio = physics_rate_hz / rate_hz;
   const double ticks = std::round(ratio);
   if (ticks < 1.0 || std::abs(ratio - ticks) > 1e-9 * ratio) {
-    std::ostringstream why;
-    why << "must divide the physics rate " << physics_rate_hz << " Hz (got " << rate_hz << " Hz)";
-    reject(field, why.str());
+    throw ConfigError(
+        field, "must divide the physics rate " + number(physics_rate_hz) + " Hz (got " + number(rate_hz) + " Hz)");
+  }
+  if (ticks > std::numeric_limits<int>::max()) {
+    throw ConfigError(field, "is too slow: more than 2^31 physics ticks per sample (got " + number(rate_hz) + " Hz)");
   }
   return static_cast<int>(ticks);
 }
 
 void validate_material(const Material& m, const std::string& field) {
-  if (!(std::isfinite(m.friction) && m.friction >= 0.0)) reject(field + ".friction", "must be finite and >= 0");
+  if (!(std::isfinite(m.friction) && m.friction >= 0.0))
+    throw ConfigError(field + ".friction", "must be finite and >= 0");
   if (!(std::isfinite(m.restitution) && m.restitution >= 0.0 && m.restitution <= 1.0)) {
-    reject(field + ".restitution", "must be in [0, 1]");
+    throw ConfigError(field + ".restitution", "must be in [0, 1]");
   }
 }
 
@@ -55,7 +70,7 @@ void validate_shape(const ObstacleShape& shape, const std::string& field) {
         } else if constexpr (std::is_same_v<S, SphereShape>) {
           require_positive(s.radius_m, field + ".radius_m");
         } else if constexpr (std::is_same_v<S, MeshShape>) {
-          require_positive(s.scale, field + ".scale");
+          require_scale(s.scale, field + ".scale");
         } else {
           require_positive(s.radius_m, field + ".radius_m");
           require_positive(s.half_height_m, field + ".half_height_m");
@@ -65,18 +80,20 @@ void validate_shape(const ObstacleShape& shape, const std::string& field) {
 }
 
 void validate_world(const WorldDesc& w) {
-  if (!w.g_W_m_s2.allFinite()) reject("world.g_W_m_s2", "must be finite");
-  if (!std::isfinite(w.ground.height_m)) reject("world.ground.height_m", "must be finite");
+  if (!w.g_W_m_s2.allFinite()) throw ConfigError("world.g_W_m_s2", "must be finite");
+  if (!std::isfinite(w.ground.height_m)) throw ConfigError("world.ground.height_m", "must be finite");
   require_positive(w.ground.half_size_m, "world.ground.half_size_m");
   validate_material(w.ground.material, "world.ground.material");
   std::set<std::string> names;
   for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
     const Obstacle& o = w.obstacles[i];
     const std::string field = "world.obstacles[" + std::to_string(i) + "]";
-    if (o.name.empty() || o.name == kGroundName) reject(field + ".name", "must be non-empty and not \"ground\"");
-    if (!names.insert(o.name).second) reject(field + ".name", "\"" + o.name + "\" is not unique");
+    if (o.name.empty() || o.name == kGroundName) {
+      throw ConfigError(field + ".name", "must be non-empty and not \"ground\"");
+    }
+    if (!names.insert(o.name).second) throw ConfigError(field + ".name", "\"" + o.name + "\" is not unique");
     if (!o.p_W_m.allFinite() || !o.q_WO.coeffs().allFinite() || o.q_WO.norm() == 0.0) {
-      reject(field, "pose must be finite, with a non-zero quaternion");
+      throw ConfigError(field, "pose must be finite, with a non-zero quaternion");
     }
     validate_shape(o.shape, field + ".shape");
     validate_material(o.material, field + ".material");
@@ -87,108 +104,107 @@ void validate_initial(const InitialCondition& ic) {
   const RigidBodyState& s = ic.state;
   if (!s.p_W.allFinite() || !s.v_W.allFinite() || !s.w_B.allFinite() || !s.q_WB.coeffs().allFinite() ||
       s.q_WB.norm() == 0.0) {
-    reject("initial.state", "must be finite, with a non-zero quaternion");
+    throw ConfigError("initial.state", "must be finite, with a non-zero quaternion");
   }
-  if (!ic.w_rad_s.allFinite() || (ic.w_rad_s.array() < 0.0).any()) reject("initial.w_rad_s", "must be finite, >= 0");
-}
-
-MeshAsset load_scaled(const std::filesystem::path& file, double scale) {
-  return load_mesh(file, static_cast<float>(scale));
-}
-
-// The ground is finite: the divergence limit must stop a run before any part of the
-// vehicle can leave the ground square, or it would fall through where the ground ends.
-void validate_ground_extent(const SimConfig& c, const MeshAsset& vehicle_mesh) {
-  const Eigen::AlignedBox3f& box = vehicle_mesh.bounds_m;
-  const double radius_m =
-      box.min().cwiseAbs().cwiseMax(box.max().cwiseAbs()).cast<double>().norm() + c.vehicle.collision_margin_m;
-  const double needed_m = c.limits.max_position_m + radius_m;
-  if (c.world.ground.half_size_m < needed_m) {
-    std::ostringstream why;
-    why << "must be >= limits.max_position_m + the vehicle's radius = " << needed_m << " m (got "
-        << c.world.ground.half_size_m << " m): the vehicle could leave the ground";
-    reject("world.ground.half_size_m", why.str());
+  if (!ic.w_rad_s.allFinite() || (ic.w_rad_s.array() < 0.0).any()) {
+    throw ConfigError("initial.w_rad_s", "must be finite, >= 0");
   }
 }
 
-}  // namespace
-
-const std::string& SimModel::body_name(int id) const {
-  static const std::string ground = kGroundName;
-  return id == 0 ? ground : config.world.obstacles.at(static_cast<std::size_t>(id - 1)).name;
+// The fields of one vehicle, named as in a one-vehicle scenario file.
+void validate_vehicle(const VehicleConfig& v) {
+  if (v.name.empty()) throw ConfigError("name", "must not be empty");
+  validate(v.airframe);
+  validate_initial(v.initial);
+  const double margin_m = v.vehicle.collision_margin_m;
+  if (!(margin_m > 0.0 && margin_m <= 0.005))
+    throw ConfigError("vehicle.collision_margin_m", "must be in (0, 0.005] m");
+  require_scale(v.vehicle.mesh_scale, "vehicle.mesh_scale");
+  validate_material(v.vehicle.material, "vehicle.material");
+  require_positive(v.sensors.rangefinder.max_range_m, "sensors.rangefinder.max_range_m");
 }
 
-SimModel make_model(const SimConfig& config) {
-  validate(config.airframe);
-  require_positive(config.physics_rate_hz, "physics_rate_hz");
-  validate_world(config.world);
-  validate_initial(config.initial);
-  const double margin_m = config.vehicle.collision_margin_m;
-  if (!(margin_m > 0.0 && margin_m <= 0.005)) reject("vehicle.collision_margin_m", "must be in (0, 0.005] m");
-  require_positive(config.vehicle.mesh_scale, "vehicle.mesh_scale");
-  validate_material(config.vehicle.material, "vehicle.material");
-  if (config.log_decimation < 1) reject("log_decimation", "must be >= 1");
-  require_positive(config.limits.max_position_m, "limits.max_position_m");
-  require_positive(config.limits.max_body_rate_rad_s, "limits.max_body_rate_rad_s");
-  require_positive(config.sensors.rangefinder.max_range_m, "sensors.rangefinder.max_range_m");
-
-  SimModel m;
-  m.config = config;
-  m.config.initial.state.q_WB.normalize();
-  m.dt_s = 1.0 / config.physics_rate_hz;
-  m.mixer = mixer_tables(config.airframe);
-  m.motor_decay = motor_decay(config.airframe.motor, m.dt_s);
-  const double f = config.physics_rate_hz;
-  m.control_period_ticks = period_ticks(f, config.control_rate_hz, "control_rate_hz");
-  SensorPeriods& p = m.sensor_periods;
-  p.truth = period_ticks(f, config.sensors.truth.rate_hz, "sensors.truth.rate_hz");
-  p.imu = period_ticks(f, config.sensors.imu.rate_hz, "sensors.imu.rate_hz");
-  p.pose = period_ticks(f, config.sensors.pose.rate_hz, "sensors.pose.rate_hz");
-  p.rangefinder = period_ticks(f, config.sensors.rangefinder.rate_hz, "sensors.rangefinder.rate_hz");
-  const double imu_period_s = p.imu * m.dt_s;
-  p.imu_white_per_density_rthz = 1.0 / std::sqrt(imu_period_s);
-  p.imu_walk_per_density_rts = std::sqrt(imu_period_s);
-  if (config.backend == Backend::bullet) {
-    m.vehicle_mesh = load_scaled(config.vehicle.mesh_file, config.vehicle.mesh_scale);
-    if (config.world.ground.enabled) validate_ground_extent(config, m.vehicle_mesh);
-    for (const Obstacle& o : config.world.obstacles) {
-      const auto* mesh = std::get_if<MeshShape>(&o.shape);
-      m.obstacle_meshes.push_back(mesh ? load_scaled(mesh->file, mesh->scale) : MeshAsset{});
+void validate_config(const SimConfig& c) {
+  require_positive(c.physics_rate_hz, "physics_rate_hz");
+  if (c.physics_rate_hz > kMaxPhysicsRate_hz) {
+    throw ConfigError("physics_rate_hz", "must be <= 1e6 Hz (got " + number(c.physics_rate_hz) + " Hz)");
+  }
+  validate_world(c.world);
+  require_positive(c.limits.max_position_m, "limits.max_position_m");
+  require_positive(c.limits.max_body_rate_rad_s, "limits.max_body_rate_rad_s");
+  if (c.vehicles.empty()) throw ConfigError("vehicles", "must list at least one vehicle");
+  std::set<std::string> names;
+  for (std::size_t v = 0; v < c.vehicles.size(); ++v) {
+    const std::string prefix = "vehicles[" + std::to_string(v) + "].";
+    try {
+      validate_vehicle(c.vehicles[v]);
+    } catch (const ConfigError& e) {
+      throw e.prefixed(prefix);
+    }
+    if (!names.insert(c.vehicles[v].name).second) {
+      throw ConfigError(prefix + "name", "\"" + c.vehicles[v].name + "\" is not unique");
     }
   }
-  return m;
 }
 
-namespace {
-
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-
-void update_command(const SimModel& m, SimData& d, InputSource& input) {
-  std::visit(Overloaded{[&](ClosedLoop& loop) {
-                          if (d.tick % m.control_period_ticks != 0) return;
-                          d.reference = loop.reference(d.t_s);
-                          d.measurement = assemble_measurement(m.config.measurement, d.sensors, d.t_s);
-                          d.U = loop.controller(d.reference, d.measurement, m.control_period_ticks * m.dt_s);
-                          d.w_cmd_rad_s = mix(m.mixer, d.U).w_cmd_rad_s;
-                        },
-                        [&](const RotorSpeedTable& table) { d.w_cmd_rad_s = table.at(d.t_s); }},
-             input);
+SensorPeriods sensor_periods(const SimConfig& c, const SensorsConfig& s, double dt_s, const std::string& prefix) {
+  const double f = c.physics_rate_hz;
+  SensorPeriods p;
+  p.truth = period_ticks(f, s.truth.rate_hz, prefix + "sensors.truth.rate_hz");
+  p.imu = period_ticks(f, s.imu.rate_hz, prefix + "sensors.imu.rate_hz");
+  p.pose = period_ticks(f, s.pose.rate_hz, prefix + "sensors.pose.rate_hz");
+  p.rangefinder = period_ticks(f, s.rangefinder.rate_hz, prefix + "sensors.rangefinder.rate_hz");
+  const double imu_period_s = p.imu * dt_s;
+  p.imu_white_per_density_rthz = 1.0 / std::sqrt(imu_period_s);
+  p.imu_walk_per_density_rts = std::sqrt(imu_period_s);
+  return p;
 }
 
-bool in_contact(const std::vector<ContactEvent>& events) {
-  for (const ContactEvent& e : events) {
-    if (e.phase != ContactPhase::end) return true;
+std::shared_ptr<const MeshAsset> load_scaled(const std::filesystem::path& file, double scale) {
+  return load_mesh_shared(file, static_cast<float>(scale));
+}
+
+// The ground is finite: the divergence limit must stop a run before any part of a
+// vehicle can leave the ground square, or it would fall through where the ground ends.
+void validate_ground_extent(const SimModel& m) {
+  const SimConfig& c = m.config;
+  double radius_m = 0.0;
+  for (std::size_t v = 0; v < m.vehicles.size(); ++v) {
+    radius_m = std::max(radius_m, m.vehicles[v].radius_m + c.vehicles[v].vehicle.collision_margin_m);
   }
-  return false;
+  const double needed_m = c.limits.max_position_m + radius_m;
+  if (c.world.ground.half_size_m < needed_m) {
+    throw ConfigError("world.ground.half_size_m",
+                      "must be >= limits.max_position_m + the vehicle's radius = " + number(needed_m) + " m (got " +
+                          number(c.world.ground.half_size_m) + " m): the vehicle could leave the ground",
+                      {"limits.max_position_m"});
+  }
 }
 
-const std::string& part_name(const SimModel& m, int part) {
+VehicleConstants vehicle_constants(const SimConfig& c, std::size_t v, double dt_s) {
+  const VehicleConfig& vc = c.vehicles[v];
+  VehicleConstants k;
+  k.mesh = load_scaled(vc.vehicle.mesh_file, vc.vehicle.mesh_scale);
+  k.radius_m = bounding_radius_m(*k.mesh);
+  k.sensor_periods = sensor_periods(c, vc.sensors, dt_s, "vehicles[" + std::to_string(v) + "].");
+  k.mixer = mixer_tables(vc.airframe);
+  k.motor_decay = motor_decay(vc.airframe.motor, dt_s);
+  return k;
+}
+
+std::unique_ptr<PhysicsBackend> make_backend(const SimModel& m) {
+  return m.config.backend == Backend::bullet ? make_bullet_backend(m) : make_analytical_backend(m);
+}
+
+const std::string& part_name(const SimModel& m, int vehicle, int part) {
   static const std::string none;
-  const bool valid = part >= 0 && static_cast<std::size_t>(part) < m.vehicle_mesh.parts.size();
-  return valid ? m.vehicle_mesh.parts[static_cast<std::size_t>(part)].name : none;
+  const std::vector<MeshPart>& parts = m.vehicles[static_cast<std::size_t>(vehicle)].mesh->parts;
+  return part >= 0 && static_cast<std::size_t>(part) < parts.size() ? parts[static_cast<std::size_t>(part)].name : none;
+}
+
+// "" with one vehicle, else "NAME: ", before what a message says of one vehicle.
+std::string about(const SimModel& m, int vehicle) {
+  return m.vehicle_count() == 1 ? "" : m.config.vehicles[static_cast<std::size_t>(vehicle)].name + ": ";
 }
 
 // Element n of events, appended if need be, and n advanced. Assigning to a kept element
@@ -198,26 +214,31 @@ ContactEvent& next_event(std::vector<ContactEvent>& events, std::size_t& n) {
   return events[n++];
 }
 
+bool same_pair(const ContactEvent& e, int vehicle, int other_id) {
+  return e.vehicle == vehicle && e.other_id == other_id;
+}
+
+bool touched_before(const std::vector<ContactEvent>& previous, int vehicle, int other_id) {
+  return std::any_of(previous.begin(), previous.end(), [&](const ContactEvent& e) {
+    return e.phase != ContactPhase::end && same_pair(e, vehicle, other_id);
+  });
+}
+
 // Pairs touching now begin or persist; pairs that touched last tick and no longer do end.
 // This tick's and last tick's events swap buffers and are overwritten in place, so that
-// a steady contact allocates nothing.
-void update_contacts(const SimModel& m, SimData& d) {
-  std::swap(d.contacts, d.previous_contacts);
-  const std::vector<ContactEvent>& previous = d.previous_contacts;
+// a steady contact allocates nothing. Returns whether a contact began or ended.
+bool update_contacts(const SimModel& m, SimData& d, std::vector<ContactEvent>& previous) {
+  std::swap(d.contacts, previous);
   std::vector<ContactEvent>& events = d.contacts;
-  const auto touched_before = [&](const std::string& name) {
-    for (const ContactEvent& e : previous) {
-      if (e.phase != ContactPhase::end && e.other == name) return true;
-    }
-    return false;
-  };
   std::size_t n = 0;
   for (const ContactSample& s : d.physics->touching()) {
     ContactEvent& e = next_event(events, n);
     e.t_s = d.t_s;
+    e.vehicle = s.vehicle;
+    e.other_id = s.other_id;
     e.other = m.body_name(s.other_id);
-    e.phase = touched_before(e.other) ? ContactPhase::persist : ContactPhase::begin;
-    e.part = part_name(m, s.part);
+    e.phase = touched_before(previous, s.vehicle, s.other_id) ? ContactPhase::persist : ContactPhase::begin;
+    e.part = part_name(m, s.vehicle, s.part);
     e.p_W_m = s.p_W_m;
     e.n_W = s.n_W;
     e.normal_impulse_N_s = s.normal_impulse_N_s;
@@ -226,37 +247,44 @@ void update_contacts(const SimModel& m, SimData& d) {
   const std::size_t touching = n;
   for (const ContactEvent& e : previous) {
     if (e.phase == ContactPhase::end) continue;
-    bool still = false;
-    for (std::size_t k = 0; k < touching; ++k) still = still || events[k].other == e.other;
-    if (still) continue;
+    const auto first = events.begin(), last = events.begin() + static_cast<std::ptrdiff_t>(touching);
+    if (std::any_of(first, last, [&](const ContactEvent& now) { return same_pair(now, e.vehicle, e.other_id); })) {
+      continue;
+    }
     ContactEvent& ended = next_event(events, n);
     ended = e;
     ended.phase = ContactPhase::end;
     ended.t_s = d.t_s;
   }
   events.resize(n);
+  bool changed = false;
   for (const ContactEvent& e : events) {
     if (e.phase == ContactPhase::persist) continue;
-    d.contact_history.push_back(e);
+    changed = true;
     if (e.phase == ContactPhase::begin && m.config.stop_on_first_contact && d.status.reason == StopReason::none) {
-      d.status = {StopReason::contact, d.t_s, "contact with " + e.other + " (" + e.part + ")"};
+      d.status = {StopReason::contact, d.t_s, about(m, e.vehicle) + "contact with " + e.other + " (" + e.part + ")"};
     }
   }
+  return changed;
+}
+
+bool finite(const RigidBodyState& s) {
+  return s.p_W.allFinite() && s.v_W.allFinite() && s.q_WB.coeffs().allFinite() && s.w_B.allFinite();
 }
 
 bool within_limits(const RigidBodyState& s, const DivergenceLimits& limits) {
-  return s.p_W.allFinite() && s.v_W.allFinite() && s.q_WB.coeffs().allFinite() && s.w_B.allFinite() &&
-         s.p_W.norm() <= limits.max_position_m && s.w_B.norm() <= limits.max_body_rate_rad_s;
+  return finite(s) && s.p_W.norm() <= limits.max_position_m && s.w_B.norm() <= limits.max_body_rate_rad_s;
 }
 
-void check_divergence(const SimModel& m, SimData& d) {
+void check_divergence(const SimModel& m, SimData& d, int vehicle) {
   // Tested first so that a normal tick builds no message (a string stream costs more
   // than all the rest of the engine's own per-tick work).
   const DivergenceLimits& limits = m.config.limits;
-  if (within_limits(d.state, limits)) return;
-  const RigidBodyState& s = d.state;
+  const RigidBodyState& s = d.state[static_cast<std::size_t>(vehicle)];
+  if (within_limits(s, limits) || d.status.reason != StopReason::none) return;
   std::ostringstream why;
-  if (!s.p_W.allFinite() || !s.v_W.allFinite() || !s.q_WB.coeffs().allFinite() || !s.w_B.allFinite()) {
+  why << about(m, vehicle);
+  if (!finite(s)) {
     why << "non-finite state";
   } else if (s.p_W.norm() > limits.max_position_m) {
     why << "|p_W| = " << s.p_W.norm() << " m exceeds " << limits.max_position_m << " m";
@@ -266,77 +294,173 @@ void check_divergence(const SimModel& m, SimData& d) {
   d.status = {StopReason::diverged, d.t_s, why.str()};
 }
 
-void record(SimData& d) {
-  d.log.push_back({d.t_s, d.state, euler_from_rotation(d.state.q_WB.toRotationMatrix()), d.w_rad_s, d.w_cmd_rad_s, d.U,
-                   d.reference, in_contact(d.contacts)});
+// One vehicle's view of the world for its rangefinder.
+class VehicleRays final : public RayCaster {
+ public:
+  VehicleRays(const PhysicsBackend& physics, int vehicle) : physics_(physics), vehicle_(vehicle) {}
+  std::optional<double> cast_ray_m(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const override {
+    return physics_.cast_ray_m(vehicle_, from_W, to_W);
+  }
+
+ private:
+  const PhysicsBackend& physics_;
+  int vehicle_;
+};
+
+std::vector<InitialCondition> initial_conditions(const SimModel& m, const ResetOptions& options) {
+  if (options.initial.empty()) {
+    std::vector<InitialCondition> out;
+    for (const VehicleConfig& v : m.config.vehicles) out.push_back(v.initial);
+    return out;
+  }
+  if (options.initial.size() != m.vehicles.size()) {
+    throw ConfigError("initial", "needs one initial condition per vehicle (" + std::to_string(m.vehicles.size()) +
+                                     ", got " + std::to_string(options.initial.size()) + ")");
+  }
+  std::vector<InitialCondition> out = options.initial;
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    try {
+      validate_initial(out[v]);
+    } catch (const ConfigError& e) {
+      throw e.prefixed("vehicles[" + std::to_string(v) + "].");
+    }
+    out[v].state.q_WB.normalize();
+  }
+  return out;
 }
 
-// The log's size at end_tick is known: one allocation, instead of doublings that copy the
-// rows and fault in fresh pages each time. Capped (2^20 rows, 336 MiB of address space,
-// only touched as it fills) so that a very long run that a stop flag will end cannot fail
-// here; never below doubling, so that many short run() calls stay amortised O(1) a row.
-void reserve_log(const SimModel& m, SimData& d, std::int64_t end_tick) {
-  constexpr std::int64_t kMaxReservedRows = std::int64_t{1} << 20;
-  const std::int64_t rows_left = std::max<std::int64_t>(end_tick - d.tick, 0) / m.config.log_decimation + 1;
-  const std::size_t needed = d.log.size() + static_cast<std::size_t>(std::min(rows_left, kMaxReservedRows));
-  if (needed > d.log.capacity()) d.log.reserve(std::max(needed, 2 * d.log.capacity()));
-}
-
-std::unique_ptr<PhysicsBackend> make_backend(const SimModel& m) {
-  return m.config.backend == Backend::bullet ? make_bullet_backend(m) : make_analytical_backend(m);
+// Everything but the physics back to t = 0 at these initial conditions.
+void restart(SimData& d, const std::vector<InitialCondition>& initial, std::uint64_t seed) {
+  d.tick = 0;
+  d.t_s = 0.0;
+  d.status = {};
+  d.state.clear();
+  d.sensor_state.clear();
+  for (std::size_t v = 0; v < initial.size(); ++v) {
+    d.state.push_back(initial[v].state);
+    d.sensor_state.emplace_back(seed, static_cast<int>(v));
+  }
+  const std::size_t n = initial.size();
+  d.a_W_m_s2.assign(n, Eigen::Vector3d::Zero());
+  d.w_rad_s.clear();
+  for (const InitialCondition& ic : initial) d.w_rad_s.push_back(ic.w_rad_s);
+  d.w_cmd_rad_s = d.w_rad_s;
+  d.command.assign(n, CommandKind::rotor_speeds);
+  d.U.assign(n, ControlInput::Zero());
+  d.reference.assign(n, Reference{});
+  d.sensors.assign(n, SensorReadings{});
+  d.rotors.assign(n, RotorState{});
+  d.contacts.clear();
+  d.previous_contacts.clear();
 }
 
 }  // namespace
 
-SimData::SimData(const SimModel& model)
-    : state(model.config.initial.state),
-      w_rad_s(model.config.initial.w_rad_s),
-      w_cmd_rad_s(model.config.initial.w_rad_s),
-      sensor_state(model.config.seed),
-      physics(make_backend(model)) {
-  record(*this);
+const std::string& SimModel::body_name(int id) const {
+  static const std::string ground = kGroundName;
+  const auto obstacles = static_cast<int>(config.world.obstacles.size());
+  if (id == 0) return ground;
+  if (id <= obstacles) return config.world.obstacles[static_cast<std::size_t>(id - 1)].name;
+  return config.vehicles.at(static_cast<std::size_t>(id - obstacles - 1)).name;
+}
+
+SimModel make_model(const SimConfig& config) {
+  validate_config(config);
+  SimModel m;
+  m.config = config;
+  for (VehicleConfig& v : m.config.vehicles) v.initial.state.q_WB.normalize();
+  m.dt_s = 1.0 / config.physics_rate_hz;
+  m.control_period_ticks = period_ticks(config.physics_rate_hz, config.control_rate_hz, "control_rate_hz");
+  for (std::size_t v = 0; v < config.vehicles.size(); ++v) m.vehicles.push_back(vehicle_constants(config, v, m.dt_s));
+  for (const Obstacle& o : config.world.obstacles) {
+    const auto* mesh = std::get_if<MeshShape>(&o.shape);
+    m.obstacle_meshes.push_back(mesh ? load_scaled(mesh->file, mesh->scale) : nullptr);
+  }
+  if (config.backend == Backend::bullet) {
+    if (config.world.ground.enabled) validate_ground_extent(m);
+    m.collision = make_collision_assets(m);
+  }
+  return m;
+}
+
+std::int64_t ticks_in(const SimModel& model, double duration_s) {
+  const double ticks = std::round(duration_s / model.dt_s);
+  return ticks >= kMaxTicks ? static_cast<std::int64_t>(kMaxTicks) : std::llround(std::max(ticks, 0.0));
+}
+
+SimData::SimData(const SimModel& model) : physics(make_backend(model)) {
+  restart(*this, initial_conditions(model, {}), model.config.seed);
 }
 
 SimData::SimData(SimData&&) noexcept = default;
 SimData& SimData::operator=(SimData&&) noexcept = default;
 SimData::~SimData() = default;
 
-void step(const SimModel& m, SimData& d, InputSource& input) {
-  if (d.status.reason != StopReason::none) return;
-  const SimConfig& c = m.config;
-  const SensorInput now{d.tick, d.t_s, &d.state, d.a_W_m_s2, c.world.g_W_m_s2};
-  sample_sensors(c.sensors, m.sensor_periods, now, *d.physics, d.sensor_state, d.sensors);
-  update_command(m, d, input);
-  const MotorStep motor = step_motors(c.airframe.motor, d.w_rad_s, d.w_cmd_rad_s, m.dt_s, m.motor_decay);
-  // Over the tick the rotor speeds run linearly from w(t) to w(t + dt).
-  d.physics->step(RotorState{d.w_rad_s, motor.wdot_rad_s2}, m.dt_s);
-
-  const Eigen::Vector3d v_before_W = d.state.v_W;
-  d.state = d.physics->state();
-  d.a_W_m_s2 = (d.state.v_W - v_before_W) / m.dt_s;
-  d.w_rad_s = motor.w_rad_s;
-  ++d.tick;
-  d.t_s = static_cast<double>(d.tick) * m.dt_s;
-  update_contacts(m, d);
-  check_divergence(m, d);
-  if (d.tick % c.log_decimation == 0) record(d);
+void reset(const SimModel& m, SimData& d, const ResetOptions& options) {
+  const std::vector<InitialCondition> initial = initial_conditions(m, options);
+  restart(d, initial, options.seed.value_or(m.config.seed));
+  d.physics->reset(d.state);
+  d.observers.restart(m, d);
 }
 
-const RunStatus& run(const SimModel& m, SimData& d, InputSource& input, const RunOptions& options) {
-  // Reaching a duration or a stop request is not sticky: run may be called again to go on.
-  if (d.status.reason == StopReason::duration || d.status.reason == StopReason::stop_requested) d.status = {};
-  const auto end_tick = static_cast<std::int64_t>(std::llround(options.duration_s / m.dt_s));
-  reserve_log(m, d, end_tick);
-  while (d.status.reason == StopReason::none) {
-    if (options.stop_flag && options.stop_flag->load(std::memory_order_relaxed)) {
-      d.status = {StopReason::stop_requested, d.t_s, "stop requested"};
-    } else if (d.tick >= end_tick) {
-      d.status = {StopReason::duration, d.t_s, "duration reached"};
-    } else {
-      step(m, d, input);
-    }
+void set_state(const SimModel&, SimData& d, int vehicle, const RigidBodyState& state) {
+  InitialCondition ic{state, d.w_rad_s.at(static_cast<std::size_t>(vehicle))};
+  try {
+    validate_initial(ic);
+  } catch (const ConfigError& e) {
+    throw e.prefixed("vehicles[" + std::to_string(vehicle) + "].");
   }
-  return d.status;
+  ic.state.q_WB.normalize();
+  d.state[static_cast<std::size_t>(vehicle)] = ic.state;
+  d.physics->set_state(vehicle, ic.state);
+  std::erase_if(d.contacts, [&](const ContactEvent& e) { return e.vehicle == vehicle; });
+}
+
+void sense(const SimModel& m, SimData& d) {
+  const SimConfig& c = m.config;
+  for (int v = 0; v < m.vehicle_count(); ++v) {
+    const auto i = static_cast<std::size_t>(v);
+    const SensorInput now{d.tick, d.t_s, &d.state[i], d.a_W_m_s2[i], c.world.g_W_m_s2};
+    sample_sensors(c.vehicles[i].sensors, m.vehicles[i].sensor_periods, now, VehicleRays(*d.physics, v),
+                   d.sensor_state[i], d.sensors[i]);
+  }
+}
+
+FlightMeasurement measurement(const SimModel& m, const SimData& d, int vehicle) {
+  const auto i = static_cast<std::size_t>(vehicle);
+  return assemble_measurement(m.config.vehicles[i].measurement, d.sensors[i], d.t_s);
+}
+
+void act(const SimModel& m, SimData& d) {
+  if (d.status.reason != StopReason::none) {
+    if (d.status.reason == StopReason::diverged || d.status.reason == StopReason::contact) return;
+    d.status = {};  // a run that reached its duration or a stop request goes on
+  }
+  const std::size_t n = m.vehicles.size();
+  for (std::size_t v = 0; v < n; ++v) {
+    if (d.command[v] == CommandKind::control_input) d.w_cmd_rad_s[v] = mix(m.vehicles[v].mixer, d.U[v]).w_cmd_rad_s;
+    const MotorStep motor = step_motors(m.config.vehicles[v].airframe.motor, d.w_rad_s[v], d.w_cmd_rad_s[v], m.dt_s,
+                                        m.vehicles[v].motor_decay);
+    // Over the tick the rotor speeds run linearly from w(t) to w(t + dt).
+    d.rotors[v] = RotorState{d.w_rad_s[v], motor.wdot_rad_s2};
+    d.w_rad_s[v] = motor.w_rad_s;
+  }
+  d.physics->step(d.rotors, m.dt_s);
+  for (std::size_t v = 0; v < n; ++v) {
+    const Eigen::Vector3d v_before_W = d.state[v].v_W;
+    d.state[v] = d.physics->state(static_cast<int>(v));
+    d.a_W_m_s2[v] = (d.state[v].v_W - v_before_W) / m.dt_s;
+  }
+  ++d.tick;
+  d.t_s = static_cast<double>(d.tick) * m.dt_s;
+  const bool contacts_changed = update_contacts(m, d, d.previous_contacts);
+  for (int v = 0; v < m.vehicle_count(); ++v) check_divergence(m, d, v);
+  d.observers.after_tick(m, d, d.tick, contacts_changed);
+}
+
+void step(const SimModel& m, SimData& d) {
+  sense(m, d);
+  act(m, d);
 }
 
 }  // namespace quadsim

@@ -1,31 +1,39 @@
 #pragma once
-// The simulation loop, MuJoCo style: an immutable SimModel (built once from a SimConfig,
-// meshes loaded) and a mutable SimData (state, sensors, log, and the physics backend),
-// advanced by step(model, data, input). Bullet-free: the backend is behind a pointer.
+// The simulation, MuJoCo style: an immutable SimModel (the validated config, the meshes
+// and the static world's collision shapes, built once by make_model) and a mutable
+// SimData (time, per-vehicle state, commands, sensor readings, contacts and the physics
+// world), advanced by the tick. Bullet-free: the physics is behind a pointer.
 //
-// One tick (DESIGN.md): sensors sample; on a control tick the controller maps
-// (reference, measurement) to U and the mixer to rotor commands (or the open-loop table
-// gives the commands); the motors advance; the backend integrates the force model's
-// wrench; contacts become events; divergence is checked; the tick is logged.
+// One tick (docs/engine.md):
+//   sense(model, data)  the sensors sample the world at t;
+//   -- the caller reads data.sensors (or measurement()) and writes each vehicle's
+//      command into data: rotor speeds (data.w_cmd_rad_s, CommandKind::rotor_speeds) or
+//      the control vector U (data.U, CommandKind::control_input, mixed every tick);
+//   act(model, data)    motors, force model and integration from t to t + dt, contacts,
+//                       divergence, then every attached observer that is due.
+// step(model, data) is sense, then act on the commands already in data. input.hpp flies
+// a vehicle from a controller or a rotor-speed table on top of this.
+//
+// Per-vehicle data are arrays indexed by the vehicle, v in [0, vehicle_count()), in the
+// order of SimConfig::vehicles, as MuJoCo sizes its arrays by nbody.
 
 #include <Eigen/Core>
-#include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "controllers/interface.hpp"
-#include "engine/contact.hpp"
-#include "engine/huge_page_allocator.hpp"
-#include "engine/input.hpp"
-#include "engine/mesh.hpp"
-#include "engine/scene.hpp"
-#include "engine/sensors.hpp"
-#include "models/airframe.hpp"
-#include "models/force_model.hpp"
-#include "models/mixer.hpp"
-#include "models/rigid_body.hpp"
+#include "quadsim/controllers/interface.hpp"
+#include "quadsim/engine/contact.hpp"
+#include "quadsim/engine/observer.hpp"
+#include "quadsim/engine/sensors.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/force_model.hpp"
+#include "quadsim/models/mixer.hpp"
+#include "quadsim/models/rigid_body.hpp"
+#include "quadsim/world/mesh.hpp"
+#include "quadsim/world/scene.hpp"
 
 namespace quadsim {
 
@@ -44,55 +52,63 @@ struct InitialCondition {
   RotorVector w_rad_s = RotorVector::Zero();  // rotor speeds at t = 0 [rad/s]
 };
 
-struct SimConfig {
+// One vehicle: its airframe, its body (mesh, contact material), its sensors and its start.
+struct VehicleConfig {
+  std::string name = "vehicle";  // unique; names the vehicle in outputs and messages
   AirframeParams airframe = luukkonen2011();
-  WorldDesc world;
-  VehicleDesc vehicle;
-  Backend backend = Backend::bullet;
-  double physics_rate_hz = 1000.0;  // fixed step 1/rate [Hz]
-  double control_rate_hz = 500.0;   // closed loop only; must divide the physics rate [Hz]
-  SensorsConfig sensors;            // every sensor rate must divide the physics rate
+  VehicleDesc vehicle;    // mesh, collision margin, material
+  SensorsConfig sensors;  // every sensor rate must divide the physics rate
   MeasurementSource measurement = MeasurementSource::truth;
-  std::uint64_t seed = 1;  // sensor noise
-  int log_decimation = 1;  // log every n-th tick (and t = 0) [-]
-  bool stop_on_first_contact = false;
-  DivergenceLimits limits;
   InitialCondition initial;
 };
 
-// Immutable after make_model: the validated config and everything derived from it.
+struct SimConfig {
+  WorldDesc world;                         // shared by every vehicle
+  std::vector<VehicleConfig> vehicles{1};  // at least one
+  Backend backend = Backend::bullet;
+  double physics_rate_hz = 1000.0;  // fixed step 1/rate, at most 1 MHz [Hz]
+  double control_rate_hz = 500.0;   // input.hpp's closed loop; must divide the physics rate [Hz]
+  std::uint64_t seed = 1;           // sensor noise
+  bool stop_on_first_contact = false;
+  DivergenceLimits limits;
+};
+
+struct CollisionAssets;  // engine-internal: the static world's Bullet shapes
+
+// What make_model derives for one vehicle, once.
+struct VehicleConstants {
+  std::shared_ptr<const MeshAsset> mesh;  // scaled by VehicleDesc::mesh_scale; the body frame
+  double radius_m = 0.0;                  // bounding sphere of the mesh about the centre of mass [m]
+  SensorPeriods sensor_periods;           // sample periods [ticks], IMU noise factors
+  MixerTables mixer;                      // the airframe's, for the mixer every tick
+  double motor_decay = 0.0;               // the motors' lag over one step, exp(-dt / tau) [-]
+};
+
+// Immutable after make_model; shared by every SimData built from it (and by threads).
 struct SimModel {
   SimConfig config;
-  double dt_s = 0.0;                       // physics step [s]
-  int control_period_ticks = 1;            // [ticks]
-  SensorPeriods sensor_periods;            // sample periods [ticks], IMU noise factors
-  MixerTables mixer;                       // the airframe's, for mix() every control tick
-  double motor_decay = 0.0;                // the motors' lag over one step, exp(-dt / tau) [-]
-  MeshAsset vehicle_mesh;                  // scaled by config.vehicle.mesh_scale
-  std::vector<MeshAsset> obstacle_meshes;  // per obstacle; empty for primitive shapes
+  double dt_s = 0.0;                                              // physics step [s]
+  int control_period_ticks = 1;                                   // [ticks]
+  std::vector<VehicleConstants> vehicles;                         // per vehicle
+  std::vector<std::shared_ptr<const MeshAsset>> obstacle_meshes;  // per obstacle; null for primitives
+  std::shared_ptr<const CollisionAssets> collision;               // Bullet backend only
 
-  // Name of a contact body id: 0 is the ground, i + 1 is obstacle i.
+  int vehicle_count() const { return static_cast<int>(vehicles.size()); }
+  // One id space for every body: 0 is the ground, 1..n the n obstacles, then the vehicles.
+  int body_count() const { return 1 + static_cast<int>(config.world.obstacles.size()) + vehicle_count(); }
+  int vehicle_body_id(int vehicle) const { return 1 + static_cast<int>(config.world.obstacles.size()) + vehicle; }
   const std::string& body_name(int id) const;
 };
 
-// Validates the config and loads the meshes (Bullet backend only). Throws
-// std::invalid_argument naming the offending field, or MeshError naming the file.
+// Validates the config (ConfigError naming the field, models/config_error.hpp), loads the
+// meshes (MeshError naming the file; world/mesh.hpp keeps them for the next model) and,
+// for the Bullet backend, builds the static world's collision shapes.
 SimModel make_model(const SimConfig& config);
 
-struct LogRow {
-  double t_s = 0.0;
-  RigidBodyState state;
-  EulerAngles eta = EulerAngles::Zero();          // ZYX from state.q_WB [rad]
-  RotorVector w_rad_s = RotorVector::Zero();      // rotor speeds [rad/s]
-  RotorVector w_cmd_rad_s = RotorVector::Zero();  // rotor speed commands [rad/s]
-  ControlInput U = ControlInput::Zero();          // last controller output (zero open loop)
-  Reference reference;                            // last set point (default open loop)
-  bool in_contact = false;
+enum class CommandKind {
+  rotor_speeds,   // data.w_cmd_rad_s: the speed each motor heads for over the coming tick [rad/s]
+  control_input,  // data.U, mixed into data.w_cmd_rad_s every tick
 };
-
-// The telemetry log: one row per log_decimation ticks, for the whole run. Readers take a
-// std::span<const LogRow>.
-using TelemetryLog = std::vector<LogRow, HugePageAllocator<LogRow>>;
 
 enum class StopReason { none, duration, stop_requested, contact, diverged };
 
@@ -105,6 +121,7 @@ struct RunStatus {
 class PhysicsBackend;  // engine-internal
 
 struct SimData {
+  // At t = 0 in the model's initial condition (see reset).
   explicit SimData(const SimModel& model);
   SimData(SimData&&) noexcept;
   SimData& operator=(SimData&&) noexcept;
@@ -112,33 +129,57 @@ struct SimData {
 
   std::int64_t tick = 0;
   double t_s = 0.0;  // tick * dt, never accumulated [s]
-  RigidBodyState state;
-  Eigen::Vector3d a_W_m_s2 = Eigen::Vector3d::Zero();  // (v(t) - v(t - dt)) / dt; zero at t = 0 [m/s^2]
-  RotorVector w_rad_s = RotorVector::Zero();
-  RotorVector w_cmd_rad_s = RotorVector::Zero();
-  ControlInput U = ControlInput::Zero();
-  Reference reference;
-  SensorReadings sensors;
-  FlightMeasurement measurement;
-  SensorState sensor_state;
-  std::vector<ContactEvent> contacts;           // this tick's events, every phase
-  std::vector<ContactEvent> previous_contacts;  // last tick's (a buffer step() reuses, not for callers)
-  std::vector<ContactEvent> contact_history;    // every begin and end event so far
-  TelemetryLog log;
-  RunStatus status;
+  RunStatus status;  // diverged or a contact stop: act() does nothing until reset
+
+  // Per vehicle: the state and what the motors and sensors made of it.
+  std::vector<RigidBodyState> state;
+  std::vector<Eigen::Vector3d> a_W_m_s2;  // (v(t) - v(t - dt)) / dt; zero at t = 0 [m/s^2]
+  std::vector<RotorVector> w_rad_s;       // rotor speeds now [rad/s]
+  std::vector<RotorState> rotors;         // over the last tick: speeds at its start, and their slope
+  std::vector<SensorReadings> sensors;
+  std::vector<SensorState> sensor_state;
+
+  // Per vehicle: the commands, written by the caller between sense() and act().
+  std::vector<CommandKind> command;
+  std::vector<RotorVector> w_cmd_rad_s;  // with control_input, act() writes the mixer's output here
+  std::vector<ControlInput> U;           // [N, N m, N m, N m]
+  std::vector<Reference> reference;      // the set point being tracked; logged, not used by act()
+
+  std::vector<ContactEvent> contacts;           // the last tick's events, every phase
+  std::vector<ContactEvent> previous_contacts;  // the tick before's (a buffer act() reuses)
+  ObserverList observers;
+
   std::unique_ptr<PhysicsBackend> physics;
 };
 
-// One physics tick. Does nothing once data.status.reason is set.
-void step(const SimModel& model, SimData& data, InputSource& input);
-
-struct RunOptions {
-  double duration_s = 1.0;                       // stop at this sim time [s]
-  const std::atomic<bool>* stop_flag = nullptr;  // set (e.g. from SIGINT) to stop cleanly
+struct ResetOptions {
+  std::optional<std::uint64_t> seed = {};      // sensor noise; default: the model's
+  std::vector<InitialCondition> initial = {};  // one per vehicle; empty: the model's
 };
 
-// Steps until the duration, the stop flag, a divergence or (if configured) a contact.
-// Returns data.status.
-const RunStatus& run(const SimModel& model, SimData& data, InputSource& input, const RunOptions& options);
+// Back to t = 0: state, rotor speeds, commands (rotor speeds at the initial speeds),
+// sensors reseeded, contacts and status cleared, and every attached observer observes
+// the new start. Keeps the physics world and its static shapes: nothing is rebuilt.
+// Throws ConfigError for a non-finite initial condition or a wrong count.
+void reset(const SimModel& model, SimData& data, const ResetOptions& options = {});
+
+// Moves one vehicle to `state` now, keeping the time; its contacts are forgotten.
+void set_state(const SimModel& model, SimData& data, int vehicle, const RigidBodyState& state);
+
+// Step 1: every sensor due at this tick samples the world.
+void sense(const SimModel& model, SimData& data);
+
+// What vehicle v's controller sees now, from its readings (MeasurementSource).
+FlightMeasurement measurement(const SimModel& model, const SimData& data, int vehicle);
+
+// Step 2: applies the commands and advances one tick. Does nothing after a divergence or
+// a contact stop (data.status), until reset.
+void act(const SimModel& model, SimData& data);
+
+// sense, then act.
+void step(const SimModel& model, SimData& data);
+
+// The number of ticks in `duration_s` of sim time.
+std::int64_t ticks_in(const SimModel& model, double duration_s);
 
 }  // namespace quadsim

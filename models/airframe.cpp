@@ -1,8 +1,9 @@
-#include "models/airframe.hpp"
+#include "quadsim/models/airframe.hpp"
 
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
+
+#include "quadsim/models/config_error.hpp"
 
 namespace quadsim {
 
@@ -15,15 +16,14 @@ enum class Bound { Positive, NonNegative };
 void require(double value, const char* field, Bound bound) {
   const bool ok = std::isfinite(value) && (bound == Bound::Positive ? value > 0.0 : value >= 0.0);
   if (ok) return;
-  std::ostringstream msg;
-  msg << "airframe." << field;
+  std::ostringstream why;
   if (!std::isfinite(value)) {
-    msg << " must be finite";
+    why << "must be finite";
   } else {
-    msg << (bound == Bound::Positive ? " must be > 0" : " must be >= 0");
+    why << (bound == Bound::Positive ? "must be > 0" : "must be >= 0");
   }
-  msg << " (got " << value << ")";
-  throw std::invalid_argument(msg.str());
+  why << " (got " << value << ")";
+  throw ConfigError(std::string("airframe.") + field, why.str());
 }
 
 }  // namespace
@@ -44,19 +44,19 @@ void validate(const AirframeParams& p) {
   const Eigen::Vector3d& I = p.inertia_kg_m2;
   for (int i = 0; i < 3; ++i) {
     if (I[i] > I[(i + 1) % 3] + I[(i + 2) % 3]) {
-      std::ostringstream msg;
-      msg << "airframe." << inertia_names[i] << " violates the triangle inequality of principal inertias (got " << I[i]
-          << " > " << I[(i + 1) % 3] << " + " << I[(i + 2) % 3] << ")";
-      throw std::invalid_argument(msg.str());
+      std::ostringstream why;
+      why << "violates the triangle inequality of principal inertias (got " << I[i] << " > " << I[(i + 1) % 3] << " + "
+          << I[(i + 2) % 3] << ")";
+      throw ConfigError(std::string("airframe.") + inertia_names[i], why.str());
     }
   }
   require(p.motor.w_max_rad_s, "motor.w_max_rad_s", Bound::Positive);
   require(p.motor.time_constant_s, "motor.time_constant_s", Bound::NonNegative);
   require(p.motor.idle_throttle, "motor.idle_throttle", Bound::NonNegative);
   if (p.motor.idle_throttle >= 1.0) {
-    std::ostringstream msg;
-    msg << "airframe.motor.idle_throttle must be < 1 (got " << p.motor.idle_throttle << ")";
-    throw std::invalid_argument(msg.str());
+    std::ostringstream why;
+    why << "must be < 1 (got " << p.motor.idle_throttle << ")";
+    throw ConfigError("airframe.motor.idle_throttle", why.str());
   }
 }
 

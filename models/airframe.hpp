@@ -29,7 +29,7 @@ struct AirframeParams {
 // The default airframe: Luukkonen 2011, "Modelling and control of quadcopter".
 AirframeParams luukkonen2011();
 
-// Throws std::invalid_argument naming the first non-physical field and its value,
+// Throws ConfigError (models/config_error.hpp) naming the first non-physical field and its value,
 // e.g. "airframe.mass_kg must be > 0 (got -1)".
 void validate(const AirframeParams& params);
 

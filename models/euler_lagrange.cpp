@@ -1,8 +1,8 @@
-#include "models/euler_lagrange.hpp"
+#include "quadsim/models/euler_lagrange.hpp"
 
 #include <cmath>
 
-#include "models/rk4.hpp"
+#include "quadsim/models/rk4.hpp"
 
 namespace quadsim::euler_lagrange {
 

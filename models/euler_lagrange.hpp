@@ -9,9 +9,9 @@
 
 #include <Eigen/Core>
 
-#include "models/airframe.hpp"
-#include "models/force_model.hpp"
-#include "models/rigid_body.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/force_model.hpp"
+#include "quadsim/models/rigid_body.hpp"
 
 namespace quadsim::euler_lagrange {
 

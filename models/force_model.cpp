@@ -1,4 +1,4 @@
-#include "models/force_model.hpp"
+#include "quadsim/models/force_model.hpp"
 
 namespace quadsim {
 

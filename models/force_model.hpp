@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "models/airframe.hpp"
-#include "models/mixer.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/mixer.hpp"
 
 namespace quadsim {
 

@@ -1,4 +1,4 @@
-#include "models/hover_linear.hpp"
+#include "quadsim/models/hover_linear.hpp"
 
 namespace quadsim {
 

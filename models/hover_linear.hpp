@@ -10,9 +10,9 @@
 
 #include <Eigen/Core>
 
-#include "models/airframe.hpp"
-#include "models/mixer.hpp"
-#include "models/rigid_body.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/mixer.hpp"
+#include "quadsim/models/rigid_body.hpp"
 
 namespace quadsim {
 

@@ -1,4 +1,4 @@
-#include "models/mixer.hpp"
+#include "quadsim/models/mixer.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -4,13 +4,13 @@
 
 #include <Eigen/Core>
 
-#include "models/airframe.hpp"
+#include "quadsim/models/airframe.hpp"
 
 namespace quadsim {
 
 // U = [T, tau_phi, tau_theta, tau_psi]: collective thrust [N] along z_B, body torques [N m].
 using ControlInput = Eigen::Vector4d;
-// Per-rotor values, in rotor order 1..4 (DESIGN.md: 1 +x CCW, 2 -y CW, 3 -x CCW, 4 +y CW).
+// Per-rotor values, in rotor order 1..4 (docs/conventions.md: 1 +x CCW, 2 -y CW, 3 -x CCW, 4 +y CW).
 using RotorVector = Eigen::Vector4d;
 
 struct RotorGeometry {

@@ -1,4 +1,4 @@
-#include "models/motor.hpp"
+#include "quadsim/models/motor.hpp"
 
 #include <cmath>
 

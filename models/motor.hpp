@@ -2,8 +2,8 @@
 // Motor model (paper, Section 3): linear throttle-to-speed map, first-order lag,
 // saturation at w_max and cut-off below the idle throttle. A pure function of its inputs.
 
-#include "models/airframe.hpp"
-#include "models/mixer.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/mixer.hpp"
 
 namespace quadsim {
 

@@ -1,6 +1,6 @@
-#include "models/newton_euler.hpp"
+#include "quadsim/models/newton_euler.hpp"
 
-#include "models/rk4.hpp"
+#include "quadsim/models/rk4.hpp"
 
 namespace quadsim::newton_euler {
 

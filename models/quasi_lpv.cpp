@@ -1,4 +1,4 @@
-#include "models/quasi_lpv.hpp"
+#include "quadsim/models/quasi_lpv.hpp"
 
 #include <cmath>
 

@@ -8,9 +8,9 @@
 
 #include <Eigen/Core>
 
-#include "models/airframe.hpp"
-#include "models/hover_linear.hpp"
-#include "models/mixer.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/hover_linear.hpp"
+#include "quadsim/models/mixer.hpp"
 
 namespace quadsim::quasi_lpv {
 

@@ -1,4 +1,4 @@
-#include "models/rigid_body.hpp"
+#include "quadsim/models/rigid_body.hpp"
 
 #include <cmath>
 

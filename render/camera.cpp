@@ -1,4 +1,4 @@
-#include "render/camera.hpp"
+#include "quadsim/render/camera.hpp"
 
 #include <cmath>
 #include <numbers>

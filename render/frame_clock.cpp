@@ -1,5 +1,6 @@
-#include "render/frame_clock.hpp"
+#include "quadsim/render/frame_clock.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -21,6 +22,19 @@ int FrameClock::take_due(double t_s) {
   const auto due = frames_by_now > next_frame_ ? frames_by_now - next_frame_ : 0;
   next_frame_ += due;
   return static_cast<int>(due);
+}
+
+std::int64_t FrameClock::first_tick_due(std::int64_t from_tick, double dt_s) const {
+  const auto due_at = [&](std::int64_t tick) {
+    const double t_s = static_cast<double>(tick) * dt_s;  // as the simulation computes its time
+    return static_cast<std::int64_t>(std::floor((t_s + kTimeTolerance_s) * fps_)) + 1 > next_frame_;
+  };
+  // The estimate from the next frame's time, then the exact test of take_due around it.
+  const double t_next_s = static_cast<double>(next_frame_) / fps_ - kTimeTolerance_s;
+  std::int64_t tick = std::max(from_tick, static_cast<std::int64_t>(std::ceil(t_next_s / dt_s)) - 1);
+  while (tick > from_tick && due_at(tick - 1)) --tick;
+  while (!due_at(tick)) ++tick;
+  return tick;
 }
 
 std::int64_t frame_count(double duration_s, double fps) {

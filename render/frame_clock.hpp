@@ -15,6 +15,10 @@ class FrameClock {
   // returns more than 1 only when a step is longer than a frame: repeat the frame then.
   int take_due(double t_s);
 
+  // The first tick >= from_tick (at t = tick * dt_s) at which take_due would return a
+  // frame: where an observer of the simulation next needs to look.
+  std::int64_t first_tick_due(std::int64_t from_tick, double dt_s) const;
+
   std::int64_t frames_taken() const { return next_frame_; }
   double fps() const { return fps_; }
   double frame_time_s(std::int64_t frame) const { return static_cast<double>(frame) / fps_; }

@@ -1,11 +1,11 @@
-#include "render/gl_context.hpp"
+#include "quadsim/render/gl_context.hpp"
 
 #include <GL/osmesa.h>
 
 #include <string>
 
-#include "render/gl.hpp"
-#include "render/render_error.hpp"
+#include "quadsim/render/gl.hpp"
+#include "quadsim/render/render_error.hpp"
 
 namespace quadsim {
 namespace {

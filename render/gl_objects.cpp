@@ -1,10 +1,10 @@
-#include "render/gl_objects.hpp"
+#include "quadsim/render/gl_objects.hpp"
 
 #include <array>
 #include <cstdio>
 #include <vector>
 
-#include "render/render_error.hpp"
+#include "quadsim/render/render_error.hpp"
 
 namespace quadsim {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 #include <utility>
 
-#include "engine/mesh.hpp"
-#include "render/gl.hpp"
+#include "quadsim/render/gl.hpp"
+#include "quadsim/world/mesh.hpp"
 
 namespace quadsim {
 

@@ -1,4 +1,4 @@
-#include "render/hud.hpp"
+#include "quadsim/render/hud.hpp"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -8,8 +8,8 @@
 #include <memory>
 #include <numbers>
 
-#include "models/rigid_body.hpp"
-#include "render/render_error.hpp"
+#include "quadsim/models/rigid_body.hpp"
+#include "quadsim/render/render_error.hpp"
 
 namespace quadsim {
 namespace {

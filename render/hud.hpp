@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "render/gl_objects.hpp"
-#include "render/scene.hpp"
+#include "quadsim/render/gl_objects.hpp"
+#include "quadsim/render/scene.hpp"
 
 namespace quadsim {
 

@@ -1,4 +1,4 @@
-#include "render/mp4_writer.hpp"
+#include "quadsim/render/mp4_writer.hpp"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -16,8 +16,8 @@ extern "C" {
 #include <optional>
 #include <thread>
 
-#include "render/pending_file.hpp"
-#include "render/render_error.hpp"
+#include "quadsim/render/render_error.hpp"
+#include "quadsim/world/output_file.hpp"
 
 namespace quadsim {
 namespace {

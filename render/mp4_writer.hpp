@@ -13,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "render/image.hpp"
+#include "quadsim/render/image.hpp"
 
 namespace quadsim {
 

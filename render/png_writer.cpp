@@ -1,4 +1,4 @@
-#include "render/png_writer.hpp"
+#include "quadsim/render/png_writer.hpp"
 
 #include <png.h>
 
@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <system_error>
 
-#include "render/pending_file.hpp"
-#include "render/render_error.hpp"
+#include "quadsim/render/render_error.hpp"
+#include "quadsim/world/output_file.hpp"
 
 namespace quadsim {
 
@@ -32,12 +32,7 @@ void write_png(const std::filesystem::path& file, const RgbImage& image) {
 
 PngSequenceWriter::PngSequenceWriter(std::filesystem::path directory, std::string prefix)
     : directory_(std::move(directory)), prefix_(std::move(prefix)) {
-  std::error_code error;
-  std::filesystem::create_directories(directory_, error);
-  if (error || !std::filesystem::is_directory(directory_)) {
-    throw RenderError("cannot create PNG directory " + directory_.string() +
-                      (error ? ": " + error.message() : std::string()));
-  }
+  create_output_directory(directory_);
 }
 
 std::filesystem::path PngSequenceWriter::write(const RgbImage& image) {

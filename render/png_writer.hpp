@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "render/image.hpp"
+#include "quadsim/render/image.hpp"
 
 namespace quadsim {
 

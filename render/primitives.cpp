@@ -1,4 +1,4 @@
-#include "render/primitives.hpp"
+#include "quadsim/render/primitives.hpp"
 
 #include <cmath>
 #include <numbers>

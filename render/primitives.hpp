@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/mesh.hpp"
+#include "quadsim/world/mesh.hpp"
 
 namespace quadsim {
 

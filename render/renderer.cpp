@@ -1,12 +1,12 @@
-#include "render/renderer.hpp"
+#include "quadsim/render/renderer.hpp"
 
 #include <algorithm>
 #include <bit>
 #include <string>
 
-#include "render/primitives.hpp"
-#include "render/render_error.hpp"
-#include "render/shaders.hpp"
+#include "quadsim/render/primitives.hpp"
+#include "quadsim/render/render_error.hpp"
+#include "quadsim/render/shaders.hpp"
 
 namespace quadsim {
 namespace {

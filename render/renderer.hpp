@@ -9,12 +9,12 @@
 #include <optional>
 #include <vector>
 
-#include "render/camera.hpp"
-#include "render/gl_context.hpp"
-#include "render/gl_objects.hpp"
-#include "render/hud.hpp"
-#include "render/image.hpp"
-#include "render/scene.hpp"
+#include "quadsim/render/camera.hpp"
+#include "quadsim/render/gl_context.hpp"
+#include "quadsim/render/gl_objects.hpp"
+#include "quadsim/render/hud.hpp"
+#include "quadsim/render/image.hpp"
+#include "quadsim/render/scene.hpp"
 
 namespace quadsim {
 

@@ -1,4 +1,4 @@
-#include "render/rotor_spin.hpp"
+#include "quadsim/render/rotor_spin.hpp"
 
 #include <cmath>
 

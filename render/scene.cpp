@@ -1,4 +1,4 @@
-#include "render/scene.hpp"
+#include "quadsim/render/scene.hpp"
 
 namespace quadsim {
 

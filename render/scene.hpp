@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/mesh.hpp"
-#include "engine/scene.hpp"
+#include "quadsim/world/mesh.hpp"
+#include "quadsim/world/scene.hpp"
 
 namespace quadsim {
 

@@ -1,4 +1,4 @@
-#include "render/shaders.hpp"
+#include "quadsim/render/shaders.hpp"
 
 namespace quadsim::shaders {
 

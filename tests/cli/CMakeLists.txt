@@ -4,11 +4,11 @@
 #   - every file of the bad-input corpus tests/data/bad gives its message and exit 2;
 #   - check -j 1 and -j 2 agree byte for byte; reruns are bit-identical; SIGINT leaves a
 #     complete CSV; --help, usage errors, unwritable outputs and overrides;
-#   - test_cli_parts (gtest): clearance geometry, vehicle radius, JSON writer, loader.
+#   - errors from command-line options are reported like the file's own.
 set(CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
 set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
-set(CLI_DATA ${QUADSIM_ROOT}/tests/data)
-set(SCENARIOS ${QUADSIM_ROOT}/assets/scenarios)
+set(CLI_DATA ${QUADSIM_TEST_DATA})
+set(SCENARIOS ${PROJECT_SOURCE_DIR}/assets/scenarios)
 
 function(cli_test name)
   add_test(NAME cli.${name} COMMAND bash ${ARGN})
@@ -43,9 +43,7 @@ cli_test(interrupt ${CLI_TESTS}/interrupt.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/
          ${CLI_DATA}/cli/long_hover.yaml)
 cli_test(usage ${CLI_TESTS}/usage.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/usage)
 
-add_executable(test_cli_parts test_cli_parts.cpp)
-target_link_libraries(test_cli_parts PRIVATE quadsim_cli GTest::gtest_main)
-gtest_discover_tests(test_cli_parts TEST_PREFIX cli. DISCOVERY_TIMEOUT 60)
+cli_test(option_errors ${CLI_TESTS}/option_errors.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/option_errors ${CLI_DATA}/cli)
 
 # The paper's study and the flight video (ffprobe from Debian's ffmpeg decodes it).
 cli_test(paper ${CLI_TESTS}/paper.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/paper)

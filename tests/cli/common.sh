@@ -21,7 +21,7 @@ interrupt_once_writing() {
   "$@" &
   local pid=$!
   for _ in $(seq 400); do
-    [ -s "$work/.telemetry.csv.partial" ] && break
+    ls "$work"/.telemetry.csv.*partial > /dev/null 2>&1 && break
     sleep 0.05
   done
   sleep "$settle"

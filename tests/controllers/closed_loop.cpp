@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "models/mixer.hpp"
-#include "models/motor.hpp"
-#include "models/newton_euler.hpp"
+#include "quadsim/models/mixer.hpp"
+#include "quadsim/models/motor.hpp"
+#include "quadsim/models/newton_euler.hpp"
 
 namespace quadsim::testing {
 

@@ -7,11 +7,11 @@
 #include <functional>
 #include <vector>
 
-#include "controllers/interface.hpp"
-#include "controllers/reference.hpp"
-#include "models/airframe.hpp"
-#include "models/force_model.hpp"
-#include "models/rigid_body.hpp"
+#include "quadsim/controllers/interface.hpp"
+#include "quadsim/controllers/reference.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/force_model.hpp"
+#include "quadsim/models/rigid_body.hpp"
 
 namespace quadsim::testing {
 

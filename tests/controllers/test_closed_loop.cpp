@@ -9,14 +9,16 @@
 #include <string>
 
 #include "closed_loop.hpp"
-#include "controllers/fuzzy_controller.hpp"
-#include "controllers/metrics.hpp"
-#include "controllers/pd.hpp"
+#include "quadsim/controllers/fuzzy_controller.hpp"
+#include "quadsim/controllers/metrics.hpp"
+#include "quadsim/controllers/pd.hpp"
+#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/world/assets.hpp"
 
 namespace quadsim::testing {
 namespace {
 
-const std::string kRules = std::string(QUADSIM_ASSET_DIR) + "/rules/";
+const std::string kRules = asset_path("rules").string() + "/";
 
 enum class Kind { pd, fuzzy };
 

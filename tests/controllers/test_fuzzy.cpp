@@ -10,17 +10,16 @@
 #include <sstream>
 #include <string>
 
-#include "controllers/fuzzy_controller.hpp"
-#include "controllers/rule_table.hpp"
+#include "quadsim/controllers/fuzzy_controller.hpp"
+#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/world/assets.hpp"
 
 namespace quadsim {
 namespace {
 
 constexpr double kG = 9.81;
 
-FuzzyConfig default_config() {
-  return load_fuzzy_config(std::string(QUADSIM_ASSET_DIR) + "/rules/fuzzy.yaml", luukkonen2011(), kG);
-}
+FuzzyConfig default_config() { return load_fuzzy_config(asset_path("rules/fuzzy.yaml"), luukkonen2011(), kG); }
 
 // Peak of each term of a seven-term partition, in input units.
 double peak(const FuzzyInput& in, std::size_t term) {
@@ -152,36 +151,6 @@ TEST(FuzzyController, RateInputOpposesMotion) {
   m.w_B.y() = 0.1 * c.theta.system.inputs[1].scale;  // theta' = q at zero attitude
   const ControlInput U = fuzzy_step(r, m, s, c, 0.002);
   EXPECT_NEAR(U[2], -c.theta.output.gain * 3.0 * 0.1, 1e-15);
-}
-
-class BadRuleTable : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
-
-TEST_P(BadRuleTable, MessageNamesFileAndRow) {
-  const FuzzyInput in = seven_term_partition(1.0, {-1.0, -2.0 / 3.0, -1.0 / 3.0, 0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0});
-  const std::string path = std::string(QUADSIM_TEST_DATA_DIR) + "/rules/" + GetParam().first;
-  try {
-    load_rule_table(path, in, in);
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), path + GetParam().second);
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Files, BadRuleTable,
-                         ::testing::Values(std::pair{"unknown_term.csv", ":4: unknown term 'PX'"},
-                                           std::pair{"wrong_size.csv", ":5: expected 8 fields, got 7"},
-                                           std::pair{"nan.csv", ":6: 'nan' is not a finite number"},
-                                           std::pair{"missing_row.csv", ": missing row for error term 'NB'"},
-                                           std::pair{"no_such_file.csv", ": cannot open rule table"}));
-
-TEST(FuzzyConfigFile, RuleTableErrorsPropagateWithTheirFile) {
-  const std::string dir = std::string(QUADSIM_TEST_DATA_DIR) + "/rules/";
-  try {
-    load_fuzzy_config(dir + "bad_fuzzy.yaml", luukkonen2011(), kG);
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), dir + "unknown_term.csv:4: unknown term 'PX'");
-  }
 }
 
 TEST(ControlSurface, CsvGridHasEveryPointAndTheRuleOutput) {

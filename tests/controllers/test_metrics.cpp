@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "controllers/metrics.hpp"
+#include "quadsim/controllers/metrics.hpp"
 
 namespace quadsim {
 namespace {

@@ -9,9 +9,11 @@
 #include <numbers>
 #include <string>
 
-#include "controllers/cascade.hpp"
-#include "controllers/pd.hpp"
-#include "models/hover_linear.hpp"
+#include "quadsim/controllers/cascade.hpp"
+#include "quadsim/controllers/pd.hpp"
+#include "quadsim/models/hover_linear.hpp"
+#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/world/assets.hpp"
 
 namespace quadsim {
 namespace {
@@ -20,7 +22,7 @@ constexpr double kG = 9.81;
 constexpr double kDt = 0.002;
 
 PdConfig default_config() {
-  return pd_config_from_design(load_pd_design(std::string(QUADSIM_ASSET_DIR) + "/rules/pd.yaml"), luukkonen2011(), kG);
+  return pd_config_from_design(load_pd_design(asset_path("rules/pd.yaml")), luukkonen2011(), kG);
 }
 
 FlightMeasurement at(const Eigen::Vector3d& p_W, const EulerAngles& eta) {
@@ -170,7 +172,7 @@ void expect_poles(const Eigen::Matrix2d& A_cl, const LoopDesign& p) {
 
 TEST(Pd, PolePlacementOnTheHoverLinearModel) {
   const AirframeParams af = luukkonen2011();
-  const PdDesign d = load_pd_design(std::string(QUADSIM_ASSET_DIR) + "/rules/pd.yaml");
+  const PdDesign d = load_pd_design(asset_path("rules/pd.yaml"));
   const PdConfig c = pd_config_from_design(d, af, kG);
   const hover_linear::Model lin = hover_linear::linearize(af, kG);
   // State pairs (position, rate) of Eq. (33) and the input that drives each loop.
@@ -215,16 +217,6 @@ TEST(Pd, Eq42IsTheExpandedCascade) {
     const double U3 = x.kd * th.kd * dtdx_e + x.kd * th.kp * dx_e + x.kp * th.kd * dt_e + x.kp * th.kp * e_x -
                       (th.kd * dtheta + th.kp * theta);
     EXPECT_NEAR(U[2], U3, 1e-12) << "k = " << k;
-  }
-}
-
-TEST(Pd, DesignFileErrorsNameTheFile) {
-  const std::string path = std::string(QUADSIM_TEST_DATA_DIR) + "/rules/missing.yaml";
-  try {
-    load_pd_design(path);
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot open");
   }
 }
 

@@ -6,7 +6,8 @@
 #include <numbers>
 #include <string>
 
-#include "controllers/reference.hpp"
+#include "quadsim/controllers/reference.hpp"
+#include "quadsim/scenario/config_files.hpp"
 
 namespace quadsim {
 namespace {
@@ -92,21 +93,6 @@ TEST(References, ParsedFromYaml) {
   const ReferenceSpec f =
       parse_reference("type: figure_eight\ncenter_W: [0, 0, 1]\nhalf_width_m: 2\nangular_rate_rad_s: 1\n", "f");
   EXPECT_DOUBLE_EQ(reference_at(f, 1.0).p_W.x(), 2.0 * std::sin(1.0));
-}
-
-TEST(References, YamlErrorsNameSourceAndLine) {
-  try {
-    parse_reference("type: axes\nz: {type: jump, t_s: 1}\n", "scenario.yaml");
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "scenario.yaml:2: unknown signal type 'jump' (step, sine, ramp or a number)");
-  }
-  try {
-    parse_reference("type: circle\nradius_m: 2\n", "c.yaml");
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "c.yaml:1: missing key 'center_W'");
-  }
 }
 
 }  // namespace

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "engine/sim.hpp"
 #include "engine_test_util.hpp"
-#include "models/force_model.hpp"
+#include "quadsim/engine/sim.hpp"
+#include "quadsim/models/force_model.hpp"
 
 namespace quadsim {
 namespace {
@@ -19,10 +19,10 @@ TEST(BulletWorld, RunsInDoublePrecision) {
   // run resolves a position change far below float's resolution at 1 km.
   SimConfig c = config_at({1000.0, 0.0, 10.0});
   c.world.g_W_m_s2.setZero();
-  c.airframe.linear_drag_kg_s.setZero();
-  c.initial.state.v_W = {1e-6, 0.0, 0.0};  // 1 um per second
+  test::vehicle(c).airframe.linear_drag_kg_s.setZero();
+  test::vehicle(c).initial.state.v_W = {1e-6, 0.0, 0.0};  // 1 um per second
   const auto r = run_for(c, test::motors_off(), 0.1);
-  const double dx_m = r.data.state.p_W.x() - 1000.0;
+  const double dx_m = r.data.state[0].p_W.x() - 1000.0;
   EXPECT_GT(dx_m, 0.0);  // single precision would lose it: ulp(1000 f) = 6e-5 m
   // 100 additions of 1e-9 m at 1000 m, each rounded to half an ulp (5.7e-14 m).
   EXPECT_NEAR(dx_m, 1e-7, 100 * 5.7e-14);
@@ -33,12 +33,12 @@ TEST(BulletWorld, RunsInDoublePrecision) {
 // Semi-implicit Euler is first order: the gap stays below g t dt.
 void expect_free_fall(double drag_kg_s) {
   SimConfig c = config_at({0.0, 0.0, 20.0});
-  c.airframe.linear_drag_kg_s.setConstant(drag_kg_s);
+  test::vehicle(c).airframe.linear_drag_kg_s.setConstant(drag_kg_s);
   const auto r = run_for(c, test::motors_off(), 1.0);
   const double g = test::gravity_m_s2(c);
-  const double k = drag_kg_s / c.airframe.mass_kg;
+  const double k = drag_kg_s / test::vehicle(c).airframe.mass_kg;
   double worst_ratio = 0.0;
-  for (const LogRow& row : r.data.log) {
+  for (const LogRow& row : r.log) {
     if (row.t_s == 0.0) continue;
     const double t = row.t_s;
     const double z = drag_kg_s > 0.0 ? 20.0 - (g / k) * (t - (1.0 - std::exp(-k * t)) / k) : 20.0 - 0.5 * g * t * t;
@@ -61,8 +61,8 @@ TEST(BulletWorld, HoverAtExactRotorSpeedsHoldsPositionAndAttitude) {
   InputSource input = test::hover_input(c);
   const auto r = run_for(c, input, 10.0);
   double drift_m = 0.0, attitude_rad = 0.0;
-  for (const LogRow& row : r.data.log) {
-    drift_m = std::max(drift_m, (row.state.p_W - c.initial.state.p_W).norm());
+  for (const LogRow& row : r.log) {
+    drift_m = std::max(drift_m, (row.state.p_W - test::vehicle(c).initial.state.p_W).norm());
     attitude_rad = std::max(attitude_rad, row.state.q_WB.angularDistance(Eigen::Quaterniond::Identity()));
   }
   EXPECT_LE(drift_m, 1e-6);
@@ -78,14 +78,14 @@ double kinetic_energy_J(const AirframeParams& a, const Eigen::Vector3d& w_B) {
 TEST(BulletWorld, TorqueFreeAsymmetricSpinNeverGainsEnergy) {
   SimConfig c = config_at({0.0, 0.0, 10.0});
   c.world.g_W_m_s2.setZero();
-  c.airframe.inertia_kg_m2 = {3e-3, 5e-3, 7e-3};
+  test::vehicle(c).airframe.inertia_kg_m2 = {3e-3, 5e-3, 7e-3};
   // Near the intermediate axis: the tumbling (tennis-racket) motion exercises w x (I w).
-  c.initial.state.w_B = {0.2, 4.0, 0.3};
+  test::vehicle(c).initial.state.w_B = {0.2, 4.0, 0.3};
   const auto r = run_for(c, test::motors_off(), 10.0);
-  const double E0 = kinetic_energy_J(c.airframe, c.initial.state.w_B);
+  const double E0 = kinetic_energy_J(test::vehicle(c).airframe, test::vehicle(c).initial.state.w_B);
   double previous = E0;
-  for (const LogRow& row : r.data.log) {
-    const double E = kinetic_energy_J(c.airframe, row.state.w_B);
+  for (const LogRow& row : r.log) {
+    const double E = kinetic_energy_J(test::vehicle(c).airframe, row.state.w_B);
     ASSERT_LE(E, previous * (1.0 + 1e-12)) << "t = " << row.t_s;
     previous = E;
   }
@@ -93,7 +93,7 @@ TEST(BulletWorld, TorqueFreeAsymmetricSpinNeverGainsEnergy) {
   EXPECT_LT(drift, 0.01);
   // It did tumble: the spin left the intermediate axis.
   double min_wy = 1e9;
-  for (const LogRow& row : r.data.log) min_wy = std::min(min_wy, row.state.w_B.y());
+  for (const LogRow& row : r.log) min_wy = std::min(min_wy, row.state.w_B.y());
   EXPECT_LT(min_wy, 0.0);
   std::printf("torque-free spin: energy drift %.3e over 10 s\n", drift);
 }
@@ -112,23 +112,23 @@ TEST(BulletWorld, RotorGyroscopicTermConservesTotalAngularMomentum) {
   // b = 0 and opposite rotors at equal speeds: the rotors exert no external torque about
   // the centre of mass (thrust passes through it), only -w x (h e_z) - dh/dt e_z.
   // (validate() requires k > 0; equal pairs make the thrust torque exactly zero.)
-  c.airframe.drag_torque_coeff_Nm_s2 = 0.0;
-  c.airframe.linear_drag_kg_s.setZero();
-  c.initial.state.w_B = {1.0, -0.6, 0.4};
-  c.initial.w_rad_s = {300.0, 100.0, 300.0, 100.0};
+  test::vehicle(c).airframe.drag_torque_coeff_Nm_s2 = 0.0;
+  test::vehicle(c).airframe.linear_drag_kg_s.setZero();
+  test::vehicle(c).initial.state.w_B = {1.0, -0.6, 0.4};
+  test::vehicle(c).initial.w_rad_s = {300.0, 100.0, 300.0, 100.0};
   // h changes by up to 40 %, so -dh/dt e_z acts too; body rates stay below ~1.5 rad/s,
   // where Bullet's own implicit w x (I w) step dissipates little (it removes a fraction
   // of order |w|^2 dt t of |L|: 5e-3 at 6 rad/s over 5 s).
-  InputSource input = RotorSpeedTable({{0.0, c.initial.w_rad_s},
+  InputSource input = RotorSpeedTable({{0.0, test::vehicle(c).initial.w_rad_s},
                                        {1.5, {400.0, 150.0, 400.0, 150.0}},
                                        {3.0, {250.0, 150.0, 250.0, 150.0}},
                                        {5.0, {300.0, 100.0, 300.0, 100.0}}});
   const auto r = run_for(c, input, 5.0);
-  const Eigen::Vector3d L0 = total_angular_momentum_W(c.airframe, r.data.log.front());
+  const Eigen::Vector3d L0 = total_angular_momentum_W(test::vehicle(c).airframe, r.log.front());
   double drift = 0.0, swing = 0.0;
-  for (const LogRow& row : r.data.log) {
-    drift = std::max(drift, (total_angular_momentum_W(c.airframe, row) - L0).norm() / L0.norm());
-    swing = std::max(swing, (row.state.w_B - c.initial.state.w_B).norm());
+  for (const LogRow& row : r.log) {
+    drift = std::max(drift, (total_angular_momentum_W(test::vehicle(c).airframe, row) - L0).norm() / L0.norm());
+    swing = std::max(swing, (row.state.w_B - test::vehicle(c).initial.state.w_B).norm());
   }
   EXPECT_LT(drift, 1e-3);
   EXPECT_GT(swing, 0.5) << "the rotor momentum must actually move the body";
@@ -138,11 +138,11 @@ TEST(BulletWorld, RotorGyroscopicTermConservesTotalAngularMomentum) {
 TEST(BulletWorld, RestsOnTheGroundWithMotorsOff) {
   SimConfig c = config_at({0.0, 0.0, 0.0});
   const double z_rest_m = test::rest_height_m(c);
-  c.initial.state.p_W.z() = z_rest_m + 0.005;  // dropped from 5 mm
+  test::vehicle(c).initial.state.p_W.z() = z_rest_m + 0.005;  // dropped from 5 mm
   const auto r = run_for(c, test::motors_off(), 10.0);
   const LogRow* settled = nullptr;
   double worst_dz = 0.0, creep = 0.0, speed = 0.0;
-  for (const LogRow& row : r.data.log) {
+  for (const LogRow& row : r.log) {
     if (row.t_s < 1.0) continue;
     if (!settled) settled = &row;
     worst_dz = std::max(worst_dz, std::abs(row.state.p_W.z() - z_rest_m));

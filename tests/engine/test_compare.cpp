@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "engine/compare.hpp"
 #include "engine_test_util.hpp"
+#include "quadsim/engine/compare.hpp"
 
 namespace quadsim {
 namespace {
@@ -40,33 +40,43 @@ std::vector<Case> initial_states() {
   return {{"at_rest", at_rest}, {"moving", moving}, {"spinning", spinning}, {"arbitrary", arbitrary}};
 }
 
-BackendComparison compare_at(const RigidBodyState& s0, double physics_rate_hz) {
+struct Compared {
+  BackendComparison result;
+  std::vector<DeviationSample> samples;
+};
+
+Compared compare_at(const RigidBodyState& s0, double physics_rate_hz) {
   SimConfig c;
   c.physics_rate_hz = physics_rate_hz;
-  c.initial.state = s0;
-  c.initial.w_rad_s.setConstant(test::hover_speed_rad_s(c));
-  // Log at the same times at both rates, every millisecond.
-  c.log_decimation = static_cast<int>(std::lround(physics_rate_hz / 1000.0));
+  test::vehicle(c).initial.state = s0;
+  test::vehicle(c).initial.w_rad_s.setConstant(test::hover_speed_rad_s(c));
   const RotorSpeedTable input = modest_input(test::hover_speed_rad_s(c));
-  return compare_backends(
-      c, [&] { return InputSource(input); }, 2.0);
+  const SimModel bullet = make_model(c);
+  c.backend = Backend::analytical;
+  const SimModel analytical = make_model(c);
+  // Compare at the same times at both rates, every millisecond.
+  Compared out;
+  out.result = compare_backends(
+      bullet, analytical, [&] { return std::vector<InputSource>{input}; }, 2.0,
+      static_cast<int>(std::lround(physics_rate_hz / 1000.0)),
+      [&](const DeviationSample& d) { out.samples.push_back(d); });
+  return out;
 }
 
 TEST(BulletVsAnalytical, OpenLoopAgreesToFirstOrderInDt) {
   for (const Case& k : initial_states()) {
     SCOPED_TRACE(k.name);
-    const BackendComparison coarse = compare_at(k.state, 1000.0);
-    const BackendComparison fine = compare_at(k.state, 2000.0);
+    const BackendComparison coarse = compare_at(k.state, 1000.0).result;
+    const BackendComparison fine = compare_at(k.state, 2000.0).result;
     ASSERT_EQ(coarse.bullet_status.reason, StopReason::duration);
     ASSERT_EQ(coarse.analytical_status.reason, StopReason::duration);
-    for (const LogRow& row : coarse.bullet_log) ASSERT_FALSE(row.in_contact);
 
-    const TrajectoryDeviation& d = coarse.deviation;
+    const TrajectoryDeviation& d = coarse.deviation.front();
     EXPECT_LE(d.position_m.max, 5e-3);
     EXPECT_LE(d.attitude_rad.max, 5e-3);
     EXPECT_LE(d.position_m.rms, d.position_m.max);
-    const double position_ratio = d.position_m.max / fine.deviation.position_m.max;
-    const double attitude_ratio = d.attitude_rad.max / fine.deviation.attitude_rad.max;
+    const double position_ratio = d.position_m.max / fine.deviation.front().position_m.max;
+    const double attitude_ratio = d.attitude_rad.max / fine.deviation.front().attitude_rad.max;
     EXPECT_GE(position_ratio, 1.6);
     EXPECT_LE(position_ratio, 2.4);
     EXPECT_GE(attitude_ratio, 1.6);
@@ -77,24 +87,27 @@ TEST(BulletVsAnalytical, OpenLoopAgreesToFirstOrderInDt) {
   }
 }
 
-TEST(BulletVsAnalytical, ComparisonReturnsAlignedSeries) {
-  const BackendComparison r = compare_at(initial_states()[1].state, 1000.0);
-  const DeviationSeries& s = r.deviation.series;
-  ASSERT_EQ(s.t_s.size(), 2001u);
-  EXPECT_EQ(s.position_m.size(), s.t_s.size());
-  EXPECT_EQ(s.attitude_rad.size(), s.t_s.size());
-  EXPECT_DOUBLE_EQ(s.t_s.back(), 2.0);
-  EXPECT_EQ(s.position_m.front(), 0.0) << "same initial state";
+TEST(BulletVsAnalytical, ComparisonStreamsAlignedSamples) {
+  const Compared r = compare_at(initial_states()[1].state, 1000.0);
+  ASSERT_EQ(r.samples.size(), 2001u);
+  EXPECT_EQ(r.result.deviation.front().samples, r.samples.size());
+  EXPECT_DOUBLE_EQ(r.samples.back().t_s, 2.0);
+  EXPECT_EQ(r.samples.front().position_m, 0.0) << "same initial state";
   double sum_sq = 0.0;
-  for (double x : s.position_m) sum_sq += x * x;
-  EXPECT_NEAR(r.deviation.position_m.rms, std::sqrt(sum_sq / static_cast<double>(s.t_s.size())), 1e-15);
+  for (const DeviationSample& s : r.samples) sum_sq += s.position_m * s.position_m;
+  EXPECT_NEAR(r.result.deviation.front().position_m.rms, std::sqrt(sum_sq / static_cast<double>(r.samples.size())),
+              1e-15);
 }
 
-TEST(BulletVsAnalytical, CompareLogsRejectsMisalignedTimes) {
-  std::vector<LogRow> a(2), b(2);
-  a[1].t_s = 0.001;
-  b[1].t_s = 0.002;
-  EXPECT_THROW(compare_logs(a, b), std::invalid_argument);
+TEST(BulletVsAnalytical, ModelsOfDifferentRatesAreRejected) {
+  SimConfig c;
+  const SimModel a = make_model(c);
+  c.physics_rate_hz = 2000.0;
+  c.backend = Backend::analytical;
+  const SimModel b = make_model(c);
+  EXPECT_THROW(compare_backends(
+                   a, b, [] { return std::vector<InputSource>{test::motors_off()}; }, 0.1, 1),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -5,15 +5,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/sensors.hpp"
 #include "engine_test_util.hpp"
+#include "quadsim/engine/sensors.hpp"
 
 namespace quadsim {
 namespace {
 
 SimData hover_for(SimConfig c, double duration_s) {
   InputSource input = test::hover_input(c);
-  return test::run_for(c, input, duration_s).data;
+  return std::move(test::run_for(c, input, duration_s).data);
 }
 
 TEST(Rangefinder, ReadsTheDistanceToTheGroundAndToABox) {
@@ -25,16 +25,16 @@ TEST(Rangefinder, ReadsTheDistanceToTheGroundAndToABox) {
   c.world.obstacles.push_back(box);
 
   const SimData over_ground = hover_for(c, 0.1);
-  ASSERT_TRUE(over_ground.sensors.range.valid);
-  EXPECT_NEAR(over_ground.sensors.range.range_m, 2.0, 1e-3);
+  ASSERT_TRUE(over_ground.sensors[0].range.valid);
+  EXPECT_NEAR(over_ground.sensors[0].range.range_m, 2.0, 1e-3);
 
-  c.initial.state.p_W = {5.0, 0.0, 2.0};
+  test::vehicle(c).initial.state.p_W = {5.0, 0.0, 2.0};
   const SimData over_box = hover_for(c, 0.1);
-  ASSERT_TRUE(over_box.sensors.range.valid);
-  EXPECT_NEAR(over_box.sensors.range.range_m, 2.0 - 0.6, 1e-3);
+  ASSERT_TRUE(over_box.sensors[0].range.valid);
+  EXPECT_NEAR(over_box.sensors[0].range.range_m, 2.0 - 0.6, 1e-3);
 
-  c.sensors.rangefinder.max_range_m = 1.0;
-  EXPECT_FALSE(hover_for(c, 0.1).sensors.range.valid) << "beyond its range";
+  test::vehicle(c).sensors.rangefinder.max_range_m = 1.0;
+  EXPECT_FALSE(hover_for(c, 0.1).sensors[0].range.valid) << "beyond its range";
 }
 
 TEST(Rangefinder, SeesTriangleMeshObstacles) {
@@ -44,21 +44,21 @@ TEST(Rangefinder, SeesTriangleMeshObstacles) {
   pillar.shape = MeshShape{asset_path("meshes/pillar.glb")};  // 2 m tall, base at z = 0
   c.world.obstacles.push_back(pillar);
   const SimData d = hover_for(c, 0.1);
-  ASSERT_TRUE(d.sensors.range.valid);
-  EXPECT_NEAR(d.sensors.range.range_m, 1.0, 1e-3);
+  ASSERT_TRUE(d.sensors[0].range.valid);
+  EXPECT_NEAR(d.sensors[0].range.range_m, 1.0, 1e-3);
 }
 
 TEST(Imu, InHoverReadsPlusGAndTheBodyRates) {
   SimConfig c = test::config_at({0.0, 0.0, 5.0});
   const SimData level = hover_for(c, 0.5);
-  EXPECT_LT((level.sensors.imu.accel_B_m_s2 - Eigen::Vector3d(0.0, 0.0, 9.81)).norm(), 1e-9);
+  EXPECT_LT((level.sensors[0].imu.accel_B_m_s2 - Eigen::Vector3d(0.0, 0.0, 9.81)).norm(), 1e-9);
 
   // Spinning about z at hover thrust: the gyro reads the true body rates exactly.
-  c.initial.state.w_B = {0.0, 0.0, 0.7};
+  test::vehicle(c).initial.state.w_B = {0.0, 0.0, 0.7};
   const SimData spinning = hover_for(c, 0.5);
-  EXPECT_EQ(spinning.sensors.imu.gyro_B_rad_s, spinning.sensors.truth.state.w_B);
-  EXPECT_NEAR(spinning.sensors.imu.gyro_B_rad_s.z(), 0.7, 1e-12);
-  EXPECT_NEAR(spinning.sensors.imu.accel_B_m_s2.z(), 9.81, 1e-9);
+  EXPECT_EQ(spinning.sensors[0].imu.gyro_B_rad_s, spinning.sensors[0].truth.state.w_B);
+  EXPECT_NEAR(spinning.sensors[0].imu.gyro_B_rad_s.z(), 0.7, 1e-12);
+  EXPECT_NEAR(spinning.sensors[0].imu.accel_B_m_s2.z(), 9.81, 1e-9);
 }
 
 double sample_std(const std::vector<double>& x) {
@@ -72,29 +72,29 @@ double sample_std(const std::vector<double>& x) {
 
 TEST(Imu, NoiseStandardDeviationMatchesTheDensity) {
   SimConfig c = test::config_at({0.0, 0.0, 5.0});
-  c.sensors.noise = true;
-  c.sensors.imu.rate_hz = 500.0;
-  c.sensors.imu.gyro_bias_walk_rad_s2_rthz = 0.0;
-  c.sensors.imu.accel_bias_walk_m_s3_rthz = 0.0;
+  test::vehicle(c).sensors.noise = true;
+  test::vehicle(c).sensors.imu.rate_hz = 500.0;
+  test::vehicle(c).sensors.imu.gyro_bias_walk_rad_s2_rthz = 0.0;
+  test::vehicle(c).sensors.imu.accel_bias_walk_m_s3_rthz = 0.0;
   InputSource input = test::hover_input(c);
   const SimModel model = make_model(c);
   SimData d(model);
   std::vector<double> gyro, accel;
   double last_t = -1.0;
   while (d.t_s < 4.0) {
-    step(model, d, input);
-    if (d.sensors.imu.t_s == last_t) continue;  // held between samples
-    last_t = d.sensors.imu.t_s;
+    step(model, d, std::span(&input, 1));
+    if (d.sensors[0].imu.t_s == last_t) continue;  // held between samples
+    last_t = d.sensors[0].imu.t_s;
     for (int i = 0; i < 3; ++i) {
-      gyro.push_back(d.sensors.imu.gyro_B_rad_s[i] - d.sensors.truth.state.w_B[i]);
-      accel.push_back(d.sensors.imu.accel_B_m_s2[i] - (i == 2 ? 9.81 : 0.0));
+      gyro.push_back(d.sensors[0].imu.gyro_B_rad_s[i] - d.sensors[0].truth.state.w_B[i]);
+      accel.push_back(d.sensors[0].imu.accel_B_m_s2[i] - (i == 2 ? 9.81 : 0.0));
     }
   }
   ASSERT_EQ(gyro.size(), 3u * 2000u);
   // Discrete std = density * sqrt(sample rate).
-  const double rate = c.sensors.imu.rate_hz;
-  const double gyro_expected = c.sensors.imu.gyro_noise_density_rad_s_rthz * std::sqrt(rate);
-  const double accel_expected = c.sensors.imu.accel_noise_density_m_s2_rthz * std::sqrt(rate);
+  const double rate = test::vehicle(c).sensors.imu.rate_hz;
+  const double gyro_expected = test::vehicle(c).sensors.imu.gyro_noise_density_rad_s_rthz * std::sqrt(rate);
+  const double accel_expected = test::vehicle(c).sensors.imu.accel_noise_density_m_s2_rthz * std::sqrt(rate);
   EXPECT_NEAR(sample_std(gyro) / gyro_expected, 1.0, 0.1);
   EXPECT_NEAR(sample_std(accel) / accel_expected, 1.0, 0.1);
   std::printf("gyro std %.4e (expected %.4e), accel std %.4e (expected %.4e)\n", sample_std(gyro), gyro_expected,
@@ -128,7 +128,8 @@ TEST(NormalRng, IsStandardNormalAndReproducible) {
   for (const double k : {1.0, 2.0, 3.6541528853610088}) {
     const double p = std::erfc(k / std::sqrt(2.0));
     const double n = static_cast<double>(x.size());
-    const double beyond = static_cast<double>(std::count_if(x.begin(), x.end(), [&](double v) { return std::abs(v) > k; }));
+    const double beyond =
+        static_cast<double>(std::count_if(x.begin(), x.end(), [&](double v) { return std::abs(v) > k; }));
     EXPECT_NEAR(beyond / n, p, 5.0 * std::sqrt(p * (1.0 - p) / n)) << "k = " << k;
   }
   EXPECT_NE(NormalRng(43)(), NormalRng(42)());
@@ -147,15 +148,15 @@ ControllerFn hold_controller(const AirframeParams& a) {
 std::uint64_t closed_loop_hash(std::uint64_t seed) {
   SimConfig c = test::config_at({0.0, 0.0, 1.0});
   c.seed = seed;
-  c.sensors.noise = true;
-  c.measurement = MeasurementSource::sensors;
-  c.initial.state.q_WB = quaternion_from_euler({0.1, -0.05, 0.2});
-  c.initial.w_rad_s.setConstant(test::hover_speed_rad_s(c));
+  test::vehicle(c).sensors.noise = true;
+  test::vehicle(c).measurement = MeasurementSource::sensors;
+  test::vehicle(c).initial.state.q_WB = quaternion_from_euler({0.1, -0.05, 0.2});
+  test::vehicle(c).initial.w_rad_s.setConstant(test::hover_speed_rad_s(c));
   InputSource input = ClosedLoop{[](double t) {
                                    return Reference{.p_W = {0.0, 0.0, 1.0 + 0.2 * t}};
                                  },
-                                 hold_controller(c.airframe)};
-  return test::hash_log(test::run_for(c, input, 1.0).data.log);
+                                 hold_controller(test::vehicle(c).airframe)};
+  return test::hash_log(test::run_for(c, input, 1.0).log);
 }
 
 TEST(Determinism, SameSeedGivesBitIdenticalLogs) {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "models/airframe.hpp"
+#include "quadsim/models/airframe.hpp"
 
 namespace quadsim {
 namespace {

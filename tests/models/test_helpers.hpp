@@ -4,9 +4,9 @@
 #include <Eigen/Core>
 #include <functional>
 
-#include "models/airframe.hpp"
-#include "models/force_model.hpp"
-#include "models/newton_euler.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/force_model.hpp"
+#include "quadsim/models/newton_euler.hpp"
 
 namespace quadsim::test {
 

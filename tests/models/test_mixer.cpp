@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "models/airframe.hpp"
-#include "models/force_model.hpp"
-#include "models/mixer.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/force_model.hpp"
+#include "quadsim/models/mixer.hpp"
 
 namespace quadsim {
 namespace {

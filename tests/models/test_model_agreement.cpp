@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "models/euler_lagrange.hpp"
-#include "models/hover_linear.hpp"
-#include "models/quasi_lpv.hpp"
-#include "models/rk4.hpp"
+#include "quadsim/models/euler_lagrange.hpp"
+#include "quadsim/models/hover_linear.hpp"
+#include "quadsim/models/quasi_lpv.hpp"
+#include "quadsim/models/rk4.hpp"
 #include "test_helpers.hpp"
 
 namespace quadsim {

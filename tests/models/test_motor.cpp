@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "models/motor.hpp"
+#include "quadsim/models/motor.hpp"
 
 namespace quadsim {
 namespace {

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "models/rk4.hpp"
+#include "quadsim/models/rk4.hpp"
 #include "test_helpers.hpp"
 
 namespace quadsim {

@@ -5,8 +5,8 @@
 #include <Eigen/Geometry>
 #include <memory>
 
-#include "render/camera.hpp"
-#include "render/renderer.hpp"
+#include "quadsim/render/camera.hpp"
+#include "quadsim/render/renderer.hpp"
 
 namespace quadsim::test {
 

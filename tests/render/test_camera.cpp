@@ -1,12 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-
-#include "engine/mesh.hpp"
-#include "render/camera.hpp"
-#include "render/camera_preset.hpp"
-#include "render/render_error.hpp"
+#include "quadsim/render/camera.hpp"
 
 namespace quadsim {
 namespace {
@@ -87,39 +81,6 @@ TEST(Camera, OnboardLooksAlongBodyXAndTurnsWithTheBody) {
   EXPECT_LT((pose.p_WC - Eigen::Vector3d(0.0, 0.1, 0.0)).norm(), 1e-12);
   EXPECT_LT((pose.R_WC.col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-12);  // forward = x_B = +y_W
   EXPECT_LT((pose.R_WC.col(1) + Eigen::Vector3d::UnitZ()).norm(), 1e-12);  // image down = -z_W
-}
-
-TEST(CameraPreset, EveryShippedPresetLoads) {
-  int presets = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(asset_path("cameras"))) {
-    const CameraSpec spec = load_camera_preset(entry.path());
-    EXPECT_GT(spec.intrinsics.width_px, 0) << entry.path();
-    ++presets;
-  }
-  EXPECT_GE(presets, 5);
-  const CameraSpec chase = load_camera_preset(asset_path("cameras/chase_720p.yaml"));
-  ASSERT_TRUE(std::holds_alternative<ChaseRig>(chase.rig));
-  EXPECT_EQ(chase.intrinsics.width_px, 1280);
-  EXPECT_DOUBLE_EQ(std::get<ChaseRig>(chase.rig).distance_m, 2.2);
-  const CameraSpec corner = load_camera_preset(asset_path("cameras/fixed_corner_720p.yaml"));
-  ASSERT_TRUE(std::holds_alternative<LookAtRig>(corner.rig));
-  EXPECT_EQ(std::get<LookAtRig>(corner.rig).eye_W, Eigen::Vector3d(-5.0, -5.0, 3.0));
-}
-
-TEST(CameraPreset, UnknownKeyIsAnErrorNamingFileAndKey) {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "quadsim_bad_camera.yaml";
-  {
-    std::ofstream out(file);
-    out << "rig: orbit\nradius_m: 3\ndistance_m: 2\n";
-  }
-  try {
-    load_camera_preset(file);
-    FAIL() << "expected RenderError";
-  } catch (const RenderError& error) {
-    EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
-    EXPECT_NE(std::string(error.what()).find("distance_m"), std::string::npos) << error.what();
-  }
-  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "render/frame_clock.hpp"
-#include "render/rotor_spin.hpp"
+#include "quadsim/render/frame_clock.hpp"
+#include "quadsim/render/rotor_spin.hpp"
 
 namespace quadsim {
 namespace {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "render/hud.hpp"
-#include "render/render_error.hpp"
+#include "quadsim/render/hud.hpp"
+#include "quadsim/render/render_error.hpp"
 #include "render_fixture.hpp"
 
 namespace quadsim {

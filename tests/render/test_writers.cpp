@@ -14,9 +14,10 @@ extern "C" {
 #include <string>
 #include <vector>
 
-#include "render/mp4_writer.hpp"
-#include "render/png_writer.hpp"
-#include "render/render_error.hpp"
+#include "quadsim/render/mp4_writer.hpp"
+#include "quadsim/render/png_writer.hpp"
+#include "quadsim/render/render_error.hpp"
+#include "quadsim/world/output_file.hpp"
 #include "render_fixture.hpp"
 
 namespace quadsim {
@@ -256,8 +257,8 @@ TEST(Mp4Writer, AnInterruptedRunStillLeavesAPlayableVideo) {
 void expect_unwritable(const fs::path& file) {
   try {
     Mp4Writer writer(file, small_video());
-    FAIL() << "expected RenderError for " << file;
-  } catch (const RenderError& error) {
+    FAIL() << "expected an error for " << file;
+  } catch (const std::runtime_error& error) {  // OutputError for the path, RenderError from FFmpeg
     EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
   }
   EXPECT_FALSE(fs::exists(file));
@@ -267,7 +268,7 @@ TEST(Mp4Writer, UnwritablePathGivesAnErrorNamingItAndLeavesNoFile) {
   expect_unwritable("/nonexistent_quadsim_dir/out.mp4");
   expect_unwritable("/proc/quadsim_out.mp4");  // not creatable even as root
   const fs::path dir = scratch_dir("mp4_unwritable");
-  EXPECT_THROW(Mp4Writer(dir, small_video()), RenderError);  // the path is a directory
+  EXPECT_THROW(Mp4Writer(dir, small_video()), OutputError);  // the path is a directory
   EXPECT_TRUE(fs::is_directory(dir));
   EXPECT_TRUE(files_in(dir).empty());
   fs::remove_all(dir);
@@ -310,11 +311,11 @@ TEST(PngWriter, UnwritablePathGivesAnErrorNamingIt) {
   const fs::path file = "/nonexistent_quadsim_dir/frame.png";
   try {
     write_png(file, gradient_frame(0));
-    FAIL() << "expected RenderError";
-  } catch (const RenderError& error) {
+    FAIL() << "expected OutputError";
+  } catch (const OutputError& error) {
     EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
   }
-  EXPECT_THROW(PngSequenceWriter("/proc/quadsim_frames"), RenderError);
+  EXPECT_THROW(PngSequenceWriter("/proc/quadsim_frames"), OutputError);
 }
 
 }  // namespace

@@ -1,0 +1,51 @@
+#pragma once
+// Engine-internal: the interface both integrators implement. Bullet-free, so that sim.cpp
+// is the same tick for either backend.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "quadsim/engine/sim.hpp"
+#include "quadsim/models/force_model.hpp"
+
+namespace quadsim {
+
+// One vehicle/other-body pair touching during the last step (see ContactEvent).
+struct ContactSample {
+  int vehicle = 0;
+  int other_id = 0;  // SimModel::body_name
+  int part = -1;     // index into the vehicle's mesh parts
+  Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d n_W = Eigen::Vector3d::Zero();
+  double normal_impulse_N_s = 0.0;
+  double relative_speed_m_s = 0.0;
+};
+
+class PhysicsBackend {
+ public:
+  virtual ~PhysicsBackend() = default;
+  // Every vehicle at these states (one per vehicle), nothing touching, as if just built.
+  virtual void reset(std::span<const RigidBodyState> states) = 0;
+  virtual void set_state(int vehicle, const RigidBodyState& state) = 0;
+  virtual RigidBodyState state(int vehicle) const = 0;
+  // Advances dt_s with each vehicle's rotor speeds varying linearly over the step; the
+  // wrench is the force model's, evaluated by the backend on its own state.
+  virtual void step(std::span<const RotorState> rotors, double dt_s) = 0;
+  // Pairs touching in the last step, ordered by vehicle, then other_id.
+  virtual const std::vector<ContactSample>& touching() const = 0;
+  // Distance [m] along the segment to the first body hit, ignoring the vehicle itself.
+  virtual std::optional<double> cast_ray_m(int vehicle, const Eigen::Vector3d& from_W,
+                                           const Eigen::Vector3d& to_W) const = 0;
+};
+
+std::unique_ptr<PhysicsBackend> make_bullet_backend(const SimModel& model);
+std::unique_ptr<PhysicsBackend> make_analytical_backend(const SimModel& model);
+
+// The static world's Bullet shapes, built once per model (make_collision_assets, in
+// bullet_backend.cpp) and shared by every SimData's world.
+std::shared_ptr<const CollisionAssets> make_collision_assets(const SimModel& model);
+
+}  // namespace quadsim

@@ -1,0 +1,68 @@
+#pragma once
+// quadsim's whole public API, for `#include <quadsim/quadsim.hpp>` (docs/api.md). The
+// layers, bottom to top; each header can also be included alone.
+
+// models: airframe, mixer, motor, force model, the analytical models (Eigen only).
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/config_error.hpp"
+#include "quadsim/models/euler_lagrange.hpp"
+#include "quadsim/models/force_model.hpp"
+#include "quadsim/models/hover_linear.hpp"
+#include "quadsim/models/mixer.hpp"
+#include "quadsim/models/motor.hpp"
+#include "quadsim/models/newton_euler.hpp"
+#include "quadsim/models/quasi_lpv.hpp"
+#include "quadsim/models/rigid_body.hpp"
+#include "quadsim/models/rk4.hpp"
+
+// controllers: the controller interface, PD cascade, T-S fuzzy, references, metrics.
+#include "quadsim/controllers/cascade.hpp"
+#include "quadsim/controllers/filtered_derivative.hpp"
+#include "quadsim/controllers/fuzzy.hpp"
+#include "quadsim/controllers/fuzzy_controller.hpp"
+#include "quadsim/controllers/interface.hpp"
+#include "quadsim/controllers/metrics.hpp"
+#include "quadsim/controllers/pd.hpp"
+#include "quadsim/controllers/reference.hpp"
+
+// world: what is in the world, meshes, geometry, assets, output files.
+#include "quadsim/world/assets.hpp"
+#include "quadsim/world/geometry.hpp"
+#include "quadsim/world/mesh.hpp"
+#include "quadsim/world/output_file.hpp"
+#include "quadsim/world/scene.hpp"
+
+// engine: the tick (SimModel, SimData), sensors, contacts, observers, inputs, comparison.
+#include "quadsim/engine/compare.hpp"
+#include "quadsim/engine/contact.hpp"
+#include "quadsim/engine/input.hpp"
+#include "quadsim/engine/observer.hpp"
+#include "quadsim/engine/random.hpp"
+#include "quadsim/engine/recorder.hpp"
+#include "quadsim/engine/sensors.hpp"
+#include "quadsim/engine/sim.hpp"
+
+// render: OSMesa rendering, cameras, MP4 and PNG writers.
+#include "quadsim/render/camera.hpp"
+#include "quadsim/render/frame_clock.hpp"
+#include "quadsim/render/image.hpp"
+#include "quadsim/render/mp4_writer.hpp"
+#include "quadsim/render/png_writer.hpp"
+#include "quadsim/render/render_error.hpp"
+#include "quadsim/render/renderer.hpp"
+#include "quadsim/render/scene.hpp"
+
+// scenario: scenario files, running them, expectations, outputs.
+#include "quadsim/scenario/comparison.hpp"
+#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/error.hpp"
+#include "quadsim/scenario/expectations.hpp"
+#include "quadsim/scenario/kinds.hpp"
+#include "quadsim/scenario/monitors.hpp"
+#include "quadsim/scenario/names.hpp"
+#include "quadsim/scenario/run.hpp"
+#include "quadsim/scenario/scenario.hpp"
+#include "quadsim/scenario/suite.hpp"
+#include "quadsim/scenario/telemetry.hpp"
+#include "quadsim/scenario/thinned.hpp"
+#include "quadsim/scenario/video_recorder.hpp"

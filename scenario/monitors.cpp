@@ -1,0 +1,339 @@
+#include "quadsim/scenario/monitors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "quadsim/scenario/names.hpp"
+#include "quadsim/world/geometry.hpp"
+
+namespace quadsim {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+std::string format(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+std::string describe(const ContactEvent& e) {
+  return e.other + " at " + format(e.t_s) + " s" + (e.part.empty() ? "" : " (" + e.part + ")");
+}
+
+// Angle between z_B and z_W [deg]; atan2 rather than acos(R_22), which loses small angles.
+double tilt_deg(const RigidBodyState& s) {
+  const Eigen::Vector3d z_B_in_W = s.q_WB.toRotationMatrix().col(2);
+  return std::atan2(z_B_in_W.head<2>().norm(), z_B_in_W.z()) * kRadToDeg;
+}
+
+const Obstacle& obstacle_named(const WorldDesc& world, const std::string& name) {
+  for (const Obstacle& o : world.obstacles) {
+    if (o.name == name) return o;
+  }
+  throw std::invalid_argument("no obstacle named " + name);  // the loader checked the names
+}
+
+}  // namespace
+
+double psi_reference_rad(const Reference& r) { return r.attitude_direct ? r.eta_d.z() : r.psi_rad; }
+
+double set_point(const Reference& r, TrackedSignal signal) {
+  const auto axis = static_cast<int>(signal);
+  if (axis < 3) return r.p_W[axis];
+  return axis == 5 ? psi_reference_rad(r) : r.eta_d[axis - 3];
+}
+
+SignalSample signal_sample(const LogRow& row, TrackedSignal signal) {
+  const auto axis = static_cast<int>(signal);
+  const double actual = axis < 3 ? row.state.p_W[axis] : row.eta[axis - 3];
+  return {row.t_s, set_point(row.reference, signal), actual};
+}
+
+// --- expectations ----------------------------------------------------------------------------
+
+// One expectation's judgement so far.
+struct ExpectationMonitor::Judge {
+  virtual ~Judge() = default;
+  virtual void on_row(const LogRow&) {}
+  virtual void on_contact(const ContactEvent&) {}
+  virtual ExpectationResult result() const = 0;
+  int vehicle = 0;
+  std::string label;
+};
+
+namespace {
+
+using Judge = ExpectationMonitor::Judge;
+
+struct NoCollisionJudge final : Judge {
+  explicit NoCollisionJudge(NoCollision e) : e(std::move(e)) {}
+  void on_contact(const ContactEvent& c) override {
+    const bool ignored = std::find(e.ignore.begin(), e.ignore.end(), c.other) != e.ignore.end();
+    if (c.phase == ContactPhase::begin && e.window.contains(c.t_s) && !ignored && !first) {
+      first = std::pair(c.t_s, describe(c));
+    }
+  }
+  ExpectationResult result() const override {
+    if (first) return {"", false, first->first, "contact with " + first->second};
+    return {"", true, kNaN, "no contact"};
+  }
+  NoCollision e;
+  std::optional<std::pair<double, std::string>> first;
+};
+
+struct CollidesWithJudge final : Judge {
+  explicit CollidesWithJudge(CollidesWith e) : e(std::move(e)) {}
+  void on_contact(const ContactEvent& c) override {
+    if (c.phase != ContactPhase::begin || c.other != e.name || (!e.part.empty() && c.part != e.part)) return;
+    auto& slot = e.window.contains(c.t_s) ? inside : outside;
+    if (!slot) slot = std::pair(c.t_s, describe(c));
+  }
+  ExpectationResult result() const override {
+    if (inside) return {"", true, inside->first, "contact with " + inside->second};
+    if (outside) return {"", false, outside->first, "contact only outside the window: " + outside->second};
+    return {"", false, kNaN, "no contact with " + e.name};
+  }
+  CollidesWith e;
+  std::optional<std::pair<double, std::string>> inside, outside;
+};
+
+struct FinalPositionJudge final : Judge {
+  explicit FinalPositionJudge(FinalPosition e) : e(std::move(e)) {}
+  void on_row(const LogRow& row) override { last = row.state.p_W; }
+  ExpectationResult result() const override {
+    const Eigen::Vector3d& p = *last;
+    const double error_m = (p - e.p_W_m).norm();
+    std::ostringstream detail;
+    detail << "ended at (" << p.x() << ", " << p.y() << ", " << p.z() << "), " << error_m << " m away";
+    return {"", error_m <= e.tolerance_m, error_m, detail.str()};
+  }
+  FinalPosition e;
+  std::optional<Eigen::Vector3d> last;
+};
+
+struct MaxTiltJudge final : Judge {
+  explicit MaxTiltJudge(MaxTilt e) : e(std::move(e)) {}
+  void on_row(const LogRow& row) override {
+    if (!e.window.contains(row.t_s)) return;
+    const double tilt = tilt_deg(row.state);
+    if (tilt > worst_deg || std::isnan(at_s)) worst_deg = tilt, at_s = row.t_s;
+  }
+  ExpectationResult result() const override {
+    if (std::isnan(at_s)) return {"", false, kNaN, "no logged sample in the window"};
+    return {"", worst_deg <= e.max_deg, worst_deg, "max tilt " + format(worst_deg) + " deg at " + format(at_s) + " s"};
+  }
+  MaxTilt e;
+  double worst_deg = 0.0, at_s = kNaN;
+};
+
+// The closest approach to each obstacle; the worst of them, obstacles in their order.
+struct MinClearanceJudge final : Judge {
+  MinClearanceJudge(MinClearance e, const WorldDesc& world, double radius_m) : e(std::move(e)), radius_m(radius_m) {
+    for (const std::string& name : this->e.obstacles) obstacles.push_back({&obstacle_named(world, name), kInf, kNaN});
+  }
+  void on_row(const LogRow& row) override {
+    for (Closest& c : obstacles) {
+      const double clearance = distance_to_obstacle_m(*c.obstacle, row.state.p_W) - radius_m;
+      if (clearance < c.worst_m) c.worst_m = clearance, c.at_s = row.t_s;
+    }
+  }
+  ExpectationResult result() const override {
+    const Closest* worst = &obstacles.front();
+    for (const Closest& c : obstacles) {
+      if (c.worst_m < worst->worst_m) worst = &c;
+    }
+    return {"", worst->worst_m >= e.min_m, worst->worst_m,
+            "min clearance " + format(worst->worst_m) + " m to " + worst->obstacle->name + " at " +
+                format(worst->at_s) + " s"};
+  }
+  struct Closest {
+    const Obstacle* obstacle;
+    double worst_m, at_s;
+  };
+  MinClearance e;
+  double radius_m;
+  std::vector<Closest> obstacles;
+};
+
+struct MetricJudge final : Judge {
+  MetricJudge(MetricBound e, double r_final)
+      : e(e), step(r_final, e.settling_band), steady(e.window_s), tracking(e.window.after_s, e.window.before_s) {}
+  void on_row(const LogRow& row) override {
+    const SignalSample s = signal_sample(row, e.signal);
+    switch (e.metric) {
+      case MetricKind::overshoot_percent:
+      case MetricKind::settling_time_s:
+      case MetricKind::rise_time_s:
+        step.add(s.t_s, s.reference, s.actual);
+        break;
+      case MetricKind::steady_state_error:
+        steady.add(s.t_s, s.reference, s.actual);
+        break;
+      case MetricKind::rms_error:
+      case MetricKind::max_error:
+        tracking.add(s.t_s, s.reference, s.actual);
+        break;
+    }
+  }
+  double value() const {
+    switch (e.metric) {
+      case MetricKind::overshoot_percent:
+        return step.result().overshoot_percent;
+      case MetricKind::settling_time_s:
+        return step.result().settling_time_s;
+      case MetricKind::rise_time_s:
+        return step.result().rise_time_s;
+      case MetricKind::steady_state_error:
+        return steady.value();
+      case MetricKind::rms_error:
+        return tracking.result().rms_error;
+      case MetricKind::max_error:
+        return tracking.result().max_error;
+    }
+    return kNaN;
+  }
+  ExpectationResult result() const override {
+    try {
+      const double v = value();
+      return {"", v <= e.max, v, std::string(name_of(e.metric)) + " = " + format(v)};
+    } catch (const std::invalid_argument& error) {
+      return {"", false, kNaN, error.what()};
+    }
+  }
+  MetricBound e;
+  StepAccumulator step;
+  SteadyStateError steady;
+  TrackingAccumulator tracking;
+};
+
+std::unique_ptr<Judge> judge_for(const Scenario& s, const Expectation& x) {
+  const auto v = static_cast<std::size_t>(x.vehicle);
+  return std::visit(
+      [&](const auto& e) -> std::unique_ptr<Judge> {
+        using E = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<E, NoCollision>) return std::make_unique<NoCollisionJudge>(e);
+        if constexpr (std::is_same_v<E, CollidesWith>) return std::make_unique<CollidesWithJudge>(e);
+        if constexpr (std::is_same_v<E, FinalPosition>) return std::make_unique<FinalPositionJudge>(e);
+        if constexpr (std::is_same_v<E, MaxTilt>) return std::make_unique<MaxTiltJudge>(e);
+        if constexpr (std::is_same_v<E, MinClearance>) {
+          return std::make_unique<MinClearanceJudge>(e, s.model->config.world, s.model->vehicles[v].radius_m);
+        }
+        if constexpr (std::is_same_v<E, MetricBound>) {
+          return std::make_unique<MetricJudge>(e, set_point(final_reference(s, x.vehicle), e.signal));
+        }
+      },
+      x.kind);
+}
+
+}  // namespace
+
+ExpectationMonitor::ExpectationMonitor(const Scenario& s) {
+  for (const Expectation& x : s.expectations) {
+    judges_.push_back(judge_for(s, x));
+    judges_.back()->vehicle = x.vehicle;
+    judges_.back()->label = x.label;
+  }
+}
+
+ExpectationMonitor::~ExpectationMonitor() = default;
+
+std::int64_t ExpectationMonitor::observe(const SimModel&, const SimData&) { return kNeverTick; }
+
+void ExpectationMonitor::observe_contacts(const SimModel&, const SimData& data) {
+  for (const ContactEvent& c : data.contacts) {
+    if (c.phase == ContactPhase::persist) continue;
+    for (auto& j : judges_) {
+      if (j->vehicle == c.vehicle) j->on_contact(c);
+    }
+  }
+}
+
+void ExpectationMonitor::on_row(int vehicle, const LogRow& row) {
+  for (auto& j : judges_) {
+    if (j->vehicle == vehicle) j->on_row(row);
+  }
+}
+
+std::vector<ExpectationResult> ExpectationMonitor::results() const {
+  std::vector<ExpectationResult> out;
+  for (const auto& j : judges_) {
+    out.push_back(j->result());
+    out.back().label = j->label;
+  }
+  return out;
+}
+
+// --- summary metrics -------------------------------------------------------------------------
+
+FlightMetrics::FlightMetrics(const Scenario& s) {
+  for (int v = 0; v < s.model->vehicle_count(); ++v) {
+    const Reference r0 = initial_reference(s, v), r1 = final_reference(s, v);
+    std::vector<Signal>& signals = vehicles_.emplace_back();
+    for (std::size_t i = 0; i < EnumNames<TrackedSignal>::names.size(); ++i) {
+      const auto signal = static_cast<TrackedSignal>(i);
+      Signal& sig = signals.emplace_back(Signal{signal, TrackingAccumulator(-kInf, kInf), std::nullopt});
+      if (set_point(r0, signal) != set_point(r1, signal)) sig.step.emplace(set_point(r1, signal));
+    }
+  }
+}
+
+void FlightMetrics::on_row(int vehicle, const LogRow& row) {
+  for (Signal& s : vehicles_[static_cast<std::size_t>(vehicle)]) {
+    const SignalSample x = signal_sample(row, s.signal);
+    s.tracking.add(x.t_s, x.reference, x.actual);
+    if (s.step) s.step->add(x.t_s, x.reference, x.actual);
+  }
+}
+
+std::vector<SignalMetrics> FlightMetrics::results(int vehicle) const {
+  std::vector<SignalMetrics> out;
+  for (const Signal& s : vehicles_[static_cast<std::size_t>(vehicle)]) {
+    try {
+      SignalMetrics m{s.signal, s.tracking.result(), std::nullopt};
+      if (s.step) m.step = s.step->result();
+      out.push_back(m);
+    } catch (const std::invalid_argument&) {
+      // Fewer than two rows, or a step that the run never reached: no metrics.
+    }
+  }
+  return out;
+}
+
+// --- contacts and trace --------------------------------------------------------------------
+
+std::int64_t ContactLog::observe(const SimModel&, const SimData&) { return kNeverTick; }
+
+void ContactLog::observe_contacts(const SimModel&, const SimData& data) {
+  for (const ContactEvent& e : data.contacts) {
+    if (e.phase == ContactPhase::persist) continue;
+    if (events_.size() < max_events_) {
+      events_.push_back(e);
+    } else {
+      ++dropped_;
+    }
+  }
+}
+
+// 100 Hz from a 1 kHz log: plenty for a figure.
+constexpr std::size_t kTraceEvery = 10;
+
+void Trace::on_row(int vehicle, const LogRow& row) {
+  const auto v = static_cast<std::size_t>(vehicle);
+  while (vehicles_.size() <= v) vehicles_.emplace_back(kTraceEvery);
+  vehicles_[v].add(row);
+}
+
+std::span<const LogRow> Trace::rows(int vehicle) const {
+  const auto v = static_cast<std::size_t>(vehicle);
+  return v < vehicles_.size() ? vehicles_[v].items() : std::span<const LogRow>();
+}
+
+}  // namespace quadsim

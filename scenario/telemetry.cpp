@@ -1,0 +1,89 @@
+#include "quadsim/scenario/telemetry.hpp"
+
+#include <array>
+#include <charconv>
+
+#include "quadsim/scenario/monitors.hpp"
+
+namespace quadsim {
+
+namespace {
+
+// Flush to the file when the buffered text reaches this size [bytes].
+constexpr std::size_t kFlushBytes = 1 << 16;
+
+}  // namespace
+
+const char* telemetry_columns() {
+  return "t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,w1,w2,w3,w4,U1,U2,U3,U4,w1_cmd,w2_cmd,w3_cmd,w4_cmd,"
+         "x_ref,y_ref,z_ref,phi_ref,theta_ref,psi_ref,contact";
+}
+
+void append_number(std::string& out, double v) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
+  out.append(buffer.data(), result.ptr);
+}
+
+void append_telemetry_row(std::string& line, const LogRow& row) {
+  const auto put = [&](double v) {
+    append_number(line, v);
+    line += ',';
+  };
+  const auto put_all = [&](const auto& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i) put(v[i]);
+  };
+  put(row.t_s);
+  put_all(row.state.p_W);
+  put_all(row.state.v_W);
+  put_all(row.eta);
+  put_all(row.state.w_B);
+  put_all(row.w_rad_s);
+  put_all(row.U);
+  put_all(row.w_cmd_rad_s);
+  put_all(row.reference.p_W);
+  put(row.reference.eta_d.x());
+  put(row.reference.eta_d.y());
+  put(psi_reference_rad(row.reference));
+  line += row.in_contact ? "1\n" : "0\n";
+}
+
+TelemetryWriter::TelemetryWriter(std::filesystem::path file, int vehicle) : file_(std::move(file)), vehicle_(vehicle) {
+  out_.open(file_.temp_path(), std::ios::binary | std::ios::trunc);
+  if (!out_) throw OutputError("cannot write " + file_.final_path().string());
+  out_ << telemetry_columns() << '\n';
+  out_.flush();
+}
+
+TelemetryWriter::~TelemetryWriter() {
+  if (!out_.is_open()) return;
+  // Not finished (an exception unwound the run): keep what was written, complete rows.
+  flush();
+  out_.close();
+  try {
+    file_.commit();
+  } catch (const OutputError&) {
+    // A destructor cannot report it; the temporary is gone.
+  }
+}
+
+void TelemetryWriter::on_row(int vehicle, const LogRow& row) {
+  if (vehicle != vehicle_) return;
+  append_telemetry_row(buffer_, row);
+  if (buffer_.size() >= kFlushBytes) flush();
+}
+
+void TelemetryWriter::flush() {
+  out_ << buffer_;
+  out_.flush();
+  buffer_.clear();
+}
+
+void TelemetryWriter::finish() {
+  flush();
+  out_.close();
+  if (out_.fail()) throw OutputError("cannot write " + file_.final_path().string());
+  file_.commit();
+}
+
+}  // namespace quadsim

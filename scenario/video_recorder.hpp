@@ -1,0 +1,65 @@
+#pragma once
+// The flight video of a run, as an observer: it asks to see the world at the ticks where
+// video frames fall due (from sim time, never from the physics step), adapts the engine's
+// state into the renderer's snapshot, and streams the frames into an MP4. It reads the
+// world; it never steps it, so a run goes many ticks between two frames.
+
+#include <deque>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "quadsim/engine/observer.hpp"
+#include "quadsim/engine/sim.hpp"
+#include "quadsim/render/camera.hpp"
+#include "quadsim/render/frame_clock.hpp"
+#include "quadsim/render/mp4_writer.hpp"
+#include "quadsim/render/renderer.hpp"
+
+namespace quadsim {
+
+struct VideoOptions {
+  CameraSpec camera;            // e.g. load_camera_preset(asset_path("cameras/chase_720p.yaml"))
+  int fps = 30;                 // video frames per second of sim time
+  std::string scenario_name;    // for the HUD
+  std::string controller_name;  // for the HUD
+  double trail_s = 8.0;         // how much past path the trail shows [s]
+  // Frames fall at t = k / fps for t < end_s: a run of T seconds has exactly fps T frames.
+  double end_s = std::numeric_limits<double>::infinity();
+};
+
+// The scene the renderer builds from the world's description: the vehicle mesh and
+// every obstacle, primitives in a neutral stone colour.
+SceneDescription scene_from_model(const SimModel& model);
+
+class VideoRecorder final : public Observer {
+ public:
+  // Opens the renderer and the MP4 (temporary name until close()). Throws RenderError,
+  // MeshError or OutputError.
+  VideoRecorder(const SimModel& model, const std::filesystem::path& mp4_file, VideoOptions options);
+
+  // Renders every frame due at data.t_s and asks for the tick of the next one.
+  std::int64_t observe(const SimModel& model, const SimData& data) override;
+  // A contact that begins flashes the next frame.
+  void observe_contacts(const SimModel& model, const SimData& data) override;
+
+  // Finalizes a playable MP4 of what was rendered; also done by the destructor, so an
+  // interrupted or diverged run still leaves its video.
+  void close();
+
+  std::int64_t frames() const { return clock_.frames_taken(); }
+
+ private:
+  SceneSnapshot snapshot(const SimData& data);
+
+  VideoOptions options_;
+  CameraDirector director_;
+  FrameClock clock_;
+  Renderer renderer_;
+  Mp4Writer writer_;
+  Eigen::Vector4d rotor_angle_rad_ = Eigen::Vector4d::Zero();
+  std::deque<Eigen::Vector3d> trail_W_;
+  bool flash_ = false;  // a contact began since the last frame
+};
+
+}  // namespace quadsim

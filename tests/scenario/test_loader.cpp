@@ -1,0 +1,66 @@
+// The scenario loader: a full file read into the model, the pilots and the expectations;
+// defaults; and what it returns is validated and loaded once.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "quadsim/scenario/scenario.hpp"
+
+namespace quadsim {
+namespace {
+
+TEST(Loader, ReadsAShippedScenario) {
+  const Scenario s = load_scenario(asset_path("scenarios/collision/pole.yaml"));
+  EXPECT_EQ(s.name, "pole");
+  EXPECT_EQ(s.duration_s, 5.0);
+  const SimConfig& c = s.model->config;
+  ASSERT_EQ(c.world.obstacles.size(), 1u);
+  const Obstacle& pole = c.world.obstacles[0];
+  const auto* cylinder = std::get_if<CylinderShape>(&pole.shape);
+  ASSERT_NE(cylinder, nullptr);
+  EXPECT_EQ(cylinder->radius_m, 0.02);
+  EXPECT_EQ(pole.p_W_m, Eigen::Vector3d(1.5, 0.3, 1.5));
+  ASSERT_EQ(s.pilots.size(), 1u);
+  const Pilot& pilot = s.pilots[0];
+  EXPECT_EQ(pilot.controller.kind, ControllerKind::pd);
+  EXPECT_EQ(pilot.controller.config_file, asset_path("rules/pd.yaml"));
+  ASSERT_TRUE(std::holds_alternative<std::shared_ptr<const PdConfig>>(pilot.controller.law)) << "loaded once";
+  ASSERT_TRUE(std::holds_alternative<WaypointReference>(pilot.reference));
+  EXPECT_EQ(std::get<WaypointReference>(pilot.reference).waypoints.size(), 2u);
+  ASSERT_EQ(s.expectations.size(), 1u);
+  EXPECT_EQ(std::get<CollidesWith>(s.expectations[0].kind).part, "rotor_4");
+  // Rotors start at hover speed unless the file says otherwise.
+  EXPECT_NEAR(c.vehicles[0].initial.w_rad_s[0], hover_rotor_speed_rad_s(c.vehicles[0].airframe, 9.81), 1e-9);
+  EXPECT_EQ(s.model->vehicles[0].mesh->parts.size(), 17u) << "the vehicle mesh, loaded with the model";
+}
+
+TEST(Loader, DefaultReferenceHoldsTheInitialPose) {
+  const Scenario s = parse_scenario("initial: {p_W_m: [1, 2, 3], euler_deg: [0, 0, 90]}\n", "hold.yaml");
+  EXPECT_EQ(s.name, "hold");
+  const Reference r = reference_at(s.pilots[0].reference, 5.0);
+  EXPECT_EQ(r.p_W, Eigen::Vector3d(1, 2, 3));
+  EXPECT_NEAR(r.psi_rad, M_PI / 2.0, 1e-12);
+}
+
+TEST(Loader, OpenLoopRotorsStartAtTheTablesFirstSpeeds) {
+  const Scenario s = parse_scenario(
+      "controller: {type: open_loop, rotor_speeds_rad_s: [[0, 500, 510, 520, 530], [1, 600, 600, 600, 600]]}\n",
+      "table.yaml");
+  EXPECT_EQ(s.model->config.vehicles[0].initial.w_rad_s, RotorVector(500, 510, 520, 530));
+  EXPECT_EQ(initial_reference(s, 0).p_W, Eigen::Vector3d::Zero()) << "open loop: no set point";
+}
+
+TEST(Loader, FinalReferenceIsTheSetPointOfTheLastLoggedRow) {
+  // 2 s at 1 kHz, control at 500 Hz, logged every 3 ticks: the last row is tick 1998,
+  // carrying the set point of control tick 1996 (the ramp's 1.996 s value).
+  const Scenario s = parse_scenario(
+      "duration_s: 2\noutputs: {telemetry_decimation: 3}\n"
+      "reference: {type: axes, z: {type: ramp, t_start_s: 0, t_end_s: 4, initial: 0, final: 4}}\n",
+      "ramp.yaml");
+  EXPECT_DOUBLE_EQ(final_reference(s, 0).p_W.z(), 1.996);
+  EXPECT_EQ(initial_reference(s, 0).p_W.z(), 0.0);
+}
+
+}  // namespace
+}  // namespace quadsim

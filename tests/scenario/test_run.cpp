@@ -1,0 +1,110 @@
+// Running a scenario: the telemetry streams the rows the recorder logs, a long run holds a
+// bounded amount of memory, and what cannot run is refused before it starts.
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "quadsim/scenario/run.hpp"
+#include "quadsim/scenario/telemetry.hpp"
+
+namespace quadsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& file) {
+  std::ostringstream out;
+  out << std::ifstream(file).rdbuf();
+  return out.str();
+}
+
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / ("quadsim_run_" + std::to_string(getpid()) + "_" + name);
+}
+
+TEST(Run, TelemetryIsTheRecordedRowsStreamed) {
+  const Scenario s = load_scenario(asset_path("scenarios/hover_noisy.yaml"));
+  RowBuffer rows;
+  const fs::path out = scratch("telemetry");
+  RunRequest request;
+  request.out_dir = out;
+  request.row_sinks = {&rows};
+  const RunReport r = run_scenario(s, request);
+  EXPECT_EQ(r.outcome, Outcome::ok);
+  std::string expected = std::string(telemetry_columns()) + "\n";
+  for (const LogRow& row : rows.rows(0)) append_telemetry_row(expected, row);
+  EXPECT_EQ(read(out / "telemetry.csv"), expected);
+  EXPECT_EQ(rows.rows(0).front().reference.p_W, initial_reference(s, 0).p_W) << "t = 0 carries the first set point";
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  fs::remove_all(out);
+}
+
+long peak_rss_kib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+// Runs `yaml` until `sim_s` of sim time, streaming telemetry to a file.
+RunReport run_for(const std::string& yaml, double sim_s, const fs::path& out) {
+  const Scenario s = parse_scenario(yaml, "long.yaml");
+  std::atomic<bool> stop{false};
+  RunRequest request;
+  request.out_dir = out;
+  request.stop_flag = &stop;
+  request.trace = true;
+  request.on_progress = [&](double t_s) { stop = t_s >= sim_s; };
+  return run_scenario(s, request);
+}
+
+TEST(Run, ARunOfAnyLengthHoldsBoundedMemory) {
+  // Nominally 1e9 s; stopped after 300 s of sim time by the stop flag, as Ctrl-C would.
+  const std::string yaml =
+      "duration_s: 1.0e9\ninitial: {p_W_m: [0, 0, 1]}\nsensors: {noise: true}\n"
+      "expectations:\n  - metric: {signal: z, name: steady_state_error, max: 0.01}\n";
+  const fs::path out = scratch("long");
+  const RunReport warm_up = run_for(yaml, 1.0, out);  // first pages of every buffer
+  const long before_kib = peak_rss_kib();
+  const RunReport r = run_for(yaml, 300.0, out);
+  const long grown_kib = peak_rss_kib() - before_kib;
+  EXPECT_EQ(r.outcome, Outcome::interrupted);
+  EXPECT_GE(r.sim_time_s, 300.0);
+  // 300 s at 1 kHz is 300,000 rows (100 MB as LogRows, 60 MB as text); none are kept.
+  EXPECT_LT(grown_kib, 20 * 1024) << "peak RSS grew by " << grown_kib << " KiB";
+  std::ifstream csv(out / "telemetry.csv");
+  const auto rows = std::count(std::istreambuf_iterator<char>(csv), {}, '\n') - 1;
+  EXPECT_EQ(rows, std::llround(r.sim_time_s * 1000.0) + 1) << "every row, whole (t = 0, then one per tick)";
+  EXPECT_EQ(r.vehicles[0].trace.size(), static_cast<std::size_t>((rows + 9) / 10)) << "every tenth, for plots";
+  std::printf("300 s of sim at 1 kHz streamed: peak RSS +%ld KiB; %zu rows traced for plots\n", grown_kib,
+              r.vehicles[0].trace.size());
+  fs::remove_all(out);
+  (void)warm_up;
+}
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "x.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Run, WhatCannotRunIsRefusedUpFront) {
+  EXPECT_EQ(error_of("duration_s: 1.0e13\n"),
+            "x.yaml:1:13: 'duration_s' is 1e+16 physics ticks; at most 2^53 = 9.0072e+15 can be told apart");
+  EXPECT_EQ(error_of("duration_s: 1.0e12\nexpectations:\n  - metric: {signal: z, name: steady_state_error, max: 1, "
+                     "window_s: 1.0e9}\n"),
+            "x.yaml:3:69: the steady-state window holds 1e+12 logged rows; at most 4.1943e+06 (shorten window_s or "
+            "raise outputs.telemetry_decimation)");
+  EXPECT_EQ(error_of("duration_s: 1.0e9\n"), "no error") << "long, but it streams";
+}
+
+}  // namespace
+}  // namespace quadsim

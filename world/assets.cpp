@@ -1,0 +1,99 @@
+#include "quadsim/world/assets.hpp"
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace quadsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool is_asset_root(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "meshes" / "quadcopter.glb", ec);
+}
+
+// The folder of the file that holds this function: the program, or the shared object
+// (such as the Python module) that it was linked into.
+std::optional<fs::path> code_folder() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&code_folder), &info) == 0 || info.dli_fname == nullptr) return std::nullopt;
+  std::error_code ec;
+  const fs::path file = fs::canonical(info.dli_fname, ec);
+  if (ec) return std::nullopt;
+  return file.parent_path();
+}
+
+std::optional<fs::path> program_folder() {
+  std::error_code ec;
+  const fs::path exe = fs::canonical("/proc/self/exe", ec);
+  if (ec) return std::nullopt;
+  return exe.parent_path();
+}
+
+struct Search {
+  std::vector<fs::path> tried;
+
+  std::optional<fs::path> check(const fs::path& dir) {
+    tried.push_back(dir);
+    if (is_asset_root(dir)) return dir;
+    return std::nullopt;
+  }
+
+  std::optional<fs::path> above(const std::optional<fs::path>& start) {
+    if (!start) return std::nullopt;
+    for (fs::path dir = *start;; dir = dir.parent_path()) {
+      if (auto found = check(dir / "assets")) return found;
+      if (auto found = check(dir / "share" / "quadsim" / "assets")) return found;
+      if (dir == dir.parent_path()) return std::nullopt;
+    }
+  }
+
+  [[noreturn]] void fail() const {
+    std::string places;
+    for (const fs::path& p : tried) places += (places.empty() ? "" : ", ") + p.string();
+    throw AssetError("cannot find quadsim's assets (a folder with meshes/quadcopter.glb); looked in " + places +
+                     "; set QUADSIM_ASSETS or pass --assets DIR");
+  }
+};
+
+fs::path search_asset_root() {
+  Search search;
+  if (const char* env = std::getenv("QUADSIM_ASSETS"); env != nullptr && *env != '\0') {
+    if (auto found = search.check(env)) return *found;
+    search.fail();
+  }
+  if (auto found = search.above(code_folder())) return *found;
+  if (auto found = search.above(program_folder())) return *found;
+  if (auto found = search.check(QUADSIM_INSTALLED_ASSET_DIR)) return *found;
+  search.fail();
+}
+
+std::mutex g_mutex;
+std::optional<fs::path> g_root;
+
+}  // namespace
+
+void set_asset_root(const fs::path& dir) {
+  if (!is_asset_root(dir)) {
+    throw AssetError("not a quadsim asset folder (no meshes/quadcopter.glb): " + dir.string());
+  }
+  const std::lock_guard lock(g_mutex);
+  g_root = fs::absolute(dir);
+}
+
+fs::path asset_root() {
+  const std::lock_guard lock(g_mutex);
+  if (!g_root) g_root = search_asset_root();
+  return *g_root;
+}
+
+fs::path asset_path(std::string_view relative) { return asset_root() / relative; }
+
+}  // namespace quadsim

@@ -1,0 +1,35 @@
+#pragma once
+// The asset root: the meshes, rule tables, controller configs, camera presets and
+// scenarios that ship with quadsim (assets/ in the source tree, share/quadsim/assets once
+// installed). It is found at run time, never compiled in from the source tree, in this
+// order:
+//   1. set_asset_root(dir), e.g. from `quadsim --assets DIR` or a library user;
+//   2. the environment variable QUADSIM_ASSETS, if set and not empty;
+//   3. beside the running program, or the shared object that holds this code (the Python
+//      module): the nearest folder above it with assets/ (a source or build tree) or
+//      share/quadsim/assets (an installed tree);
+//   4. the install prefix's share/quadsim/assets.
+// A folder counts as an asset root when it holds meshes/quadcopter.glb.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string_view>
+
+namespace quadsim {
+
+// No asset root could be found; the message lists every place searched.
+class AssetError : public std::runtime_error {
+ public:
+  using runtime_error::runtime_error;
+};
+
+// Throws AssetError if `dir` is not an asset root.
+void set_asset_root(const std::filesystem::path& dir);
+
+// The root, searched for once (thread-safe). Throws AssetError.
+std::filesystem::path asset_root();
+
+// `relative` under the asset root.
+std::filesystem::path asset_path(std::string_view relative);
+
+}  // namespace quadsim
