@@ -15,14 +15,21 @@ option(QUADSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(QUADSIM_BENCH "Build the benchmarks in bench/" ON)
 option(QUADSIM_TESTS "Build the tests in tests/" ON)
 option(QUADSIM_APPS "Build the command line in apps/" ON)
+option(QUADSIM_FUZZ "Build the libFuzzer target tests/fuzz (clang; instruments every library)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(QUADSIM_WERROR)
   add_compile_options(-Werror)
 endif()
-if(QUADSIM_SANITIZE)
+if(QUADSIM_SANITIZE OR QUADSIM_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(QUADSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "QUADSIM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(GNUInstallDirs)
@@ -83,6 +90,9 @@ if(QUADSIM_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(QUADSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # --- Install: headers, libraries, assets and the CMake package ---------------
 foreach(layer models controllers world engine render scenario)
@@ -94,7 +104,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION ${QUADSIM_INSTALL_AS
 install(EXPORT quadsimTargets NAMESPACE quadsim:: DESTINATION ${QUADSIM_INSTALL_CMAKEDIR})
 include(CMakePackageConfigHelpers)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/quadsimConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/quadsimConfig.cmake INSTALL_DESTINATION ${QUADSIM_INSTALL_CMAKEDIR})
+  ${PROJECT_BINARY_DIR}/quadsimConfig.cmake INSTALL_DESTINATION ${QUADSIM_INSTALL_CMAKEDIR}
+  PATH_VARS QUADSIM_INSTALL_ASSETDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/quadsimConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/quadsimConfig.cmake ${PROJECT_BINARY_DIR}/quadsimConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/quadsimDependencies.cmake DESTINATION ${QUADSIM_INSTALL_CMAKEDIR})

@@ -41,7 +41,7 @@ LEG_LOWEST_Z = -0.080  # lowest point of the vehicle
 ROTOR_SEGMENTS = 24
 MOTOR_SEGMENTS = 16
 
-# Rotor i's arm direction in B, from DESIGN.md's rotor table.
+# Rotor i's arm direction in B, from docs/conventions.md's rotor table.
 ROTOR_DIRECTIONS = {1: (1.0, 0.0), 2: (0.0, -1.0), 3: (-1.0, 0.0), 4: (0.0, 1.0)}
 
 # name: (diffuse rgb, dissolve/alpha)

@@ -1,22 +1,25 @@
 #!/usr/bin/env bash
 # quadsim set-up on Debian 12: installs what is missing, builds Release, then
-#   run   - runs the main job, the paper's study (quadsim paper --video), into quadsim-out/
-#   test  - builds and runs the whole test suite through CTest
-# Usage: bash apps/setup.sh run|test        (as root, or with sudo available)
+#   run          - runs the main job, the paper's study (quadsim paper --video), into quadsim-out/
+#   test         - builds and runs the whole test suite through CTest
+#   fuzz [SECS]  - builds the scenario loader's libFuzzer target with clang (build-fuzz/) and
+#                  runs it for SECS seconds (default 60) on tests/data/bad and assets/scenarios
+# Usage: bash apps/setup.sh run|test|fuzz [SECS]      (as root, or with sudo available)
 set -euo pipefail
 mode=${1:-run}
-case "$mode" in run|test) ;; *) echo "usage: bash apps/setup.sh run|test" >&2; exit 2 ;; esac
+case "$mode" in run|test|fuzz) ;; *) echo "usage: bash apps/setup.sh run|test|fuzz [SECS]" >&2; exit 2 ;; esac
 cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake pkg-config git
   libbullet-dev libeigen3-dev libassimp-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libcli11-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libpng-dev libfreetype-dev fonts-dejavu-core
   gnuplot-nox ffmpeg
 )
+[ "$mode" = fuzz ] && packages+=(clang libfuzzer-14-dev libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -26,6 +29,21 @@ if [ ${#missing[@]} -gt 0 ]; then
   sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+if [ "$mode" = fuzz ]; then
+  build=${QUADSIM_BUILD_DIR:-build-fuzz}
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DQUADSIM_FUZZ=ON -DQUADSIM_APPS=OFF -DQUADSIM_TESTS=OFF -DQUADSIM_BENCH=OFF ${QUADSIM_CMAKE_ARGS:-}
+  cmake --build "$build" -j "$(nproc)" --target fuzz_scenario
+  corpus="$build/corpus"
+  mkdir -p "$corpus"
+  # A crash, a leak, an uncaught exception or a sanitizer report fails, leaving the input
+  # in $build/crash-* (add it to tests/data/bad/ with its message).
+  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} "$build/tests/fuzz/fuzz_scenario" "$corpus" tests/data/bad \
+    assets/scenarios -max_total_time="${2:-60}" -max_len=4096 \
+    -artifact_prefix="$build/" -print_final_stats=1
+  exit 0
 fi
 
 build=${QUADSIM_BUILD_DIR:-build}

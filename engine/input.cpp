@@ -12,6 +12,8 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;  // clang 14 deduces no aggregate's arguments without it
 
 void check_row(const RotorSpeedRow& row, std::size_t i, double previous_t_s) {
   std::ostringstream msg;

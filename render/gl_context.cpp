@@ -1,10 +1,10 @@
-#include "quadsim/render/gl_context.hpp"
+#include "quadsim/render/detail/gl_context.hpp"
 
 #include <GL/osmesa.h>
 
 #include <string>
 
-#include "quadsim/render/gl.hpp"
+#include "quadsim/render/detail/gl.hpp"
 #include "quadsim/render/render_error.hpp"
 
 namespace quadsim {

@@ -1,4 +1,4 @@
-#include "quadsim/render/gl_objects.hpp"
+#include "quadsim/render/detail/gl_objects.hpp"
 
 #include <array>
 #include <cstdio>

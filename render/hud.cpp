@@ -1,4 +1,4 @@
-#include "quadsim/render/hud.hpp"
+#include "quadsim/render/detail/hud.hpp"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H

@@ -1,4 +1,4 @@
-#include "quadsim/render/primitives.hpp"
+#include "quadsim/render/detail/primitives.hpp"
 
 #include <cmath>
 #include <numbers>

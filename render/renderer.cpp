@@ -1,12 +1,18 @@
 #include "quadsim/render/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
+#include <optional>
 #include <string>
+#include <vector>
 
-#include "quadsim/render/primitives.hpp"
+#include "quadsim/render/detail/gl_context.hpp"
+#include "quadsim/render/detail/gl_objects.hpp"
+#include "quadsim/render/detail/hud.hpp"
+#include "quadsim/render/detail/primitives.hpp"
+#include "quadsim/render/detail/shaders.hpp"
 #include "quadsim/render/render_error.hpp"
-#include "quadsim/render/shaders.hpp"
 
 namespace quadsim {
 namespace {
@@ -140,7 +146,77 @@ void require_complete(const char* what) {
 }  // namespace
 
 // Off-screen colour + range + depth at the image size, and the shadow map.
-struct Renderer::Targets {
+class Renderer::Impl {
+ public:
+  Impl(const SceneDescription& scene, Palette palette);
+  ~Impl();
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  // Draws one frame at the intrinsics' resolution (width and height >= 1).
+  void draw(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics, const CameraPose& pose);
+  // Waits until the last draw has finished (for timing the raw draw rate).
+  void finish();
+
+  // Read back the last draw. The overloads taking an image reuse its storage.
+  void read_rgb(RgbImage& image);
+  RgbImage read_rgb();
+  void read_depth(DepthImage& image);
+  DepthImage read_depth();
+
+ private:
+  struct VehiclePart {
+    GpuMesh mesh;
+    int rotor = -1;  // 0..3 for rotor_1..rotor_4
+  };
+  struct PlacedMesh {
+    GpuMesh mesh;
+    Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  // object to world
+  };
+  struct VehicleDraw {
+    const GpuMesh* mesh;
+    Eigen::Matrix4f model;  // object to world
+    Eigen::Vector3f rgb;
+    float alpha;
+  };
+  struct Targets;
+
+  void upload_scene(const SceneDescription& scene);
+  void ensure_targets(int width_px, int height_px);
+  Eigen::Matrix4f light_view_proj(const Eigen::Vector3d& centre_W) const;
+  // Every vehicle part and propeller blade with its pose for this snapshot (none if hidden).
+  std::vector<VehicleDraw> vehicle_draws(const SceneSnapshot& snapshot) const;
+  void draw_shadow_casters(const std::vector<VehicleDraw>& vehicle, const Eigen::Matrix4f& light_vp);
+  void draw_surfaces(const SceneSnapshot& snapshot, const std::vector<VehicleDraw>& vehicle, const CameraPose& pose);
+  void draw_sky(const Eigen::Matrix4f& view_proj);
+  void draw_translucent(const std::vector<VehicleDraw>& vehicle);
+  void draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eigen::Vector3d& camera_W);
+  void draw_overlay(const SceneSnapshot& snapshot);
+  void draw_overlay_triangles(const std::vector<float>& xyuv, const Eigen::Vector4f& rgba, bool textured);
+  void set_surface(const Eigen::Matrix4f& model, const Eigen::Vector3f& rgb, float alpha, int mode);
+
+  OsMesaContext context_;  // first member: destroyed last, after every GL object
+  Palette palette_;
+  Eigen::Vector3d to_light_W_;
+  double shadow_extent_m_;
+  float checker_m_;
+  GlProgram surface_, shadow_, sky_, overlay_;
+  std::vector<VehiclePart> vehicle_;
+  std::array<Eigen::Vector3f, 4> rotor_hub_B_{};  // blade centres; spin axes pass through them along z_B [m]
+  std::array<float, 4> blade_span_m_{};           // tip to tip [m]
+  std::array<Eigen::Vector3f, 4> blade_rgb_{};
+  std::array<bool, 4> has_rotor_{};
+  GpuMesh blade_;
+  std::vector<PlacedMesh> obstacles_;
+  GpuMesh ground_, marker_;
+  GlVertexArray trail_vao_, overlay_vao_, empty_vao_;
+  GlBuffer trail_vbo_, overlay_vbo_;
+  std::unique_ptr<Targets> targets_;
+  std::optional<GlyphAtlas> hud_font_;
+  std::vector<float> scratch_;
+};
+
+struct Renderer::Impl::Targets {
   int width_px = 0, height_px = 0, shadow_px = 0;
   GlFramebuffer framebuffer;
   GlRenderbuffer colour, range, depth;
@@ -148,7 +224,7 @@ struct Renderer::Targets {
   GlTexture shadow_map;
 };
 
-Renderer::Renderer(const SceneDescription& scene, Palette palette)
+Renderer::Impl::Impl(const SceneDescription& scene, Palette palette)
     : palette_(std::move(palette)),
       to_light_W_(-scene.light_dir_W.normalized()),
       shadow_extent_m_(scene.shadow_extent_m),
@@ -179,7 +255,7 @@ Renderer::Renderer(const SceneDescription& scene, Palette palette)
   check_gl("Renderer set-up");
 }
 
-Renderer::~Renderer() {
+Renderer::Impl::~Impl() {
   // Members release GL names after this body; they need the context current.
   try {
     context_.make_current();
@@ -188,7 +264,7 @@ Renderer::~Renderer() {
   }
 }
 
-void Renderer::upload_scene(const SceneDescription& scene) {
+void Renderer::Impl::upload_scene(const SceneDescription& scene) {
   for (const MeshPart& part : scene.vehicle.parts) {
     const int rotor = rotor_index(part.name);
     if (rotor >= 0) {
@@ -208,7 +284,7 @@ void Renderer::upload_scene(const SceneDescription& scene) {
   }
 }
 
-void Renderer::ensure_targets(int width_px, int height_px) {
+void Renderer::Impl::ensure_targets(int width_px, int height_px) {
   if (width_px < 1 || height_px < 1) throw RenderError("Renderer: image size must be at least 1x1");
   if (targets_ && targets_->width_px == width_px && targets_->height_px == height_px) return;
   auto targets = std::make_unique<Targets>();
@@ -244,7 +320,7 @@ void Renderer::ensure_targets(int width_px, int height_px) {
   targets_ = std::move(targets);
 }
 
-Eigen::Matrix4f Renderer::light_view_proj(const Eigen::Vector3d& centre_W) const {
+Eigen::Matrix4f Renderer::Impl::light_view_proj(const Eigen::Vector3d& centre_W) const {
   const CameraPose light = look_at(centre_W + kLightDistance_m * to_light_W_, centre_W);
   // Snap the centre to whole texels in the light's image plane, so the shadow edges do
   // not crawl as the vehicle moves.
@@ -262,7 +338,7 @@ Eigen::Matrix4f Renderer::light_view_proj(const Eigen::Vector3d& centre_W) const
   return (ortho * view_matrix(snapped)).cast<float>();
 }
 
-std::vector<Renderer::VehicleDraw> Renderer::vehicle_draws(const SceneSnapshot& snapshot) const {
+std::vector<Renderer::Impl::VehicleDraw> Renderer::Impl::vehicle_draws(const SceneSnapshot& snapshot) const {
   std::vector<VehicleDraw> draws;
   if (!snapshot.show_vehicle) return draws;
   const Eigen::Matrix4f T_WB = rigid(snapshot.p_W, snapshot.q_WB);
@@ -286,7 +362,7 @@ std::vector<Renderer::VehicleDraw> Renderer::vehicle_draws(const SceneSnapshot& 
   return draws;
 }
 
-void Renderer::draw(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics, const CameraPose& pose) {
+void Renderer::Impl::draw(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics, const CameraPose& pose) {
   context_.make_current();
   ensure_targets(intrinsics.width_px, intrinsics.height_px);
   const std::vector<VehicleDraw> vehicle = vehicle_draws(snapshot);
@@ -325,7 +401,7 @@ void Renderer::draw(const SceneSnapshot& snapshot, const CameraIntrinsics& intri
   check_gl("Renderer::draw");
 }
 
-void Renderer::draw_shadow_casters(const std::vector<VehicleDraw>& vehicle, const Eigen::Matrix4f& light_vp) {
+void Renderer::Impl::draw_shadow_casters(const std::vector<VehicleDraw>& vehicle, const Eigen::Matrix4f& light_vp) {
   glBindFramebuffer(GL_FRAMEBUFFER, targets_->shadow_framebuffer.id());
   glViewport(0, 0, targets_->shadow_px, targets_->shadow_px);
   glEnable(GL_DEPTH_TEST);
@@ -350,15 +426,15 @@ void Renderer::draw_shadow_casters(const std::vector<VehicleDraw>& vehicle, cons
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
-void Renderer::set_surface(const Eigen::Matrix4f& model, const Eigen::Vector3f& rgb, float alpha, int mode) {
+void Renderer::Impl::set_surface(const Eigen::Matrix4f& model, const Eigen::Vector3f& rgb, float alpha, int mode) {
   set(surface_.uniform("u_model"), model);
   set(surface_.uniform("u_albedo"), rgb);
   glUniform1f(surface_.uniform("u_alpha"), alpha);
   glUniform1i(surface_.uniform("u_mode"), mode);
 }
 
-void Renderer::draw_surfaces(const SceneSnapshot& snapshot, const std::vector<VehicleDraw>& vehicle,
-                             const CameraPose& pose) {
+void Renderer::Impl::draw_surfaces(const SceneSnapshot& snapshot, const std::vector<VehicleDraw>& vehicle,
+                                   const CameraPose& pose) {
   // Roughly front to back (vehicle, obstacles, ground), so early depth testing skips
   // shading the ground behind them.
   for (const VehicleDraw& part : vehicle) {
@@ -380,7 +456,7 @@ void Renderer::draw_surfaces(const SceneSnapshot& snapshot, const std::vector<Ve
   draw_trail(snapshot.trail_W, pose.p_WC);
 }
 
-void Renderer::draw_sky(const Eigen::Matrix4f& view_proj) {
+void Renderer::Impl::draw_sky(const Eigen::Matrix4f& view_proj) {
   // After the opaque surfaces, at the far plane: early depth testing shades only the
   // pixels nothing else covered (most of the screen is ground in a chase view).
   glDepthMask(GL_FALSE);
@@ -393,7 +469,7 @@ void Renderer::draw_sky(const Eigen::Matrix4f& view_proj) {
   glDepthMask(GL_TRUE);
 }
 
-void Renderer::draw_translucent(const std::vector<VehicleDraw>& vehicle) {
+void Renderer::Impl::draw_translucent(const std::vector<VehicleDraw>& vehicle) {
   // Rotor discs last, blended over everything behind them. Only the colour attachment
   // blends: the range attachment keeps the nearest surface's range.
   surface_.use();
@@ -407,7 +483,7 @@ void Renderer::draw_translucent(const std::vector<VehicleDraw>& vehicle) {
   glDisablei(GL_BLEND, 0);
 }
 
-void Renderer::draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eigen::Vector3d& camera_W) {
+void Renderer::Impl::draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eigen::Vector3d& camera_W) {
   if (trail_W.size() < 2) return;
   // A camera-facing ribbon of constant width in metres, as a triangle strip.
   scratch_.clear();
@@ -429,7 +505,8 @@ void Renderer::draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eig
   glDrawArrays(GL_TRIANGLE_STRIP, 0, static_cast<GLsizei>(scratch_.size() / 6));
 }
 
-void Renderer::draw_overlay_triangles(const std::vector<float>& xyuv, const Eigen::Vector4f& rgba, bool textured) {
+void Renderer::Impl::draw_overlay_triangles(const std::vector<float>& xyuv, const Eigen::Vector4f& rgba,
+                                            bool textured) {
   glUniform4fv(overlay_.uniform("u_colour"), 1, rgba.data());
   glUniform1i(overlay_.uniform("u_textured"), textured ? 1 : 0);
   glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo_.id());
@@ -437,7 +514,7 @@ void Renderer::draw_overlay_triangles(const std::vector<float>& xyuv, const Eige
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(xyuv.size() / 4));
 }
 
-void Renderer::draw_overlay(const SceneSnapshot& snapshot) {
+void Renderer::Impl::draw_overlay(const SceneSnapshot& snapshot) {
   if (!snapshot.contact_flash && !snapshot.hud.enabled) return;
   const auto w = static_cast<float>(targets_->width_px), h = static_cast<float>(targets_->height_px);
   const auto rectangle = [](float x0, float y0, float x1, float y1) {
@@ -478,12 +555,12 @@ void Renderer::draw_overlay(const SceneSnapshot& snapshot) {
   glEnable(GL_DEPTH_TEST);
 }
 
-void Renderer::finish() {
+void Renderer::Impl::finish() {
   context_.make_current();
   glFinish();
 }
 
-void Renderer::read_rgb(RgbImage& image) {
+void Renderer::Impl::read_rgb(RgbImage& image) {
   context_.make_current();
   if (!targets_) throw RenderError("Renderer: read back before the first draw");
   image.width_px = targets_->width_px;
@@ -496,19 +573,19 @@ void Renderer::read_rgb(RgbImage& image) {
   check_gl("Renderer::read_rgb");
 }
 
-RgbImage Renderer::read_rgb() {
+RgbImage Renderer::Impl::read_rgb() {
   RgbImage image;
   read_rgb(image);
   return image;
 }
 
-DepthImage Renderer::read_depth() {
+DepthImage Renderer::Impl::read_depth() {
   DepthImage image;
   read_depth(image);
   return image;
 }
 
-void Renderer::read_depth(DepthImage& image) {
+void Renderer::Impl::read_depth(DepthImage& image) {
   context_.make_current();
   if (!targets_) throw RenderError("Renderer: read back before the first draw");
   image.width_px = targets_->width_px;
@@ -520,5 +597,19 @@ void Renderer::read_depth(DepthImage& image) {
   glReadPixels(0, 0, image.width_px, image.height_px, GL_RED, GL_FLOAT, image.range_m.data());
   check_gl("Renderer::read_depth");
 }
+
+// --- The public face: every call goes to the implementation -------------------------------
+
+Renderer::Renderer(const SceneDescription& scene, Palette palette)
+    : impl_(std::make_unique<Impl>(scene, std::move(palette))) {}
+Renderer::~Renderer() = default;
+void Renderer::draw(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics, const CameraPose& pose) {
+  impl_->draw(snapshot, intrinsics, pose);
+}
+void Renderer::finish() { impl_->finish(); }
+void Renderer::read_rgb(RgbImage& image) { impl_->read_rgb(image); }
+RgbImage Renderer::read_rgb() { return impl_->read_rgb(); }
+void Renderer::read_depth(DepthImage& image) { impl_->read_depth(image); }
+DepthImage Renderer::read_depth() { return impl_->read_depth(); }
 
 }  // namespace quadsim

@@ -4,15 +4,9 @@
 // makes its context current, so several renderers may share a thread.
 
 #include <Eigen/Core>
-#include <array>
 #include <memory>
-#include <optional>
-#include <vector>
 
 #include "quadsim/render/camera.hpp"
-#include "quadsim/render/gl_context.hpp"
-#include "quadsim/render/gl_objects.hpp"
-#include "quadsim/render/hud.hpp"
 #include "quadsim/render/image.hpp"
 #include "quadsim/render/scene.hpp"
 
@@ -51,56 +45,10 @@ class Renderer {
   void read_depth(DepthImage& image);
   DepthImage read_depth();
 
+  class Impl;  // the OSMesa context and GL objects (renderer.cpp)
+
  private:
-  struct VehiclePart {
-    GpuMesh mesh;
-    int rotor = -1;  // 0..3 for rotor_1..rotor_4
-  };
-  struct PlacedMesh {
-    GpuMesh mesh;
-    Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  // object to world
-  };
-  struct VehicleDraw {
-    const GpuMesh* mesh;
-    Eigen::Matrix4f model;  // object to world
-    Eigen::Vector3f rgb;
-    float alpha;
-  };
-  struct Targets;
-
-  void upload_scene(const SceneDescription& scene);
-  void ensure_targets(int width_px, int height_px);
-  Eigen::Matrix4f light_view_proj(const Eigen::Vector3d& centre_W) const;
-  // Every vehicle part and propeller blade with its pose for this snapshot (none if hidden).
-  std::vector<VehicleDraw> vehicle_draws(const SceneSnapshot& snapshot) const;
-  void draw_shadow_casters(const std::vector<VehicleDraw>& vehicle, const Eigen::Matrix4f& light_vp);
-  void draw_surfaces(const SceneSnapshot& snapshot, const std::vector<VehicleDraw>& vehicle, const CameraPose& pose);
-  void draw_sky(const Eigen::Matrix4f& view_proj);
-  void draw_translucent(const std::vector<VehicleDraw>& vehicle);
-  void draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eigen::Vector3d& camera_W);
-  void draw_overlay(const SceneSnapshot& snapshot);
-  void draw_overlay_triangles(const std::vector<float>& xyuv, const Eigen::Vector4f& rgba, bool textured);
-  void set_surface(const Eigen::Matrix4f& model, const Eigen::Vector3f& rgb, float alpha, int mode);
-
-  OsMesaContext context_;  // first member: destroyed last, after every GL object
-  Palette palette_;
-  Eigen::Vector3d to_light_W_;
-  double shadow_extent_m_;
-  float checker_m_;
-  GlProgram surface_, shadow_, sky_, overlay_;
-  std::vector<VehiclePart> vehicle_;
-  std::array<Eigen::Vector3f, 4> rotor_hub_B_{};  // blade centres; spin axes pass through them along z_B [m]
-  std::array<float, 4> blade_span_m_{};           // tip to tip [m]
-  std::array<Eigen::Vector3f, 4> blade_rgb_{};
-  std::array<bool, 4> has_rotor_{};
-  GpuMesh blade_;
-  std::vector<PlacedMesh> obstacles_;
-  GpuMesh ground_, marker_;
-  GlVertexArray trail_vao_, overlay_vao_, empty_vao_;
-  GlBuffer trail_vbo_, overlay_vbo_;
-  std::unique_ptr<Targets> targets_;
-  std::optional<GlyphAtlas> hud_font_;
-  std::vector<float> scratch_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace quadsim

@@ -10,7 +10,7 @@ double visual_rotor_step_rad(double w_rad_s, double frame_dt_s) {
 
 Eigen::Vector4d advance_rotor_angles(const Eigen::Vector4d& angle_rad, const Eigen::Vector4d& w_rad_s,
                                      double frame_dt_s) {
-  const Eigen::Vector4d spin_sign(1.0, -1.0, 1.0, -1.0);  // DESIGN.md: 1, 3 CCW; 2, 4 CW
+  const Eigen::Vector4d spin_sign(1.0, -1.0, 1.0, -1.0);  // docs/conventions.md: 1, 3 CCW; 2, 4 CW
   Eigen::Vector4d next_rad;
   for (int i = 0; i < 4; ++i) {
     const double angle = angle_rad[i] + spin_sign[i] * visual_rotor_step_rad(w_rad_s[i], frame_dt_s);

@@ -1,4 +1,4 @@
-#include "quadsim/render/shaders.hpp"
+#include "quadsim/render/detail/shaders.hpp"
 
 namespace quadsim::shaders {
 

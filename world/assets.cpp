@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <mutex>
 #include <optional>
@@ -41,7 +42,7 @@ struct Search {
   std::vector<fs::path> tried;
 
   std::optional<fs::path> check(const fs::path& dir) {
-    tried.push_back(dir);
+    if (std::find(tried.begin(), tried.end(), dir) == tried.end()) tried.push_back(dir);
     if (is_asset_root(dir)) return dir;
     return std::nullopt;
   }
@@ -63,6 +64,18 @@ struct Search {
   }
 };
 
+// Function-local, so that a consumer's static initializer (world/assets.hpp) may add to it.
+struct Registry {
+  std::mutex mutex;
+  std::optional<fs::path> root;
+  std::vector<fs::path> search_paths;
+};
+
+Registry& registry() {
+  static Registry r;
+  return r;
+}
+
 fs::path search_asset_root() {
   Search search;
   if (const char* env = std::getenv("QUADSIM_ASSETS"); env != nullptr && *env != '\0') {
@@ -71,12 +84,12 @@ fs::path search_asset_root() {
   }
   if (auto found = search.above(code_folder())) return *found;
   if (auto found = search.above(program_folder())) return *found;
+  for (const fs::path& dir : registry().search_paths) {
+    if (auto found = search.check(dir)) return *found;
+  }
   if (auto found = search.check(QUADSIM_INSTALLED_ASSET_DIR)) return *found;
   search.fail();
 }
-
-std::mutex g_mutex;
-std::optional<fs::path> g_root;
 
 }  // namespace
 
@@ -84,16 +97,24 @@ void set_asset_root(const fs::path& dir) {
   if (!is_asset_root(dir)) {
     throw AssetError("not a quadsim asset folder (no meshes/quadcopter.glb): " + dir.string());
   }
-  const std::lock_guard lock(g_mutex);
-  g_root = fs::absolute(dir);
+  Registry& r = registry();
+  const std::lock_guard lock(r.mutex);
+  r.root = fs::absolute(dir);
 }
 
 fs::path asset_root() {
-  const std::lock_guard lock(g_mutex);
-  if (!g_root) g_root = search_asset_root();
-  return *g_root;
+  Registry& r = registry();
+  const std::lock_guard lock(r.mutex);
+  if (!r.root) r.root = search_asset_root();
+  return *r.root;
 }
 
 fs::path asset_path(std::string_view relative) { return asset_root() / relative; }
+
+void add_asset_search_path(const fs::path& dir) {
+  Registry& r = registry();
+  const std::lock_guard lock(r.mutex);
+  r.search_paths.push_back(dir);
+}
 
 }  // namespace quadsim

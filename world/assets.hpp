@@ -8,7 +8,9 @@
 //   3. beside the running program, or the shared object that holds this code (the Python
 //      module): the nearest folder above it with assets/ (a source or build tree) or
 //      share/quadsim/assets (an installed tree);
-//   4. the install prefix's share/quadsim/assets.
+//   4. the installed package's assets, for a program built against it wherever it was
+//      installed (its CMake config defines QUADSIM_PACKAGE_ASSET_DIR for consumers);
+//   5. the install prefix's share/quadsim/assets.
 // A folder counts as an asset root when it holds meshes/quadcopter.glb.
 
 #include <filesystem>
@@ -31,5 +33,14 @@ std::filesystem::path asset_root();
 
 // `relative` under the asset root.
 std::filesystem::path asset_path(std::string_view relative);
+
+// A place to look for the asset root after the program's own folders (step 4 above).
+void add_asset_search_path(const std::filesystem::path& dir);
+
+#ifdef QUADSIM_PACKAGE_ASSET_DIR
+namespace detail {
+inline const bool package_assets_known = (add_asset_search_path(QUADSIM_PACKAGE_ASSET_DIR), true);
+}  // namespace detail
+#endif
 
 }  // namespace quadsim

@@ -43,6 +43,21 @@ cli_test(interrupt ${CLI_TESTS}/interrupt.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/
          ${CLI_DATA}/cli/long_hover.yaml)
 cli_test(usage ${CLI_TESTS}/usage.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/usage)
 
+# The consumer examples, built against this build installed (with the build's warnings
+# and sanitizers, so that they link against its libraries).
+set(EXAMPLE_CXX_FLAGS "-Wall -Wextra -Wpedantic")
+if(QUADSIM_WERROR)
+  string(APPEND EXAMPLE_CXX_FLAGS " -Werror")
+endif()
+if(QUADSIM_SANITIZE)
+  string(APPEND EXAMPLE_CXX_FLAGS " -fsanitize=address,undefined -fno-omit-frame-pointer")
+endif()
+cli_test(examples ${CLI_TESTS}/examples.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples ${CLI_WORK}/examples
+         "${EXAMPLE_CXX_FLAGS}")
+if(QUADSIM_BENCH)
+  cli_test(bench_options ${CLI_TESTS}/bench_options.sh ${CMAKE_BINARY_DIR}/bench)
+endif()
+cli_test(layers ${CLI_TESTS}/layers.sh ${PROJECT_SOURCE_DIR})
 cli_test(option_errors ${CLI_TESTS}/option_errors.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/option_errors ${CLI_DATA}/cli)
 
 # The paper's study and the flight video (ffprobe from Debian's ffmpeg decodes it).

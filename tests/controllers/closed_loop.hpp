@@ -1,7 +1,7 @@
 #pragma once
 // Closed-loop flight on the analytical backend for the specification tests: truth
 // measurements, control at its own rate, mixer, motor lag and an integrator passed in
-// (newton_euler::step by default), following DESIGN.md's "One tick" without sensors,
+// (newton_euler::step by default), following docs/engine.md's "One tick" without sensors,
 // contacts or ground. Porting to Bullet means passing a different Integrator.
 
 #include <functional>

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "quadsim/render/hud.hpp"
+#include "quadsim/render/detail/hud.hpp"
 #include "quadsim/render/render_error.hpp"
 #include "render_fixture.hpp"
 

@@ -49,7 +49,7 @@ Eigen::AlignedBox3f bounds(const MeshPart& part) {
   return box;
 }
 
-// Rotor i's centre in the body frame, from DESIGN.md's rotor table.
+// Rotor i's centre in the body frame, from docs/conventions.md's rotor table.
 Eigen::Vector3f rotor_centre(int i) {
   const std::array<Eigen::Vector3f, 4> direction = {Eigen::Vector3f::UnitX(), -Eigen::Vector3f::UnitY(),
                                                     -Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitY()};

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "quadsim/render/gl_objects.hpp"
+#include "quadsim/render/detail/gl_objects.hpp"
 #include "quadsim/render/scene.hpp"
 
 namespace quadsim {

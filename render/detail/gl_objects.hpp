@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "quadsim/render/gl.hpp"
+#include "quadsim/render/detail/gl.hpp"
 #include "quadsim/world/mesh.hpp"
 
 namespace quadsim {
