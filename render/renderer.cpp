@@ -145,7 +145,7 @@ void require_complete(const char* what) {
 
 }  // namespace
 
-// Off-screen colour + range + depth at the image size, and the shadow map.
+// What a Renderer owns, and the work behind its calls (renderer.hpp documents them).
 class Renderer::Impl {
  public:
   Impl(const SceneDescription& scene, Palette palette);
@@ -153,12 +153,8 @@ class Renderer::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  // Draws one frame at the intrinsics' resolution (width and height >= 1).
   void draw(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics, const CameraPose& pose);
-  // Waits until the last draw has finished (for timing the raw draw rate).
   void finish();
-
-  // Read back the last draw. The overloads taking an image reuse its storage.
   void read_rgb(RgbImage& image);
   RgbImage read_rgb();
   void read_depth(DepthImage& image);
@@ -216,6 +212,7 @@ class Renderer::Impl {
   std::vector<float> scratch_;
 };
 
+// Off-screen colour + range + depth at the image size, and the shadow map.
 struct Renderer::Impl::Targets {
   int width_px = 0, height_px = 0, shadow_px = 0;
   GlFramebuffer framebuffer;

@@ -2,13 +2,11 @@
 // rule tables, references and camera presets, and their errors at file:line:column.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <filesystem>
-#include <fstream>
 
 #include "quadsim/scenario/config_files.hpp"
 #include "quadsim/world/assets.hpp"
+#include "scratch.hpp"
 
 namespace quadsim {
 namespace {
@@ -27,15 +25,7 @@ std::string error_of(Load&& load) {
   return "no error";
 }
 
-// A file with `text` in the temporary folder, removed with the object.
-struct TempFile {
-  explicit TempFile(const std::string& name, const std::string& text)
-      : path(fs::temp_directory_path() / (std::to_string(getpid()) + "_" + name)) {
-    std::ofstream(path) << text;
-  }
-  ~TempFile() { fs::remove(path); }
-  fs::path path;
-};
+using test::TempFile;
 
 class BadRuleTable : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 

@@ -3,35 +3,24 @@
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "quadsim/scenario/run.hpp"
 #include "quadsim/scenario/telemetry.hpp"
+#include "scratch.hpp"
 
 namespace quadsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& file) {
-  std::ostringstream out;
-  out << std::ifstream(file).rdbuf();
-  return out.str();
-}
-
-fs::path scratch(const std::string& name) {
-  return fs::temp_directory_path() / ("quadsim_run_" + std::to_string(getpid()) + "_" + name);
-}
-
 TEST(Run, TelemetryIsTheRecordedRowsStreamed) {
   const Scenario s = load_scenario(asset_path("scenarios/hover_noisy.yaml"));
   RowBuffer rows;
-  const fs::path out = scratch("telemetry");
+  const fs::path out = test::scratch_dir("telemetry");
   RunRequest request;
   request.out_dir = out;
   request.row_sinks = {&rows};
@@ -39,7 +28,7 @@ TEST(Run, TelemetryIsTheRecordedRowsStreamed) {
   EXPECT_EQ(r.outcome, Outcome::ok);
   std::string expected = std::string(telemetry_columns()) + "\n";
   for (const LogRow& row : rows.rows(0)) append_telemetry_row(expected, row);
-  EXPECT_EQ(read(out / "telemetry.csv"), expected);
+  EXPECT_EQ(test::read_file(out / "telemetry.csv"), expected);
   EXPECT_EQ(rows.rows(0).front().reference.p_W, initial_reference(s, 0).p_W) << "t = 0 carries the first set point";
   EXPECT_TRUE(fs::exists(out / "summary.json"));
   fs::remove_all(out);
@@ -68,7 +57,7 @@ TEST(Run, ARunOfAnyLengthHoldsBoundedMemory) {
   const std::string yaml =
       "duration_s: 1.0e9\ninitial: {p_W_m: [0, 0, 1]}\nsensors: {noise: true}\n"
       "expectations:\n  - metric: {signal: z, name: steady_state_error, max: 0.01}\n";
-  const fs::path out = scratch("long");
+  const fs::path out = test::scratch_dir("long");
   const RunReport warm_up = run_for(yaml, 1.0, out);  // first pages of every buffer
   const long before_kib = peak_rss_kib();
   const RunReport r = run_for(yaml, 300.0, out);
