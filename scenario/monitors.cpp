@@ -325,11 +325,12 @@ void ContactLog::observe_contacts(const SimModel&, const SimData& data) {
 // 100 Hz from a 1 kHz log: plenty for a figure.
 constexpr std::size_t kTraceEvery = 10;
 
-void Trace::on_row(int vehicle, const LogRow& row) {
-  const auto v = static_cast<std::size_t>(vehicle);
-  while (vehicles_.size() <= v) vehicles_.emplace_back(kTraceEvery);
-  vehicles_[v].add(row);
+Trace::Trace(int vehicle_count) {
+  const auto n = static_cast<std::size_t>(vehicle_count);
+  vehicles_.assign(n, Thinned<LogRow>(kTraceEvery, std::max<std::size_t>(512, 8192 / n)));
 }
+
+void Trace::on_row(int vehicle, const LogRow& row) { vehicles_[static_cast<std::size_t>(vehicle)].add(row); }
 
 std::span<const LogRow> Trace::rows(int vehicle) const {
   const auto v = static_cast<std::size_t>(vehicle);

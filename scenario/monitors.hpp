@@ -87,9 +87,12 @@ class ContactLog final : public Observer {
   std::size_t dropped_ = 0;
 };
 
-// Every tenth row of each vehicle, thinned further for long runs (scenario/thinned.hpp).
+// Every tenth row of each vehicle, thinned further for long runs (scenario/thinned.hpp)
+// so that all vehicles together hold at most max(8192, 512 per vehicle) rows: enough
+// points for a plot, whatever the duration.
 class Trace final : public RowSink {
  public:
+  explicit Trace(int vehicle_count);
   void on_row(int vehicle, const LogRow& row) override;
   std::span<const LogRow> rows(int vehicle) const;
 

@@ -45,7 +45,7 @@ struct Watchers {
   std::unique_ptr<Recorder> recorder;
 
   Watchers(const Scenario& s, const RunRequest& request)
-      : expectations(s), metrics(s), telemetry(open_telemetry(request.out_dir)) {
+      : expectations(s), metrics(s), trace(s.model->vehicle_count()), telemetry(open_telemetry(request.out_dir)) {
     std::vector<RowSink*> sinks{&expectations, &metrics};
     if (request.trace) sinks.push_back(&trace);
     if (telemetry) sinks.push_back(telemetry.get());

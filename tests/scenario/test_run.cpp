@@ -2,15 +2,43 @@
 // bounded amount of memory, and what cannot run is refused before it starts.
 
 #include <gtest/gtest.h>
-#include <sys/resource.h>
+#include <malloc.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <new>
 
 #include "quadsim/scenario/run.hpp"
 #include "quadsim/scenario/telemetry.hpp"
 #include "scratch.hpp"
+
+// The heap in use, counted by every operator new and delete of this test program (the
+// usable size malloc reports, so that delete needs no size). A count, not the RSS: the
+// sanitizers' allocators keep freed memory in quarantine, so the RSS grows with what was
+// freed, not with what is held.
+namespace {
+std::atomic<std::size_t> g_heap_bytes{0};
+std::atomic<std::size_t> g_heap_peak_bytes{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  void* p = std::malloc(size == 0 ? 1 : size);
+  if (p == nullptr) throw std::bad_alloc();
+  const std::size_t now = g_heap_bytes += malloc_usable_size(p);
+  std::size_t peak = g_heap_peak_bytes.load();
+  while (now > peak && !g_heap_peak_bytes.compare_exchange_weak(peak, now)) {
+  }
+  return p;
+}
+void operator delete(void* p) noexcept {
+  if (p == nullptr) return;
+  g_heap_bytes -= malloc_usable_size(p);
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 
 namespace quadsim {
 namespace {
@@ -34,12 +62,6 @@ TEST(Run, TelemetryIsTheRecordedRowsStreamed) {
   fs::remove_all(out);
 }
 
-long peak_rss_kib() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;
-}
-
 // Runs `yaml` until `sim_s` of sim time, streaming telemetry to a file.
 RunReport run_for(const std::string& yaml, double sim_s, const fs::path& out) {
   const Scenario s = parse_scenario(yaml, "long.yaml");
@@ -58,22 +80,26 @@ TEST(Run, ARunOfAnyLengthHoldsBoundedMemory) {
       "duration_s: 1.0e9\ninitial: {p_W_m: [0, 0, 1]}\nsensors: {noise: true}\n"
       "expectations:\n  - metric: {signal: z, name: steady_state_error, max: 0.01}\n";
   const fs::path out = test::scratch_dir("long");
-  const RunReport warm_up = run_for(yaml, 1.0, out);  // first pages of every buffer
-  const long before_kib = peak_rss_kib();
+  const std::size_t before_bytes = g_heap_bytes;
+  g_heap_peak_bytes = before_bytes;
   const RunReport r = run_for(yaml, 300.0, out);
-  const long grown_kib = peak_rss_kib() - before_kib;
+  const long grown_kib = static_cast<long>((g_heap_peak_bytes - before_bytes) / 1024);
   EXPECT_EQ(r.outcome, Outcome::interrupted);
   EXPECT_GE(r.sim_time_s, 300.0);
   // 300 s at 1 kHz is 300,000 rows (100 MB as LogRows, 60 MB as text); none are kept.
-  EXPECT_LT(grown_kib, 20 * 1024) << "peak RSS grew by " << grown_kib << " KiB";
+  EXPECT_LT(grown_kib, 8 * 1024) << "the heap peaked " << grown_kib << " KiB above its start";
   std::ifstream csv(out / "telemetry.csv");
   const auto rows = std::count(std::istreambuf_iterator<char>(csv), {}, '\n') - 1;
   EXPECT_EQ(rows, std::llround(r.sim_time_s * 1000.0) + 1) << "every row, whole (t = 0, then one per tick)";
-  EXPECT_EQ(r.vehicles[0].trace.size(), static_cast<std::size_t>((rows + 9) / 10)) << "every tenth, for plots";
-  std::printf("300 s of sim at 1 kHz streamed: peak RSS +%ld KiB; %zu rows traced for plots\n", grown_kib,
+  // The plots' trace: every tenth row, thinned by halves to at most 8192 rows, from t = 0 to the end.
+  const std::vector<LogRow>& trace = r.vehicles[0].trace;
+  EXPECT_GT(trace.size(), 4096u);
+  EXPECT_LE(trace.size(), 8192u);
+  EXPECT_EQ(trace.front().t_s, 0.0);
+  EXPECT_GT(trace.back().t_s, r.sim_time_s - 0.1);
+  std::printf("300 s of sim at 1 kHz streamed: heap peak +%ld KiB; %zu rows traced for plots\n", grown_kib,
               r.vehicles[0].trace.size());
   fs::remove_all(out);
-  (void)warm_up;
 }
 
 std::string error_of(const std::string& yaml) {
