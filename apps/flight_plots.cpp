@@ -40,7 +40,8 @@ void plot_rotor_speeds(const std::string& title, std::span<const LogRow> rows, c
   render_figure(f, png);
 }
 
-void plot_flight(const std::string& name, std::span<const LogRow> rows, const std::filesystem::path& dir) {
+void plot_flight(const std::string& name, std::span<const LogRow> rows, const std::filesystem::path& dir,
+                 const std::string& suffix) {
   const std::pair<TrackedSignal, const char*> signals[] = {
       {TrackedSignal::x, "x [m]"},       {TrackedSignal::y, "y [m]"},           {TrackedSignal::z, "z [m]"},
       {TrackedSignal::phi, "phi [rad]"}, {TrackedSignal::theta, "theta [rad]"}, {TrackedSignal::psi, "psi [rad]"}};
@@ -53,8 +54,8 @@ void plot_flight(const std::string& name, std::span<const LogRow> rows, const st
          {signal_plot_series(rows, signal, true, "reference"), signal_plot_series(rows, signal, false, "actual")},
          min_tracking_span(signal)});
   }
-  render_figure(f, dir / "tracking.png");
-  plot_rotor_speeds(std::string(name).append(": rotor speeds"), rows, dir / "rotors.png");
+  render_figure(f, dir / ("tracking" + suffix + ".png"));
+  plot_rotor_speeds(std::string(name).append(": rotor speeds"), rows, dir / ("rotors" + suffix + ".png"));
 }
 
 }  // namespace quadsim

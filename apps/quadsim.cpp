@@ -115,8 +115,12 @@ void print_report(const RunReport& r, const fs::path& out_dir, const RunArgs& ar
   for (const ExpectationResult& e : r.expectations) {
     std::cout << "  " << (e.passed ? "PASS  " : "FAIL  ") << e.label << ": " << e.detail << '\n';
   }
-  std::cout << "outputs in " << out_dir.string() << ": telemetry.csv, summary.json"
-            << (args.no_plots ? "" : ", tracking.png, rotors.png") << (args.video ? ", flight.mp4" : "") << "\n";
+  std::cout << "outputs in " << out_dir.string() << ":";
+  for (const VehicleReport& v : r.vehicles) {
+    std::cout << ' ' << v.telemetry_file << ','
+              << (args.no_plots ? "" : " tracking" + v.file_suffix + ".png, rotors" + v.file_suffix + ".png,");
+  }
+  std::cout << " summary.json" << (args.video ? ", flight.mp4" : "") << "\n";
 }
 
 std::unique_ptr<VideoRecorder> open_video(const RunArgs& args, const Scenario& s, const fs::path& out_dir) {
@@ -141,7 +145,9 @@ int run_command(const RunArgs& args) {
   const RunReport r = run_scenario(s, request);
   bar.finish();
   if (film) film->close();  // also for a diverged or interrupted run: the video so far plays
-  if (!args.no_plots) plot_flight(r.name, r.vehicles.front().trace, out_dir);
+  for (const VehicleReport& v : args.no_plots ? std::span<const VehicleReport>() : std::span(r.vehicles)) {
+    plot_flight(r.vehicles.size() == 1 ? r.name : r.name + " / " + v.name, v.trace, out_dir, v.file_suffix);
+  }
   if (r.outcome == Outcome::diverged || r.outcome == Outcome::interrupted) {
     std::cerr << r.name << ": " << name_of(r.outcome) << " at t = " << r.status.t_s << " s: " << r.status.detail
               << "; telemetry up to then is in " << out_dir.string() << '\n';

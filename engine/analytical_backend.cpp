@@ -23,9 +23,9 @@ class AnalyticalBackend final : public PhysicsBackend {
     states_[static_cast<std::size_t>(vehicle)] = state;
   }
   RigidBodyState state(int vehicle) const override { return states_[static_cast<std::size_t>(vehicle)]; }
-  void step(std::span<const RotorState> rotors, double dt_s) override {
+  void step(std::span<const RotorState> rotors, std::span<const Eigen::Vector3d> wind_W, double dt_s) override {
     for (std::size_t v = 0; v < states_.size(); ++v) {
-      states_[v] = newton_euler::step(airframes_[v], g_W_, states_[v], rotors[v], dt_s);
+      states_[v] = newton_euler::step(airframes_[v], g_W_, states_[v], rotors[v], dt_s, wind_W[v]);
     }
   }
   const std::vector<ContactSample>& touching() const override { return none_; }

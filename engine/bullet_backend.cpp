@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <type_traits>
 
 #include "quadsim/engine/detail/bullet_convert.hpp"
@@ -21,7 +22,7 @@ namespace quadsim {
 
 // The static world's shapes and every vehicle's compound, immutable once built.
 struct CollisionAssets {
-  std::vector<VehicleShape> vehicles;                            // per vehicle
+  std::vector<std::shared_ptr<const VehicleShape>> vehicles;     // per vehicle (cached_vehicle_shape)
   std::unique_ptr<GroundShape> ground;                           // null without a ground
   std::vector<std::unique_ptr<btTriangleMesh>> triangle_meshes;  // referenced by the BVH shapes
   std::vector<std::unique_ptr<btCollisionShape>> obstacles;      // per obstacle
@@ -98,7 +99,7 @@ class BulletBackend final : public PhysicsBackend {
   void reset(std::span<const RigidBodyState> states) override;
   void set_state(int vehicle, const RigidBodyState& state) override;
   RigidBodyState state(int vehicle) const override;
-  void step(std::span<const RotorState> rotors, double dt_s) override;
+  void step(std::span<const RotorState> rotors, std::span<const Eigen::Vector3d> wind_W, double dt_s) override;
   const std::vector<ContactSample>& touching() const override { return touching_; }
   std::optional<double> cast_ray_m(int vehicle, const Eigen::Vector3d& from_W,
                                    const Eigen::Vector3d& to_W) const override;
@@ -111,6 +112,7 @@ class BulletBackend final : public PhysicsBackend {
     int body_id = 0;
     std::unique_ptr<btRigidBody> body;
     RotorState rotors;           // this tick's rotor speeds, linear over the tick
+    Eigen::Vector3d wind_W;      // this tick's air velocity at the vehicle [m/s]
     btVector3 p0_W, v0_W, w0_W;  // motion at the start of the tick, for contact speeds
   };
 
@@ -124,6 +126,7 @@ class BulletBackend final : public PhysicsBackend {
   void remove_all();
   void collect_contacts();
   void add_point(int vehicle, const btManifoldPoint& pt, bool vehicle_is_a, int other_id);
+  btVector3 point_velocity_W(int body_id, const btVector3& p_W) const;
 
   std::shared_ptr<const CollisionAssets> assets_;  // shapes outlive the bodies that use them
   btDefaultCollisionConfiguration collision_config_;
@@ -184,7 +187,7 @@ void BulletBackend::add_static(btCollisionShape* shape, const btTransform& X_WO,
 
 std::unique_ptr<btRigidBody> BulletBackend::vehicle_body(int v, const RigidBodyState& s) const {
   const Vehicle& vehicle = vehicles_[static_cast<std::size_t>(v)];
-  btCompoundShape* compound = assets_->vehicles[static_cast<std::size_t>(v)].compound.get();
+  btCompoundShape* compound = assets_->vehicles[static_cast<std::size_t>(v)]->compound.get();
   // Mass and principal inertia from the airframe, never from the mesh.
   btRigidBody::btRigidBodyConstructionInfo info(vehicle.airframe.mass_kg, nullptr, compound,
                                                 to_bt(vehicle.airframe.inertia_kg_m2));
@@ -269,7 +272,7 @@ void BulletBackend::apply_wrench(Vehicle& v, double dt_s) const {
   const Eigen::Vector3d w_B = R_WB.transpose() * to_eigen(body.getAngularVelocity());
   const RotorState rotors = rotors_at(v.rotors, substep_offset_s_);
   // Thrust, drag and the rotors' drag torque: the force model without rotor inertia.
-  const BodyWrench wrench = body_wrench(v.airframe_without_rotor_inertia, R_WB, v_W, w_B, rotors);
+  const BodyWrench wrench = body_wrench(v.airframe_without_rotor_inertia, R_WB, v_W, w_B, rotors, v.wind_W);
   const Eigen::Vector3d tau_W_Nm = R_WB * wrench.tau_B_Nm + rotor_momentum_torque_W(v, R_WB, w_B, wrench, dt_s);
   // Bullet clears forces only once per stepSimulation: start each internal step from
   // gravity alone, so that the wrench is never accumulated twice.
@@ -307,10 +310,11 @@ Eigen::Vector3d BulletBackend::rotor_momentum_torque_W(const Vehicle& v, const E
   return -(h1 * z1_W - h0 * R_WB.col(2)) / dt_s;
 }
 
-void BulletBackend::step(std::span<const RotorState> rotors, double dt_s) {
+void BulletBackend::step(std::span<const RotorState> rotors, std::span<const Eigen::Vector3d> wind_W, double dt_s) {
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     Vehicle& v = vehicles_[i];
     v.rotors = rotors[i];
+    v.wind_W = wind_W[i];
     v.p0_W = v.body->getCenterOfMassPosition();
     v.v0_W = v.body->getLinearVelocity();
     v.w0_W = v.body->getAngularVelocity();
@@ -329,8 +333,9 @@ void BulletBackend::collect_contacts() {
     const btPersistentManifold* manifold = dispatcher_.getManifoldByIndexInternal(i);
     const int id0 = manifold->getBody0()->getUserIndex(), id1 = manifold->getBody1()->getUserIndex();
     const int first_vehicle_id = vehicles_.front().body_id;
-    const bool vehicle_is_a = id0 >= first_vehicle_id;
-    if (!vehicle_is_a && id1 < first_vehicle_id) continue;
+    if (id0 < first_vehicle_id && id1 < first_vehicle_id) continue;
+    // The pair's vehicle is the one with the lower id: the only one, or the first of two.
+    const bool vehicle_is_a = id0 >= first_vehicle_id && (id1 < first_vehicle_id || id0 < id1);
     const int vehicle = (vehicle_is_a ? id0 : id1) - first_vehicle_id;
     for (int j = 0; j < manifold->getNumContacts(); ++j) {
       add_point(vehicle, manifold->getContactPoint(j), vehicle_is_a, vehicle_is_a ? id1 : id0);
@@ -354,12 +359,22 @@ void BulletBackend::add_point(int vehicle, const btManifoldPoint& pt, bool vehic
   c.normal_impulse_N_s += rank.impulse_N_s;
   if (!rank.beats(best_[k])) return;
   best_[k] = rank;
-  const Vehicle& v = vehicles_[static_cast<std::size_t>(vehicle)];
   // m_normalWorldOnB points from B to A.
   c.n_W = to_eigen(vehicle_is_a ? pt.m_normalWorldOnB : -pt.m_normalWorldOnB);
   c.p_W_m = to_eigen(vehicle_is_a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
   c.part = vehicle_is_a ? pt.m_index0 : pt.m_index1;  // compound child index = mesh part index
-  c.relative_speed_m_s = (v.v0_W + v.w0_W.cross(to_bt(c.p_W_m) - v.p0_W)).norm();
+  c.other_part = other_id >= vehicles_.front().body_id ? (vehicle_is_a ? pt.m_index1 : pt.m_index0) : -1;
+  const btVector3 p_W = to_bt(c.p_W_m);
+  c.relative_speed_m_s = (point_velocity_W(vehicles_[static_cast<std::size_t>(vehicle)].body_id, p_W) - point_velocity_W(other_id, p_W)).norm();
+}
+
+// The velocity at the tick's start of body `body_id`'s point at p_W: zero for the ground
+// and the obstacles.
+btVector3 BulletBackend::point_velocity_W(int body_id, const btVector3& p_W) const {
+  const int vehicle = body_id - vehicles_.front().body_id;
+  if (vehicle < 0) return btVector3(0, 0, 0);
+  const Vehicle& v = vehicles_[static_cast<std::size_t>(vehicle)];
+  return v.v0_W + v.w0_W.cross(p_W - v.p0_W);
 }
 
 std::optional<double> BulletBackend::cast_ray_m(int vehicle, const Eigen::Vector3d& from_W,
@@ -370,6 +385,32 @@ std::optional<double> BulletBackend::cast_ray_m(int vehicle, const Eigen::Vector
   return hit.m_closestHitFraction * (to_W - from_W).norm();
 }
 
+// A vehicle compound per mesh and margin, shared by every model in the process: a swarm
+// of one airframe has one, and a sweep that loads a scenario a thousand times builds its
+// hulls once (they are 40 % of loading a scenario). The 16 most recently used are kept;
+// each keeps its mesh alive, so that the mesh's address names it.
+std::shared_ptr<const VehicleShape> cached_vehicle_shape(const std::shared_ptr<const MeshAsset>& mesh,
+                                                         double margin_m) {
+  constexpr std::size_t kKept = 16;
+  static std::mutex mutex;
+  static std::vector<std::shared_ptr<const VehicleShape>> recent;  // most recent last
+  const std::lock_guard lock(mutex);
+  const auto hit = std::find_if(recent.begin(), recent.end(),
+                                [&](const auto& shape) { return shape->mesh == mesh && shape->margin_m == margin_m; });
+  std::shared_ptr<const VehicleShape> shape;
+  if (hit != recent.end()) {
+    shape = *hit;
+    recent.erase(hit);
+  } else {
+    auto built = std::make_shared<VehicleShape>(make_vehicle_shape(*mesh, margin_m));
+    built->mesh = mesh;
+    shape = std::move(built);
+    if (recent.size() == kKept) recent.erase(recent.begin());
+  }
+  recent.push_back(shape);
+  return shape;
+}
+
 }  // namespace
 
 std::shared_ptr<const CollisionAssets> make_collision_assets(const SimModel& model) {
@@ -378,8 +419,8 @@ std::shared_ptr<const CollisionAssets> make_collision_assets(const SimModel& mod
   double reach_m = 0.0;
   for (int v = 0; v < model.vehicle_count(); ++v) {
     const auto i = static_cast<std::size_t>(v);
-    assets->vehicles.push_back(make_vehicle_shape(*model.vehicles[i].mesh, c.vehicles[i].vehicle.collision_margin_m));
-    reach_m = std::max(reach_m, ground_reach_m(*assets->vehicles.back().compound));
+    assets->vehicles.push_back(cached_vehicle_shape(model.vehicles[i].mesh, c.vehicles[i].vehicle.collision_margin_m));
+    reach_m = std::max(reach_m, ground_reach_m(*assets->vehicles.back()->compound));
   }
   if (c.world.ground.enabled) assets->ground = std::make_unique<GroundShape>(c.world.ground, reach_m);
   for (std::size_t i = 0; i < c.world.obstacles.size(); ++i) {
@@ -392,6 +433,35 @@ std::shared_ptr<const CollisionAssets> make_collision_assets(const SimModel& mod
     assets->obstacles.push_back(std::move(shape));
   }
   return assets;
+}
+
+std::optional<std::pair<int, int>> first_overlapping_vehicles(const SimModel& model) {
+  const std::shared_ptr<const CollisionAssets> assets = model.collision ? model.collision : make_collision_assets(model);
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world(&dispatcher, &broadphase, &config);
+  std::vector<std::unique_ptr<btCollisionObject>> objects;
+  for (int v = 0; v < model.vehicle_count(); ++v) {
+    const RigidBodyState& s = model.config.vehicles[static_cast<std::size_t>(v)].initial.state;
+    auto& object = objects.emplace_back(std::make_unique<btCollisionObject>());
+    object->setCollisionShape(assets->vehicles[static_cast<std::size_t>(v)]->compound.get());
+    object->setWorldTransform(to_bt(s.q_WB, s.p_W));
+    object->setUserIndex(v);
+    world.addCollisionObject(object.get());
+  }
+  world.performDiscreteCollisionDetection();
+  std::optional<std::pair<int, int>> first;
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(i);
+    bool overlap = false;
+    for (int j = 0; j < manifold->getNumContacts(); ++j) overlap |= manifold->getContactPoint(j).getDistance() < 0.0;
+    const int a = manifold->getBody0()->getUserIndex(), b = manifold->getBody1()->getUserIndex();
+    const std::pair pair(std::min(a, b), std::max(a, b));
+    if (overlap && (!first || pair < *first)) first = pair;
+  }
+  for (auto& object : objects) world.removeCollisionObject(object.get());
+  return first;
 }
 
 std::unique_ptr<PhysicsBackend> make_bullet_backend(const SimModel& model) {

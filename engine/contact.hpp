@@ -1,5 +1,6 @@
 #pragma once
-// Contacts between a vehicle and the rest of the world, as events.
+// Contacts between a vehicle and the rest of the world, as events. A pair of vehicles is
+// one event, reported by the vehicle listed first (the lower index).
 
 #include <Eigen/Core>
 #include <string>
@@ -20,13 +21,16 @@ struct ContactEvent {
   ContactPhase phase = ContactPhase::begin;
   int vehicle = 0;                                  // index into SimConfig::vehicles
   int other_id = 0;                                 // body id of the other body (SimModel::body_name)
-  std::string other;                                // its name: an obstacle's, or "ground"
+  std::string other;                                // its name: an obstacle's, "ground", or a vehicle's
+  int other_vehicle = -1;                           // the other body's vehicle index; -1 if not a vehicle
   std::string part;                                 // the vehicle mesh part, e.g. "rotor_1"
+  std::string other_part;                           // the other vehicle's mesh part; empty if not a vehicle
   Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();  // contact point on the other body [m]
   Eigen::Vector3d n_W = Eigen::Vector3d::Zero();    // unit normal from the other body toward the vehicle
   double normal_impulse_N_s = 0.0;                  // total normal impulse over the tick [N s]
-  double relative_speed_m_s =
-      0.0;  // |velocity of the vehicle's point| at the start of the tick (others are static) [m/s]
+  // |velocity of the vehicle's point - the other body's| at the start of the tick (the
+  // ground and obstacles are static) [m/s]
+  double relative_speed_m_s = 0.0;
 };
 
 }  // namespace quadsim

@@ -145,6 +145,29 @@ void validate_config(const SimConfig& c) {
       throw ConfigError(prefix + "name", "\"" + c.vehicles[v].name + "\" is not unique");
     }
   }
+  // One name space for every body (SimModel::body_name).
+  for (std::size_t v = 0; v < c.vehicles.size(); ++v) {
+    const std::string& name = c.vehicles[v].name;
+    const bool obstacle = std::any_of(c.world.obstacles.begin(), c.world.obstacles.end(),
+                                      [&](const Obstacle& o) { return o.name == name; });
+    if (obstacle || name == kGroundName) {
+      throw ConfigError("vehicles[" + std::to_string(v) + "].name",
+                        "\"" + name + "\" already names " + (obstacle ? "an obstacle" : "the ground"));
+    }
+  }
+  validate(c.downwash);
+}
+
+// Vehicles that start inside each other are not a start.
+void require_vehicles_apart(const SimModel& m) {
+  const auto overlap = first_overlapping_vehicles(m);
+  if (!overlap) return;
+  const std::string a = "vehicles[" + std::to_string(overlap->first) + "]";
+  const std::string b = "vehicles[" + std::to_string(overlap->second) + "]";
+  throw ConfigError(b + ".initial.p_W_m",
+                    "starts inside vehicle \"" + m.config.vehicles[static_cast<std::size_t>(overlap->first)].name +
+                        "\" (their collision shapes overlap)",
+                    {a + ".initial.p_W_m"});
 }
 
 SensorPeriods sensor_periods(const SimConfig& c, const SensorsConfig& s, double dt_s, const std::string& prefix) {
@@ -207,6 +230,11 @@ std::string about(const SimModel& m, int vehicle) {
   return m.vehicle_count() == 1 ? "" : m.config.vehicles[static_cast<std::size_t>(vehicle)].name + ": ";
 }
 
+// "wall (rotor_1)", or with another vehicle "b (rotor_1 on its rotor_3)".
+std::string describe_contact(const ContactEvent& e) {
+  return e.other + " (" + e.part + (e.other_part.empty() ? "" : " on its " + e.other_part) + ")";
+}
+
 // Element n of events, appended if need be, and n advanced. Assigning to a kept element
 // reuses its strings' buffers.
 ContactEvent& next_event(std::vector<ContactEvent>& events, std::size_t& n) {
@@ -237,8 +265,10 @@ bool update_contacts(const SimModel& m, SimData& d, std::vector<ContactEvent>& p
     e.vehicle = s.vehicle;
     e.other_id = s.other_id;
     e.other = m.body_name(s.other_id);
+    e.other_vehicle = m.vehicle_of_body(s.other_id);
     e.phase = touched_before(previous, s.vehicle, s.other_id) ? ContactPhase::persist : ContactPhase::begin;
     e.part = part_name(m, s.vehicle, s.part);
+    e.other_part = e.other_vehicle >= 0 ? part_name(m, e.other_vehicle, s.other_part) : std::string();
     e.p_W_m = s.p_W_m;
     e.n_W = s.n_W;
     e.normal_impulse_N_s = s.normal_impulse_N_s;
@@ -262,7 +292,7 @@ bool update_contacts(const SimModel& m, SimData& d, std::vector<ContactEvent>& p
     if (e.phase == ContactPhase::persist) continue;
     changed = true;
     if (e.phase == ContactPhase::begin && m.config.stop_on_first_contact && d.status.reason == StopReason::none) {
-      d.status = {StopReason::contact, d.t_s, about(m, e.vehicle) + "contact with " + e.other + " (" + e.part + ")"};
+      d.status = {StopReason::contact, d.t_s, about(m, e.vehicle) + "contact with " + describe_contact(e)};
     }
   }
   return changed;
@@ -292,6 +322,26 @@ void check_divergence(const SimModel& m, SimData& d, int vehicle) {
     why << "|w_B| = " << s.w_B.norm() << " rad/s exceeds " << limits.max_body_rate_rad_s << " rad/s";
   }
   d.status = {StopReason::diverged, d.t_s, why.str()};
+}
+
+// Each vehicle's wake from its state and rotor speeds at the tick's start, and the wind
+// at each vehicle: the sum of the others' wakes at its centre of mass, O(n^2) pairs of
+// which most end at one dot product (beside or above the source, or beyond its range).
+void blow_wakes(const SimModel& m, SimData& d) {
+  const std::size_t n = m.vehicles.size();
+  for (std::size_t v = 0; v < n; ++v) {
+    const AirframeParams& a = m.config.vehicles[v].airframe;
+    const RotorVector& w = d.rotors[v].w_rad_s;
+    d.wakes[v] = WakeSource{d.state[v].p_W, -(d.state[v].q_WB * Eigen::Vector3d::UnitZ()),
+                            a.thrust_coeff_N_s2 * w.squaredNorm(), a.rotor_radius_m};
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
+    for (std::size_t source = 0; source < n; ++source) {
+      if (source != v) wind_W += wake_velocity_W(m.config.downwash, d.wakes[source], d.state[v].p_W);
+    }
+    d.wind_W_m_s[v] = wind_W;
+  }
 }
 
 // One vehicle's view of the world for its rangefinder.
@@ -350,6 +400,8 @@ void restart(SimData& d, const std::vector<InitialCondition>& initial, std::uint
   d.reference.assign(n, Reference{});
   d.sensors.assign(n, SensorReadings{});
   d.rotors.assign(n, RotorState{});
+  d.wind_W_m_s.assign(n, Eigen::Vector3d::Zero());
+  d.wakes.assign(n, WakeSource{});
   d.contacts.clear();
   d.previous_contacts.clear();
 }
@@ -380,6 +432,7 @@ SimModel make_model(const SimConfig& config) {
     if (config.world.ground.enabled) validate_ground_extent(m);
     m.collision = make_collision_assets(m);
   }
+  if (m.vehicle_count() > 1) require_vehicles_apart(m);
   return m;
 }
 
@@ -413,7 +466,7 @@ void set_state(const SimModel&, SimData& d, int vehicle, const RigidBodyState& s
   ic.state.q_WB.normalize();
   d.state[static_cast<std::size_t>(vehicle)] = ic.state;
   d.physics->set_state(vehicle, ic.state);
-  std::erase_if(d.contacts, [&](const ContactEvent& e) { return e.vehicle == vehicle; });
+  std::erase_if(d.contacts, [&](const ContactEvent& e) { return e.vehicle == vehicle || e.other_vehicle == vehicle; });
 }
 
 void sense(const SimModel& m, SimData& d) {
@@ -445,7 +498,8 @@ void act(const SimModel& m, SimData& d) {
     d.rotors[v] = RotorState{d.w_rad_s[v], motor.wdot_rad_s2};
     d.w_rad_s[v] = motor.w_rad_s;
   }
-  d.physics->step(d.rotors, m.dt_s);
+  if (n > 1 && m.config.downwash.enabled) blow_wakes(m, d);
+  d.physics->step(d.rotors, d.wind_W_m_s, m.dt_s);
   for (std::size_t v = 0; v < n; ++v) {
     const Eigen::Vector3d v_before_W = d.state[v].v_W;
     d.state[v] = d.physics->state(static_cast<int>(v));

@@ -29,6 +29,7 @@
 #include "quadsim/engine/observer.hpp"
 #include "quadsim/engine/sensors.hpp"
 #include "quadsim/models/airframe.hpp"
+#include "quadsim/models/downwash.hpp"
 #include "quadsim/models/force_model.hpp"
 #include "quadsim/models/mixer.hpp"
 #include "quadsim/models/rigid_body.hpp"
@@ -64,7 +65,8 @@ struct VehicleConfig {
 
 struct SimConfig {
   WorldDesc world;                         // shared by every vehicle
-  std::vector<VehicleConfig> vehicles{1};  // at least one
+  std::vector<VehicleConfig> vehicles{1};  // at least one; names unique, and not an obstacle's
+  DownwashParams downwash;                 // each vehicle's wake on the others (models/downwash.hpp)
   Backend backend = Backend::bullet;
   double physics_rate_hz = 1000.0;  // fixed step 1/rate, at most 1 MHz [Hz]
   double control_rate_hz = 500.0;   // input.hpp's closed loop; must divide the physics rate [Hz]
@@ -97,6 +99,11 @@ struct SimModel {
   // One id space for every body: 0 is the ground, 1..n the n obstacles, then the vehicles.
   int body_count() const { return 1 + static_cast<int>(config.world.obstacles.size()) + vehicle_count(); }
   int vehicle_body_id(int vehicle) const { return 1 + static_cast<int>(config.world.obstacles.size()) + vehicle; }
+  // The vehicle index of body `id`; -1 for the ground and the obstacles.
+  int vehicle_of_body(int id) const {
+    const int v = id - vehicle_body_id(0);
+    return v >= 0 ? v : -1;
+  }
   const std::string& body_name(int id) const;
 };
 
@@ -136,6 +143,8 @@ struct SimData {
   std::vector<Eigen::Vector3d> a_W_m_s2;  // (v(t) - v(t - dt)) / dt; zero at t = 0 [m/s^2]
   std::vector<RotorVector> w_rad_s;       // rotor speeds now [rad/s]
   std::vector<RotorState> rotors;         // over the last tick: speeds at its start, and their slope
+  std::vector<Eigen::Vector3d> wind_W_m_s;  // the air's velocity at the vehicle over the last tick [m/s]
+  std::vector<WakeSource> wakes;            // the vehicle's wake over the last tick (SimConfig::downwash)
   std::vector<SensorReadings> sensors;
   std::vector<SensorState> sensor_state;
 

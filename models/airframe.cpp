@@ -34,6 +34,7 @@ void validate(const AirframeParams& p) {
   require(p.thrust_coeff_N_s2, "thrust_coeff_N_s2", Bound::Positive);
   require(p.drag_torque_coeff_Nm_s2, "drag_torque_coeff_Nm_s2", Bound::NonNegative);
   require(p.rotor_inertia_kg_m2, "rotor_inertia_kg_m2", Bound::NonNegative);
+  require(p.rotor_radius_m, "rotor_radius_m", Bound::Positive);
   const char* inertia_names[3] = {"inertia_kg_m2.xx", "inertia_kg_m2.yy", "inertia_kg_m2.zz"};
   const char* drag_names[3] = {"linear_drag_kg_s.x", "linear_drag_kg_s.y", "linear_drag_kg_s.z"};
   for (int i = 0; i < 3; ++i) {

@@ -21,6 +21,7 @@ struct AirframeParams {
   double thrust_coeff_N_s2 = 2.980e-6;                          // k: T_i = k w_i^2 [N s^2]
   double drag_torque_coeff_Nm_s2 = 1.140e-7;                    // b: tau_i = b w_i^2 [N m s^2]
   double rotor_inertia_kg_m2 = 3.357e-5;                        // I_m, one rotor about its axis [kg m^2]
+  double rotor_radius_m = 0.12;                                 // R, the rotor discs of the default mesh [m]
   Eigen::Vector3d inertia_kg_m2{4.856e-3, 4.856e-3, 8.801e-3};  // diag(Ixx, Iyy, Izz) [kg m^2]
   Eigen::Vector3d linear_drag_kg_s{0.25, 0.25, 0.25};           // D_x, D_y, D_z, inertial frame [kg/s]
   MotorParams motor;

@@ -64,7 +64,9 @@ StateVector derivative(const AirframeParams& p, const Eigen::Vector3d& g_W, cons
   const EulerAngles eta = x.segment<3>(6);
   const Eigen::Vector3d eta_dot = x.segment<3>(9);
   const Eigen::Matrix3d W = euler_rates_to_body_rates(eta);
-  const BodyWrench wrench = body_wrench(p, rotation_from_euler(eta), x.segment<3>(3), W * eta_dot, rotors);
+  // The paper's model: still air.
+  const BodyWrench wrench =
+      body_wrench(p, rotation_from_euler(eta), x.segment<3>(3), W * eta_dot, rotors, Eigen::Vector3d::Zero());
 
   const Eigen::Vector3d generalized_torque = W.transpose() * wrench.tau_B_Nm;
   StateVector dx;

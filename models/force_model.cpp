@@ -12,7 +12,7 @@ double rotor_angular_momentum(const AirframeParams& p, const RotorVector& w) {
 }
 
 BodyWrench body_wrench(const AirframeParams& p, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& v_W,
-                       const Eigen::Vector3d& w_B, const RotorState& rotors) {
+                       const Eigen::Vector3d& w_B, const RotorState& rotors, const Eigen::Vector3d& wind_W) {
   const double k = p.thrust_coeff_N_s2;
   const double kl = k * p.arm_length_m;
   const RotorVector w2 = rotors.w_rad_s.cwiseProduct(rotors.w_rad_s);
@@ -21,7 +21,7 @@ BodyWrench body_wrench(const AirframeParams& p, const Eigen::Matrix3d& R_WB, con
   const double hdot = rotor_angular_momentum(p, rotors.wdot_rad_s2);
 
   BodyWrench out;
-  out.f_W_N = R_WB.col(2) * thrust_N - p.linear_drag_kg_s.cwiseProduct(v_W);
+  out.f_W_N = R_WB.col(2) * thrust_N - p.linear_drag_kg_s.cwiseProduct(v_W - wind_W);
   out.tau_B_Nm.x() = kl * (w2[3] - w2[1]);
   out.tau_B_Nm.y() = kl * (w2[2] - w2[0]);
   out.tau_B_Nm.z() = -p.drag_torque_coeff_Nm_s2 * kSpinCcw.dot(w2) - hdot;

@@ -36,8 +36,10 @@ double rotor_angular_momentum(const AirframeParams& params, const RotorVector& w
 //   roll, pitch  tau_xy from the allocation matrix                 Eq. (9), E7
 //   yaw          sum -spin_i b w_i^2  - dh/dt                       Eq. (7), (9)
 //   precession   -w_B x (h e_z)                                     E3
-//   drag         -D v_W, inertial frame                             Eq. (31), E6
+//   drag         -D (v_W - wind_W), inertial frame                  Eq. (31), E6
+// wind_W is the air's velocity at the vehicle [m/s] (another vehicle's wake,
+// models/downwash.hpp); the paper's model is still air, wind_W = 0.
 BodyWrench body_wrench(const AirframeParams& params, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& v_W,
-                       const Eigen::Vector3d& w_B, const RotorState& rotors);
+                       const Eigen::Vector3d& w_B, const RotorState& rotors, const Eigen::Vector3d& wind_W);
 
 }  // namespace quadsim

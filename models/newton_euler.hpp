@@ -19,14 +19,15 @@ using StateVector = Eigen::Matrix<double, 13, 1>;
 StateVector pack(const RigidBodyState& x);
 RigidBodyState unpack(const StateVector& x);
 
-// d/dt of the state for the given rotor speeds and accelerations.
+// d/dt of the state for the given rotor speeds and accelerations, in air moving at
+// wind_W [m/s] (force_model.hpp).
 StateVector derivative(const AirframeParams& params, const Eigen::Vector3d& g_W, const StateVector& x,
-                       const RotorState& rotors);
+                       const RotorState& rotors, const Eigen::Vector3d& wind_W);
 
 // One RK4 step of dt [s]. Over the step the rotor speeds vary linearly,
 // w(s) = rotors.w + rotors.wdot * s, as the motor model's secant says. The quaternion
-// is renormalised after the step.
+// is renormalised after the step. The wind is constant over the step.
 RigidBodyState step(const AirframeParams& params, const Eigen::Vector3d& g_W, const RigidBodyState& x,
-                    const RotorState& rotors, double dt);
+                    const RotorState& rotors, double dt, const Eigen::Vector3d& wind_W);
 
 }  // namespace quadsim::newton_euler

@@ -24,8 +24,25 @@ std::string format(double v) {
   return out.str();
 }
 
+// The vehicles' names, for what is said of contacts between them.
+using VehicleNames = std::vector<std::string>;
+
+// "wall at 1.2 s (rotor_1)"; between vehicles "b at 1.2 s (rotor_1 on its rotor_3)".
 std::string describe(const ContactEvent& e) {
-  return e.other + " at " + format(e.t_s) + " s" + (e.part.empty() ? "" : " (" + e.part + ")");
+  std::string parts = e.part + (e.other_part.empty() ? "" : " on its " + e.other_part);
+  return e.other + " at " + format(e.t_s) + " s" + (parts.empty() ? "" : " (" + parts + ")");
+}
+
+// The same contact as the other vehicle of a vehicle pair sees it.
+ContactEvent mirrored(const ContactEvent& e, const SimModel& model) {
+  ContactEvent m = e;
+  m.vehicle = e.other_vehicle;
+  m.other_vehicle = e.vehicle;
+  m.other_id = model.vehicle_body_id(e.vehicle);
+  m.other = model.body_name(m.other_id);
+  std::swap(m.part, m.other_part);
+  m.n_W = -e.n_W;
+  return m;
 }
 
 // Angle between z_B and z_W [deg]; atan2 rather than acos(R_22), which loses small angles.
@@ -60,13 +77,18 @@ SignalSample signal_sample(const LogRow& row, TrackedSignal signal) {
 // --- expectations ----------------------------------------------------------------------------
 
 // One expectation's judgement so far.
+// Rows and contacts reach it as its vehicle sees them: its own, or every vehicle's (and
+// each contact between two vehicles once from each side) when it judges them all.
 struct ExpectationMonitor::Judge {
   virtual ~Judge() = default;
-  virtual void on_row(const LogRow&) {}
+  virtual void on_row(int /*vehicle*/, const LogRow&) {}
   virtual void on_contact(const ContactEvent&) {}
   virtual ExpectationResult result() const = 0;
   int vehicle = 0;
   std::string label;
+  // With several vehicles, "NAME: " before what it says of one of them; else "".
+  std::string about(int v) const { return names.size() > 1 ? names[static_cast<std::size_t>(v)] + ": " : ""; }
+  VehicleNames names;
 };
 
 namespace {
@@ -75,14 +97,16 @@ using Judge = ExpectationMonitor::Judge;
 
 struct NoCollisionJudge final : Judge {
   explicit NoCollisionJudge(NoCollision e) : e(std::move(e)) {}
+  bool ignored(const std::string& body) const { return std::find(e.ignore.begin(), e.ignore.end(), body) != e.ignore.end(); }
   void on_contact(const ContactEvent& c) override {
-    const bool ignored = std::find(e.ignore.begin(), e.ignore.end(), c.other) != e.ignore.end();
-    if (c.phase == ContactPhase::begin && e.window.contains(c.t_s) && !ignored && !first) {
-      first = std::pair(c.t_s, describe(c));
+    // Between two vehicles, ignoring either ignores the contact.
+    const bool skip = ignored(c.other) || (c.other_vehicle >= 0 && ignored(names[static_cast<std::size_t>(c.vehicle)]));
+    if (c.phase == ContactPhase::begin && e.window.contains(c.t_s) && !skip && !first) {
+      first = std::pair(c.t_s, about(c.vehicle) + "contact with " + describe(c));
     }
   }
   ExpectationResult result() const override {
-    if (first) return {"", false, first->first, "contact with " + first->second};
+    if (first) return {"", false, first->first, first->second};
     return {"", true, kNaN, "no contact"};
   }
   NoCollision e;
@@ -94,20 +118,24 @@ struct CollidesWithJudge final : Judge {
   void on_contact(const ContactEvent& c) override {
     if (c.phase != ContactPhase::begin || c.other != e.name || (!e.part.empty() && c.part != e.part)) return;
     auto& slot = e.window.contains(c.t_s) ? inside : outside;
-    if (!slot) slot = std::pair(c.t_s, describe(c));
+    if (!slot) slot = std::pair(c.t_s, std::pair(about(c.vehicle), describe(c)));
   }
   ExpectationResult result() const override {
-    if (inside) return {"", true, inside->first, "contact with " + inside->second};
-    if (outside) return {"", false, outside->first, "contact only outside the window: " + outside->second};
+    if (inside) return {"", true, inside->first, inside->second.first + "contact with " + inside->second.second};
+    if (outside) {
+      return {"", false, outside->first,
+              outside->second.first + "contact only outside the window: " + outside->second.second};
+    }
     return {"", false, kNaN, "no contact with " + e.name};
   }
   CollidesWith e;
-  std::optional<std::pair<double, std::string>> inside, outside;
+  // When, and who touched what: ("NAME: " or "", describe()).
+  std::optional<std::pair<double, std::pair<std::string, std::string>>> inside, outside;
 };
 
 struct FinalPositionJudge final : Judge {
   explicit FinalPositionJudge(FinalPosition e) : e(std::move(e)) {}
-  void on_row(const LogRow& row) override { last = row.state.p_W; }
+  void on_row(int, const LogRow& row) override { last = row.state.p_W; }
   ExpectationResult result() const override {
     const Eigen::Vector3d& p = *last;
     const double error_m = (p - e.p_W_m).norm();
@@ -121,28 +149,34 @@ struct FinalPositionJudge final : Judge {
 
 struct MaxTiltJudge final : Judge {
   explicit MaxTiltJudge(MaxTilt e) : e(std::move(e)) {}
-  void on_row(const LogRow& row) override {
+  void on_row(int v, const LogRow& row) override {
     if (!e.window.contains(row.t_s)) return;
     const double tilt = tilt_deg(row.state);
-    if (tilt > worst_deg || std::isnan(at_s)) worst_deg = tilt, at_s = row.t_s;
+    if (tilt > worst_deg || std::isnan(at_s)) worst_deg = tilt, at_s = row.t_s, who = v;
   }
   ExpectationResult result() const override {
     if (std::isnan(at_s)) return {"", false, kNaN, "no logged sample in the window"};
-    return {"", worst_deg <= e.max_deg, worst_deg, "max tilt " + format(worst_deg) + " deg at " + format(at_s) + " s"};
+    return {"", worst_deg <= e.max_deg, worst_deg,
+            about(who) + "max tilt " + format(worst_deg) + " deg at " + format(at_s) + " s"};
   }
   MaxTilt e;
   double worst_deg = 0.0, at_s = kNaN;
+  int who = 0;
 };
 
 // The closest approach to each obstacle; the worst of them, obstacles in their order.
 struct MinClearanceJudge final : Judge {
-  MinClearanceJudge(MinClearance e, const WorldDesc& world, double radius_m) : e(std::move(e)), radius_m(radius_m) {
-    for (const std::string& name : this->e.obstacles) obstacles.push_back({&obstacle_named(world, name), kInf, kNaN});
+  MinClearanceJudge(MinClearance e, const SimModel& model) : e(std::move(e)) {
+    for (const std::string& name : this->e.obstacles) {
+      obstacles.push_back({&obstacle_named(model.config.world, name), kInf, kNaN, 0});
+    }
+    for (const VehicleConstants& v : model.vehicles) radius_m.push_back(v.radius_m);
   }
-  void on_row(const LogRow& row) override {
+  void on_row(int v, const LogRow& row) override {
     for (Closest& c : obstacles) {
-      const double clearance = distance_to_obstacle_m(*c.obstacle, row.state.p_W) - radius_m;
-      if (clearance < c.worst_m) c.worst_m = clearance, c.at_s = row.t_s;
+      const double clearance =
+          distance_to_obstacle_m(*c.obstacle, row.state.p_W) - radius_m[static_cast<std::size_t>(v)];
+      if (clearance < c.worst_m) c.worst_m = clearance, c.at_s = row.t_s, c.who = v;
     }
   }
   ExpectationResult result() const override {
@@ -151,22 +185,51 @@ struct MinClearanceJudge final : Judge {
       if (c.worst_m < worst->worst_m) worst = &c;
     }
     return {"", worst->worst_m >= e.min_m, worst->worst_m,
-            "min clearance " + format(worst->worst_m) + " m to " + worst->obstacle->name + " at " +
+            about(worst->who) + "min clearance " + format(worst->worst_m) + " m to " + worst->obstacle->name + " at " +
                 format(worst->at_s) + " s"};
   }
   struct Closest {
     const Obstacle* obstacle;
     double worst_m, at_s;
+    int who;
   };
   MinClearance e;
-  double radius_m;
+  std::vector<double> radius_m;  // per vehicle
   std::vector<Closest> obstacles;
+};
+
+// The closest approach of any two listed vehicles, judged at each logged tick once the
+// last of them has logged its row (the recorder logs the vehicles in order).
+struct MinSeparationJudge final : Judge {
+  MinSeparationJudge(MinSeparation e, int vehicle_count)
+      : e(std::move(e)), p_W_m(static_cast<std::size_t>(vehicle_count)) {}
+  void on_row(int v, const LogRow& row) override {
+    p_W_m[static_cast<std::size_t>(v)] = row.state.p_W;
+    if (v != e.vehicles.back()) return;
+    for (std::size_t i = 0; i < e.vehicles.size(); ++i) {
+      for (std::size_t j = i + 1; j < e.vehicles.size(); ++j) {
+        const int a = e.vehicles[i], b = e.vehicles[j];
+        const double d_m = (p_W_m[static_cast<std::size_t>(a)] - p_W_m[static_cast<std::size_t>(b)]).norm();
+        if (d_m < worst_m) worst_m = d_m, at_s = row.t_s, pair = {a, b};
+      }
+    }
+  }
+  ExpectationResult result() const override {
+    if (std::isnan(at_s)) return {"", false, kNaN, "no logged sample"};
+    return {"", worst_m >= e.min_m, worst_m,
+            "min separation " + format(worst_m) + " m between " + names[static_cast<std::size_t>(pair.first)] +
+                " and " + names[static_cast<std::size_t>(pair.second)] + " at " + format(at_s) + " s"};
+  }
+  MinSeparation e;
+  std::vector<Eigen::Vector3d> p_W_m;  // per vehicle, at the tick being logged
+  double worst_m = kInf, at_s = kNaN;
+  std::pair<int, int> pair{0, 0};
 };
 
 struct MetricJudge final : Judge {
   MetricJudge(MetricBound e, double r_final)
       : e(e), step(r_final, e.settling_band), steady(e.window_s), tracking(e.window.after_s, e.window.before_s) {}
-  void on_row(const LogRow& row) override {
+  void on_row(int, const LogRow& row) override {
     const SignalSample s = signal_sample(row, e.signal);
     switch (e.metric) {
       case MetricKind::overshoot_percent:
@@ -203,7 +266,7 @@ struct MetricJudge final : Judge {
   ExpectationResult result() const override {
     try {
       const double v = value();
-      return {"", v <= e.max, v, std::string(name_of(e.metric)) + " = " + format(v)};
+      return {"", v >= e.min && v <= e.max, v, std::string(name_of(e.metric)) + " = " + format(v)};
     } catch (const std::invalid_argument& error) {
       return {"", false, kNaN, error.what()};
     }
@@ -215,7 +278,6 @@ struct MetricJudge final : Judge {
 };
 
 std::unique_ptr<Judge> judge_for(const Scenario& s, const Expectation& x) {
-  const auto v = static_cast<std::size_t>(x.vehicle);
   return std::visit(
       [&](const auto& e) -> std::unique_ptr<Judge> {
         using E = std::decay_t<decltype(e)>;
@@ -223,8 +285,9 @@ std::unique_ptr<Judge> judge_for(const Scenario& s, const Expectation& x) {
         if constexpr (std::is_same_v<E, CollidesWith>) return std::make_unique<CollidesWithJudge>(e);
         if constexpr (std::is_same_v<E, FinalPosition>) return std::make_unique<FinalPositionJudge>(e);
         if constexpr (std::is_same_v<E, MaxTilt>) return std::make_unique<MaxTiltJudge>(e);
-        if constexpr (std::is_same_v<E, MinClearance>) {
-          return std::make_unique<MinClearanceJudge>(e, s.model->config.world, s.model->vehicles[v].radius_m);
+        if constexpr (std::is_same_v<E, MinClearance>) return std::make_unique<MinClearanceJudge>(e, *s.model);
+        if constexpr (std::is_same_v<E, MinSeparation>) {
+          return std::make_unique<MinSeparationJudge>(e, s.model->vehicle_count());
         }
         if constexpr (std::is_same_v<E, MetricBound>) {
           return std::make_unique<MetricJudge>(e, set_point(final_reference(s, x.vehicle), e.signal));
@@ -236,10 +299,13 @@ std::unique_ptr<Judge> judge_for(const Scenario& s, const Expectation& x) {
 }  // namespace
 
 ExpectationMonitor::ExpectationMonitor(const Scenario& s) {
+  VehicleNames names;
+  for (const VehicleConfig& v : s.model->config.vehicles) names.push_back(v.name);
   for (const Expectation& x : s.expectations) {
     judges_.push_back(judge_for(s, x));
     judges_.back()->vehicle = x.vehicle;
     judges_.back()->label = x.label;
+    judges_.back()->names = names;
   }
 }
 
@@ -247,18 +313,23 @@ ExpectationMonitor::~ExpectationMonitor() = default;
 
 std::int64_t ExpectationMonitor::observe(const SimModel&, const SimData&) { return kNeverTick; }
 
-void ExpectationMonitor::observe_contacts(const SimModel&, const SimData& data) {
+void ExpectationMonitor::observe_contacts(const SimModel& model, const SimData& data) {
   for (const ContactEvent& c : data.contacts) {
     if (c.phase == ContactPhase::persist) continue;
     for (auto& j : judges_) {
-      if (j->vehicle == c.vehicle) j->on_contact(c);
+      if (j->vehicle == kAllVehicles || j->vehicle == c.vehicle) j->on_contact(c);
+    }
+    if (c.other_vehicle < 0) continue;
+    const ContactEvent other_side = mirrored(c, model);
+    for (auto& j : judges_) {
+      if (j->vehicle == kAllVehicles || j->vehicle == other_side.vehicle) j->on_contact(other_side);
     }
   }
 }
 
 void ExpectationMonitor::on_row(int vehicle, const LogRow& row) {
   for (auto& j : judges_) {
-    if (j->vehicle == vehicle) j->on_row(row);
+    if (j->vehicle == kAllVehicles || j->vehicle == vehicle) j->on_row(vehicle, row);
   }
 }
 

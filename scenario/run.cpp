@@ -18,14 +18,19 @@ namespace fs = std::filesystem;
 constexpr std::int64_t kChunksPerRun = 200;
 constexpr std::int64_t kMaxChunkTicks = 16384;
 
-std::unique_ptr<TelemetryWriter> open_telemetry(const std::optional<fs::path>& out_dir) {
-  if (!out_dir) return nullptr;
+// One telemetry file per vehicle (telemetry_file_name), or none without an output directory.
+std::vector<std::unique_ptr<TelemetryWriter>> open_telemetry(const SimModel& m, const std::optional<fs::path>& out_dir) {
+  std::vector<std::unique_ptr<TelemetryWriter>> writers;
+  if (!out_dir) return writers;
   create_output_directory(*out_dir);
   try {
-    return std::make_unique<TelemetryWriter>(*out_dir / "telemetry.csv", 0);
+    for (int v = 0; v < m.vehicle_count(); ++v) {
+      writers.push_back(std::make_unique<TelemetryWriter>(*out_dir / telemetry_file_name(m, v), v));
+    }
   } catch (const OutputError& e) {
     throw OutputError(std::string(e.what()) + " (is the output directory writable?)");
   }
+  return writers;
 }
 
 Outcome outcome_of(const RunStatus& status, const std::vector<ExpectationResult>& results) {
@@ -41,14 +46,14 @@ struct Watchers {
   FlightMetrics metrics;
   ContactLog contacts;
   Trace trace;
-  std::unique_ptr<TelemetryWriter> telemetry;
+  std::vector<std::unique_ptr<TelemetryWriter>> telemetry;
   std::unique_ptr<Recorder> recorder;
 
   Watchers(const Scenario& s, const RunRequest& request)
-      : expectations(s), metrics(s), trace(s.model->vehicle_count()), telemetry(open_telemetry(request.out_dir)) {
+      : expectations(s), metrics(s), trace(s.model->vehicle_count()), telemetry(open_telemetry(*s.model, request.out_dir)) {
     std::vector<RowSink*> sinks{&expectations, &metrics};
     if (request.trace) sinks.push_back(&trace);
-    if (telemetry) sinks.push_back(telemetry.get());
+    for (auto& writer : telemetry) sinks.push_back(writer.get());
     sinks.insert(sinks.end(), request.row_sinks.begin(), request.row_sinks.end());
     recorder = std::make_unique<Recorder>(s.telemetry_decimation, std::move(sinks));
   }
@@ -56,13 +61,13 @@ struct Watchers {
 
 // Steps to the end in chunks, reporting progress and flushing the telemetry between them.
 void run_chunked(const Scenario& s, SimData& data, std::vector<InputSource>& inputs, const RunRequest& request,
-                 TelemetryWriter* telemetry) {
+                 std::span<const std::unique_ptr<TelemetryWriter>> telemetry) {
   const SimModel& m = *s.model;
   const std::int64_t total_ticks = ticks_in(m, s.duration_s);
   const std::int64_t chunk_ticks = std::clamp<std::int64_t>(total_ticks / kChunksPerRun, 1, kMaxChunkTicks);
   for (std::int64_t tick = std::min(chunk_ticks, total_ticks);; tick = std::min(tick + chunk_ticks, total_ticks)) {
     run(m, data, inputs, {static_cast<double>(tick) * m.dt_s, request.stop_flag});
-    if (telemetry) telemetry->flush();
+    for (const auto& writer : telemetry) writer->flush();
     if (request.on_progress) request.on_progress(data.t_s);
     if (data.status.reason != StopReason::duration || tick >= total_ticks) return;
   }
@@ -97,8 +102,8 @@ RunReport run_scenario(const Scenario& s, const RunRequest& request) {
   for (Observer* o : request.observers) attach(m, data, *o);
 
   const auto start = std::chrono::steady_clock::now();
-  run_chunked(s, data, inputs, request, w.telemetry.get());
-  if (w.telemetry) w.telemetry->finish();
+  run_chunked(s, data, inputs, request, w.telemetry);
+  for (const auto& writer : w.telemetry) writer->finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   RunReport r;
@@ -116,7 +121,9 @@ RunReport run_scenario(const Scenario& s, const RunRequest& request) {
   for (int v = 0; v < m.vehicle_count(); ++v) {
     const auto i = static_cast<std::size_t>(v);
     const std::span<const LogRow> trace = w.trace.rows(v);
-    r.vehicles.push_back({m.config.vehicles[i].name, s.pilots[i].controller.kind, m.vehicles[i].radius_m,
+    r.vehicles.push_back({m.config.vehicles[i].name, vehicle_file_suffix(m, v), telemetry_file_name(m, v),
+                          s.pilots[i].controller.kind,
+                          m.vehicles[i].radius_m,
                           w.metrics.results(v), std::vector<LogRow>(trace.begin(), trace.end())});
   }
   r.duration_s = s.duration_s;

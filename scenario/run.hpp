@@ -30,6 +30,8 @@ struct RunRequest {
 
 struct VehicleReport {
   std::string name;
+  std::string file_suffix;     // "" or "_NAME" before its output files' extensions (vehicle_file_suffix)
+  std::string telemetry_file;  // its file's name in the output directory (telemetry_file_name)
   ControllerKind controller = ControllerKind::pd;
   double radius_m = 0.0;               // bounding sphere about the centre of mass [m]
   std::vector<SignalMetrics> metrics;  // over the whole run
@@ -56,7 +58,8 @@ struct RunReport {
 // Throws OutputError if out_dir cannot be written (before running).
 RunReport run_scenario(const Scenario& scenario, const RunRequest& request);
 
-// summary.json: status, collisions, metrics, expectations, timing (docs/scenarios.md).
+// summary.json: status, collisions, metrics, expectations, timing; with several vehicles,
+// each vehicle's and the contacts between them (docs/scenarios.md).
 // Throws OutputError.
 void write_summary_json(const RunReport& report, const std::filesystem::path& file);
 

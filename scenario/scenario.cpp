@@ -4,6 +4,8 @@
 
 #include "quadsim/scenario/scenario.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <numbers>
 
 #include "quadsim/models/config_error.hpp"
@@ -26,23 +28,13 @@ constexpr double kMaxWindowRows = 4194304.0;
 // Meshes are single precision: a scale stays well inside float's range.
 constexpr Range kMeshScale{0.0, 1e6, true};
 
-const Keys kRootKeys{"name",
-                     "duration_s",
-                     "seed",
-                     "physics_rate_hz",
-                     "control_rate_hz",
-                     "backend",
-                     "airframe",
-                     "vehicle",
-                     "initial",
-                     "world",
-                     "sensors",
-                     "limits",
-                     "stop_on_first_contact",
-                     "controller",
-                     "reference",
-                     "outputs",
-                     "expectations"};
+const Keys kRootKeys{"name",     "duration_s", "seed",       "physics_rate_hz",       "control_rate_hz",
+                     "backend",  "airframe",   "vehicle",    "initial",               "world",
+                     "sensors",  "limits",     "vehicles",   "stop_on_first_contact", "controller",
+                     "reference", "outputs",   "expectations"};
+// What describes one vehicle: at the root of a one-vehicle file, or in each entry of
+// `vehicles:` (with its name).
+const Keys kVehicleKeys{"airframe", "vehicle", "initial", "sensors", "controller", "reference"};
 
 // What the reader learnt besides the scenario: which key named each mesh file, so that a
 // MeshError (which names its file) points at that key.
@@ -58,6 +50,7 @@ const Keys kAirframeKeys{"preset",
                          "thrust_coeff_N_s2",
                          "drag_torque_coeff_Nm_s2",
                          "rotor_inertia_kg_m2",
+                         "rotor_radius_m",
                          "inertia_kg_m2",
                          "linear_drag_kg_s",
                          "motor"};
@@ -76,6 +69,7 @@ AirframeParams read_airframe(const Value& v) {
   a.thrust_coeff_N_s2 = m.number("thrust_coeff_N_s2", a.thrust_coeff_N_s2);
   a.drag_torque_coeff_Nm_s2 = m.number("drag_torque_coeff_Nm_s2", a.drag_torque_coeff_Nm_s2);
   a.rotor_inertia_kg_m2 = m.number("rotor_inertia_kg_m2", a.rotor_inertia_kg_m2);
+  a.rotor_radius_m = m.number("rotor_radius_m", a.rotor_radius_m);
   a.inertia_kg_m2 = m.vector3("inertia_kg_m2", a.inertia_kg_m2);
   a.linear_drag_kg_s = m.vector3("linear_drag_kg_s", a.linear_drag_kg_s);
   const Map motor = m.map("motor", {"w_max_rad_s", "time_constant_s", "idle_throttle"});
@@ -149,20 +143,31 @@ Obstacle read_obstacle(const Value& v, ReadContext& ctx) {
   return o;
 }
 
-WorldDesc read_world(const Map& root, ReadContext& ctx) {
-  WorldDesc w;
-  const Map m = root.map("world", {"g_W_m_s2", "ground", "obstacles"});
+DownwashParams read_downwash(const Map& world) {
+  DownwashParams d;
+  const Map m = world.map("downwash", {"enabled", "air_density_kg_m3", "range_m", "spreading_rate"});
+  d.enabled = m.boolean("enabled", d.enabled);
+  d.air_density_kg_m3 = m.number("air_density_kg_m3", d.air_density_kg_m3, kPositive);
+  d.range_m = m.number("range_m", d.range_m, kPositive);
+  d.spreading_rate = m.number("spreading_rate", d.spreading_rate, kPositive);
+  return d;
+}
+
+// The world, and the downwash between the vehicles in it.
+void read_world(const Map& root, ReadContext& ctx, SimConfig& c) {
+  WorldDesc& w = c.world;
+  const Map m = root.map("world", {"g_W_m_s2", "ground", "obstacles", "downwash"});
+  c.downwash = read_downwash(m);
   w.g_W_m_s2 = m.vector3("g_W_m_s2", w.g_W_m_s2);
   const Map g = m.map("ground", {"enabled", "height_m", "half_size_m", "material"});
   w.ground.enabled = g.boolean("enabled", w.ground.enabled);
   w.ground.height_m = g.number("height_m", w.ground.height_m);
   w.ground.half_size_m = g.number("half_size_m", w.ground.half_size_m);
   w.ground.material = read_material(g, w.ground.material);
-  if (!m.has("obstacles")) return w;
+  if (!m.has("obstacles")) return;
   const Value list = m.at("obstacles");
   if (!list.is_sequence()) list.fail(in_quotes(list.path()) + " must be a list");
   for (std::size_t i = 0; i < list.size(); ++i) w.obstacles.push_back(read_obstacle(list.element(i), ctx));
-  return w;
 }
 
 // --- initial state, sensors, limits --------------------------------------------------------
@@ -291,6 +296,53 @@ struct Read {
   SimConfig sim;
 };
 
+// One vehicle from `m`: the root of a one-vehicle file, or an entry of `vehicles:`.
+void read_vehicle_entry(const Map& m, const WorldDesc& world, ReadContext& ctx, VehicleConfig& v, Pilot& pilot) {
+  if (m.has("airframe")) v.airframe = read_airframe(m.at("airframe"));
+  v.vehicle = read_vehicle(m, ctx);
+  const double g_m_s2 = world.g_W_m_s2.norm();
+  pilot.controller = read_controller(m, v.airframe, g_m_s2);
+  const auto* table = std::get_if<RotorSpeedTable>(&pilot.controller.law);
+  const RotorVector w_default =
+      table ? table->at(0.0) : RotorVector::Constant(hover_rotor_speed_rad_s(v.airframe, g_m_s2));
+  v.initial = read_initial(m, v.airframe, g_m_s2, w_default);
+  read_sensors(m, v);
+  pilot.reference = m.has("reference") ? read_reference(m.at("reference")) : ReferenceSpec{hold(v.initial)};
+}
+
+// A vehicle's name names its telemetry file too: letters, digits, '_', '-' and '.'.
+std::string read_vehicle_name(const Map& m) {
+  const std::string name = m.text("name");
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+  });
+  if (!plain || name == "." || name == "..") {
+    m.at("name").fail(in_quotes(m.path("name")) + " must be letters, digits, '_', '-' or '.' (got " + in_quotes(name) +
+                      ")");
+  }
+  return name;
+}
+
+// `vehicles:`, a list of named vehicles; the root then describes none itself.
+void read_vehicle_list(const Map& root, const WorldDesc& world, ReadContext& ctx, SimConfig& c, Scenario& s) {
+  for (std::string_view key : kVehicleKeys) {
+    if (root.has(key)) {
+      root.at(key).fail(in_quotes(key) + " belongs in each entry of 'vehicles' (this scenario lists its vehicles)");
+    }
+  }
+  const Value list = root.at("vehicles");
+  if (!list.is_sequence() || list.size() == 0) list.fail(in_quotes(list.path()) + " must be a list of vehicles");
+  Keys keys = kVehicleKeys;
+  keys.insert(keys.begin(), "name");
+  c.vehicles.clear();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Map m(list.element(i), keys);
+    VehicleConfig& v = c.vehicles.emplace_back();
+    v.name = read_vehicle_name(m);
+    read_vehicle_entry(m, world, ctx, v, s.pilots.emplace_back());
+  }
+}
+
 Read read_root(const Document& doc, ReadContext& ctx) {
   const Map root(doc.root(), kRootKeys);
   Read r;
@@ -304,35 +356,31 @@ Read read_root(const Document& doc, ReadContext& ctx) {
   c.control_rate_hz = root.number("control_rate_hz", c.control_rate_hz);
   if (root.has("backend")) c.backend = read_enum<Backend>(root.at("backend"));
   c.stop_on_first_contact = root.boolean("stop_on_first_contact", c.stop_on_first_contact);
-  VehicleConfig& v = c.vehicles.front();
-  if (root.has("airframe")) v.airframe = read_airframe(root.at("airframe"));
-  v.vehicle = read_vehicle(root, ctx);
-  c.world = read_world(root, ctx);
-  const double g_m_s2 = c.world.g_W_m_s2.norm();
-  Pilot pilot;
-  pilot.controller = read_controller(root, v.airframe, g_m_s2);
-  const auto* table = std::get_if<RotorSpeedTable>(&pilot.controller.law);
-  const RotorVector w_default =
-      table ? table->at(0.0) : RotorVector::Constant(hover_rotor_speed_rad_s(v.airframe, g_m_s2));
-  v.initial = read_initial(root, v.airframe, g_m_s2, w_default);
-  read_sensors(root, v);
+  read_world(root, ctx, c);
+  if (root.has("vehicles")) {
+    read_vehicle_list(root, c.world, ctx, c, s);
+  } else {
+    read_vehicle_entry(root, c.world, ctx, c.vehicles.front(), s.pilots.emplace_back());
+  }
   c.limits = read_limits(root);
   const Map outputs = root.map("outputs", {"telemetry_decimation"});
   if (outputs.has("telemetry_decimation")) {
     s.telemetry_decimation = static_cast<int>(outputs.at("telemetry_decimation").integer(Range{1.0, 1e6, false}));
   }
-  pilot.reference = root.has("reference") ? read_reference(root.at("reference")) : ReferenceSpec{hold(v.initial)};
-  s.pilots.push_back(std::move(pilot));
-  s.expectations = read_expectations(root, c.world);
+  std::vector<std::string> names;
+  for (const VehicleConfig& v : c.vehicles) names.push_back(v.name);
+  s.expectations = read_expectations(root, c.world, names);
   return r;
 }
 
-// The engine names a one-vehicle scenario's fields "vehicles[0].<field>", and a few by
-// its own struct's names; the file's names.
-std::string file_field(std::string field) {
+// The engine names a vehicle's fields "vehicles[i].<field>", as a file that lists its
+// vehicles does; a one-vehicle file has them at its root. A few are named by the engine's
+// own structs.
+std::string file_field(std::string field, bool listed) {
   const std::string vehicle0 = "vehicles[0].";
-  if (field.rfind(vehicle0, 0) == 0) field.erase(0, vehicle0.size());
-  if (field == "initial.w_rad_s") return "initial.rotor_speeds_rad_s";
+  if (!listed && field.rfind(vehicle0, 0) == 0) field.erase(0, vehicle0.size());
+  const std::string rotor_speeds = "initial.w_rad_s";
+  if (field.ends_with(rotor_speeds)) field.replace(field.size() - rotor_speeds.size(), rotor_speeds.size(), "initial.rotor_speeds_rad_s");
   return field;
 }
 
@@ -347,7 +395,7 @@ std::shared_ptr<const SimModel> build_model(const Document& doc, const Read& r, 
     return std::make_shared<const SimModel>(make_model(r.sim));
   } catch (const ConfigError& e) {
     std::vector<std::string> fields;
-    for (const std::string& f : e.fields()) fields.push_back(file_field(f));
+    for (const std::string& f : e.fields()) fields.push_back(file_field(f, doc.root().child("vehicles").present()));
     doc.fail_at(fields, in_quotes(fields.front()) + " " + e.reason());
   } catch (const MeshError& e) {
     std::string key = "vehicle.mesh";

@@ -10,16 +10,34 @@ namespace {
 
 Json vector3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
-Json contacts(const std::vector<ContactEvent>& events) {
+Json contact(const ContactEvent& c) {
+  return {{"t_s", c.t_s},
+          {"phase", name_of(c.phase)},
+          {"other", c.other},
+          {"part", c.part},
+          {"p_W_m", vector3(c.p_W_m)},
+          {"normal_impulse_N_s", c.normal_impulse_N_s},
+          {"relative_speed_m_s", c.relative_speed_m_s}};
+}
+
+// Vehicle v's contacts with the ground and the obstacles (every vehicle's with one vehicle).
+Json contacts(const std::vector<ContactEvent>& events, int v) {
   Json out = Json::array();
   for (const ContactEvent& c : events) {
-    out.push_back({{"t_s", c.t_s},
-                   {"phase", name_of(c.phase)},
-                   {"other", c.other},
-                   {"part", c.part},
-                   {"p_W_m", vector3(c.p_W_m)},
-                   {"normal_impulse_N_s", c.normal_impulse_N_s},
-                   {"relative_speed_m_s", c.relative_speed_m_s}});
+    if (c.vehicle == v && c.other_vehicle < 0) out.push_back(contact(c));
+  }
+  return out;
+}
+
+// Contacts between two vehicles: both named, with both parts.
+Json inter_vehicle_contacts(const RunReport& r) {
+  Json out = Json::array();
+  for (const ContactEvent& c : r.contacts) {
+    if (c.other_vehicle < 0) continue;
+    Json j = contact(c);
+    j["vehicle"] = r.vehicles[static_cast<std::size_t>(c.vehicle)].name;
+    j["other_part"] = c.other_part;
+    out.push_back(std::move(j));
   }
   return out;
 }
@@ -47,9 +65,47 @@ Json expectations(const std::vector<ExpectationResult>& results) {
   return out;
 }
 
+// With several vehicles, "vehicles" holds what one vehicle's summary has at its top level.
+Json vehicles(const RunReport& r) {
+  Json out = Json::array();
+  for (std::size_t v = 0; v < r.vehicles.size(); ++v) {
+    const VehicleReport& vehicle = r.vehicles[v];
+    out.push_back({{"name", vehicle.name},
+                   {"telemetry", vehicle.telemetry_file},
+                   {"controller", name_of(vehicle.controller)},
+                   {"vehicle_radius_m", vehicle.radius_m},
+                   {"collisions", contacts(r.contacts, static_cast<int>(v))},
+                   {"metrics", metrics(vehicle.metrics)}});
+  }
+  return out;
+}
+
+Json several_vehicles_summary(const RunReport& r) {
+  return {{"name", r.name},
+          {"scenario", r.file.string()},
+          {"status", name_of(r.outcome)},
+          {"exit_code", exit_code(r.outcome)},
+          {"stop_reason", name_of(r.status.reason)},
+          {"stop_detail", r.status.detail},
+          {"backend", name_of(r.backend)},
+          {"seed", r.seed},
+          {"duration_s", r.duration_s},
+          {"sim_time_s", r.sim_time_s},
+          {"wall_time_s", r.wall_time_s},
+          {"real_time_factor", r.real_time_factor},
+          {"expectations", expectations(r.expectations)},
+          {"vehicles", vehicles(r)},
+          {"inter_vehicle_contacts", inter_vehicle_contacts(r)},
+          {"collisions_not_listed", r.contacts_dropped}};
+}
+
 }  // namespace
 
 void write_summary_json(const RunReport& r, const std::filesystem::path& file) {
+  if (r.vehicles.size() > 1) {
+    write_json_file(several_vehicles_summary(r), file);
+    return;
+  }
   const VehicleReport& vehicle = r.vehicles.front();
   const Json j = {{"name", r.name},
                   {"scenario", r.file.string()},
@@ -66,7 +122,7 @@ void write_summary_json(const RunReport& r, const std::filesystem::path& file) {
                   {"real_time_factor", r.real_time_factor},
                   {"vehicle_radius_m", vehicle.radius_m},
                   {"expectations", expectations(r.expectations)},
-                  {"collisions", contacts(r.contacts)},
+                  {"collisions", contacts(r.contacts, 0)},
                   {"collisions_not_listed", r.contacts_dropped},
                   {"metrics", metrics(vehicle.metrics)}};
   write_json_file(j, file);

@@ -14,6 +14,15 @@ constexpr std::size_t kFlushBytes = 1 << 16;
 
 }  // namespace
 
+std::string vehicle_file_suffix(const SimModel& model, int vehicle) {
+  if (model.vehicle_count() == 1) return "";
+  return "_" + model.config.vehicles[static_cast<std::size_t>(vehicle)].name;
+}
+
+std::string telemetry_file_name(const SimModel& model, int vehicle) {
+  return "telemetry" + vehicle_file_suffix(model, vehicle) + ".csv";
+}
+
 const char* telemetry_columns() {
   return "t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,w1,w2,w3,w4,U1,U2,U3,U4,w1_cmd,w2_cmd,w3_cmd,w4_cmd,"
          "x_ref,y_ref,z_ref,phi_ref,theta_ref,psi_ref,contact";

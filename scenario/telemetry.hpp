@@ -9,9 +9,17 @@
 #include <string>
 
 #include "quadsim/engine/recorder.hpp"
+#include "quadsim/engine/sim.hpp"
 #include "quadsim/world/output_file.hpp"
 
 namespace quadsim {
+
+// The one rule naming each vehicle's output files (telemetry, plots, deviations): "" with
+// one vehicle, else "_NAME", before the extension.
+std::string vehicle_file_suffix(const SimModel& model, int vehicle);
+
+// Vehicle v's telemetry file: "telemetry.csv" with one vehicle, else "telemetry_NAME.csv".
+std::string telemetry_file_name(const SimModel& model, int vehicle);
 
 // The header line's column names, comma-separated.
 const char* telemetry_columns();

@@ -53,10 +53,13 @@ inline double ground_reach_m(const btCollisionShape& vehicle) {
 struct VehicleShape {
   std::vector<std::unique_ptr<btConvexHullShape>> hulls;  // the compound's children
   std::unique_ptr<btCompoundShape> compound;
+  double margin_m = 0.0;
+  std::shared_ptr<const MeshAsset> mesh;  // what it was built from, if kept (the backend's cache)
 };
 
 inline VehicleShape make_vehicle_shape(const MeshAsset& mesh, double margin_m) {
   VehicleShape shape;
+  shape.margin_m = margin_m;
   shape.compound =
       std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/true, static_cast<int>(mesh.parts.size()));
   for (const MeshPart& part : mesh.parts) {

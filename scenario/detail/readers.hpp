@@ -19,8 +19,10 @@ CameraSpec read_camera(const Value& value);
 PdDesign read_pd_design(const Value& root);
 // Rule tables are named relative to the config file.
 FuzzyConfig read_fuzzy_config(const Value& root, const AirframeParams& believed, double gravity_m_s2);
-// A scenario's `expectations:`, whose body names are checked against the world's.
-std::vector<Expectation> read_expectations(const Map& root, const WorldDesc& world);
+// A scenario's `expectations:`, whose body names are checked against the world's and the
+// vehicles' (in SimConfig::vehicles order).
+std::vector<Expectation> read_expectations(const Map& root, const WorldDesc& world,
+                                           const std::vector<std::string>& vehicles);
 
 // Reads `file` as a document and `read` its root; checks that the document's overrides
 // were all used.

@@ -2,7 +2,7 @@
 #   - every shipped scenario (assets/scenarios/**.yaml) passes: exit 0, status ok;
 #   - the expected failures in tests/data/cli fail as they should (exit 1 and 3);
 #   - every file of the bad-input corpus tests/data/bad gives its message and exit 2;
-#   - check -j 1 and -j 2 agree byte for byte; reruns are bit-identical; SIGINT leaves a
+#   - `quadsim check` passes the swarm scenarios; check -j 1 and -j 2 agree byte for byte; reruns are bit-identical; SIGINT leaves a
 #     complete CSV; --help, usage errors, unwritable outputs and overrides;
 #   - errors from command-line options are reported like the file's own.
 set(CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
@@ -35,6 +35,8 @@ foreach(file ${BAD_INPUTS} ${CLI_DATA}/bad/nonexistent.yaml)
   cli_test(bad_input.${id} ${CLI_TESTS}/bad_input.sh $<TARGET_FILE:quadsim> ${CLI_DATA}/bad ${case})
 endforeach()
 
+# The swarm scenarios as a suite, the way a CI job would run them.
+add_test(NAME cli.check.swarm COMMAND quadsim check ${SCENARIOS}/swarm)
 cli_test(check_jobs ${CLI_TESTS}/check_jobs.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/check_jobs ${SCENARIOS}
          ${CLI_DATA}/cli/arch_too_high.yaml ${CLI_DATA}/cli/diverge.yaml)
 cli_test(determinism ${CLI_TESTS}/determinism.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/determinism

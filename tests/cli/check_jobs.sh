@@ -16,7 +16,7 @@ diff "$work/table1.txt" "$work/table2.txt" || fail "tables differ"
 verdicts() { sed 's/ time="[^"]*"//g' "$1"; }
 diff <(verdicts "$work/junit1.xml") <(verdicts "$work/junit2.xml") || fail "JUnit verdicts differ"
 n=0
-for f in "$work"/out1/*/telemetry.csv; do
+for f in "$work"/out1/*/telemetry*.csv; do
   other=$work/out2/${f#"$work"/out1/}
   cmp -s "$f" "$other" || fail "$f and $other differ"
   n=$((n + 1))

@@ -12,7 +12,7 @@ rc=$?
 [ "$rc" = "$expect_rc" ] || fail "exit code $rc, expected $expect_rc"
 summary=$out/summary.json
 [ -f "$summary" ] || fail "no $summary"
-[ -f "$out/telemetry.csv" ] || fail "no telemetry.csv"
+ls "$out"/telemetry*.csv > /dev/null 2>&1 || fail "no telemetry*.csv"
 [ "$(json_field "$summary" status)" = "$expect_status" ] || fail "status $(json_field "$summary" status), expected $expect_status"
 [ "$(json_field "$summary" exit_code)" = "$expect_rc" ] || fail "summary exit_code differs from the exit code"
 failed=$(grep -c '"passed": false' "$summary")
