@@ -9,19 +9,19 @@ namespace quadsim {
 
 namespace {
 
-void print_table(std::ostream& out, const Scenario& s, const std::vector<ComparisonRow>& table) {
+void print_table(std::ostream& out, const Scenario& s, const VehicleComparison& v, bool several) {
   const double dt_ms = 1e3 * s.model->dt_s;
-  out << s.name << ": Bullet against analytical (RK4), " << s.duration_s << " s\n"
+  out << s.name << (several ? " / " + v.name : "") << ": Bullet against analytical (RK4), " << s.duration_s << " s\n"
       << std::left << std::setw(12) << "quantity" << std::setw(10) << "unit" << std::setw(14)
       << ("max @" + std::to_string(dt_ms).substr(0, 5) + "ms") << std::setw(14) << "rms" << std::setw(14) << "max @dt/2"
       << "ratio (first order: 2)\n";
-  for (const ComparisonRow& r : table) {
+  for (const ComparisonRow& r : v.rows) {
     out << std::setw(12) << r.quantity << std::setw(10) << r.unit << std::setw(14) << r.at_dt.max << std::setw(14)
         << r.at_dt.rms << std::setw(14) << r.at_half_dt.max << r.ratio() << '\n';
   }
 }
 
-void plot(const Scenario& s, std::span<const DeviationSample> samples, const std::filesystem::path& file) {
+void plot(const std::string& title, std::span<const DeviationSample> samples, const std::filesystem::path& file) {
   const auto panel = [&](const char* label, double DeviationSample::*field) {
     PlotSeries series{"Bullet - analytical", {}, {}, false};
     for (const DeviationSample& d : samples) {
@@ -31,7 +31,7 @@ void plot(const Scenario& s, std::span<const DeviationSample> samples, const std
     return PlotPanel{label, {series}};
   };
   Figure f;
-  f.title = s.name + ": Bullet against analytical (RK4)";
+  f.title = title + ": Bullet against analytical (RK4)";
   f.panels = {panel("position [m]", &DeviationSample::position_m),
               panel("velocity [m/s]", &DeviationSample::velocity_m_s),
               panel("attitude [rad]", &DeviationSample::attitude_rad),
@@ -44,10 +44,16 @@ void plot(const Scenario& s, std::span<const DeviationSample> samples, const std
 
 int compare_command(const Scenario& scenario, const std::filesystem::path& out_dir, bool plots, std::ostream& out) {
   const ScenarioComparison c = compare_scenario(scenario, out_dir);
-  print_table(out, scenario, c.rows);
-  if (plots) plot(scenario, c.samples.items(), out_dir / "deviation.png");
-  out << "wrote " << (out_dir / "deviation.csv").string() << ", compare.json" << (plots ? " and deviation.png" : "")
-      << '\n';
+  const bool several = c.vehicles.size() > 1;
+  std::string written;
+  for (const VehicleComparison& v : c.vehicles) {
+    print_table(out, scenario, v, several);
+    const std::string title = several ? scenario.name + " / " + v.name : scenario.name;
+    if (plots) plot(title, v.samples.items(), out_dir / ("deviation" + v.file_suffix + ".png"));
+    written += " deviation" + v.file_suffix + ".csv," + (plots ? " deviation" + v.file_suffix + ".png," : "");
+  }
+  out << "wrote in " << out_dir.string() << ":" << written << " compare.json\n";
+  if (c.at_dt.vehicle_contact) out << c.at_dt.bullet_status.detail << " (t = " << c.at_dt.bullet_status.t_s << " s)\n";
   if (c.diverged()) {
     out << "a backend diverged: " << c.at_dt.bullet_status.detail << " / " << c.at_dt.analytical_status.detail << '\n';
     return 3;

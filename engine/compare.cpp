@@ -74,16 +74,28 @@ BackendComparison compare_backends(const SimModel& bullet, const SimModel& analy
   const std::int64_t end_tick = ticks_in(bullet, duration_s);
   a.running = b.running = end_tick > 0;
   compare();
+  BackendComparison out;
   while (a.running || b.running) {
     const bool both = a.running && b.running;
     a.advance(end_tick);
     b.advance(end_tick);
+    const auto touch = std::find_if(a.data.contacts.begin(), a.data.contacts.end(),
+                                    [](const ContactEvent& e) { return e.other_vehicle >= 0; });
+    if (touch != a.data.contacts.end()) {
+      out.vehicle_contact = *touch;
+      break;
+    }
     if (both && a.data.tick % compare_every_ticks == 0) compare();
   }
-  BackendComparison out;
   for (const DeviationAccumulator& acc : accumulators) out.deviation.push_back(acc.result());
   out.bullet_status = a.final_status();
   out.analytical_status = b.final_status();
+  if (out.vehicle_contact) {
+    const ContactEvent& e = *out.vehicle_contact;
+    out.bullet_status = out.analytical_status = {
+        StopReason::contact, e.t_s,
+        bullet.body_name(bullet.vehicle_body_id(e.vehicle)) + " touched " + e.other + " on Bullet: compared until then"};
+  }
   return out;
 }
 

@@ -6,6 +6,7 @@
 // integrators (Bullet's semi-implicit Euler against RK4), so it shrinks linearly with dt.
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "quadsim/engine/input.hpp"
@@ -54,6 +55,9 @@ class DeviationAccumulator {
 struct BackendComparison {
   std::vector<TrajectoryDeviation> deviation;  // per vehicle, over the ticks both backends reached
   RunStatus bullet_status, analytical_status;
+  // The first contact between two vehicles on Bullet, where the comparison stopped: the
+  // analytical backend has no contacts, so beyond it the two no longer fly the same flight.
+  std::optional<ContactEvent> vehicle_contact;
 };
 
 // Fresh inputs, one per vehicle, for each run (controllers keep state).
@@ -62,8 +66,9 @@ using DeviationSink = std::function<void(const DeviationSample&)>;
 
 // Runs the two models (the same config but the backend; same physics rate) side by side
 // for duration_s, comparing every vehicle at t = 0 and every compare_every_ticks-th tick
-// while both run; each sample also goes to `sink`. Start in the air: the analytical
-// backend has no ground. Throws std::invalid_argument if the models' rates differ.
+// while both run, until two vehicles touch on Bullet; each sample also goes to `sink`.
+// Start in the air: the analytical backend has no ground. Throws std::invalid_argument if
+// the models' rates differ.
 BackendComparison compare_backends(const SimModel& bullet, const SimModel& analytical, const InputFactory& make_inputs,
                                    double duration_s, int compare_every_ticks, const DeviationSink& sink = {});
 

@@ -1,6 +1,7 @@
 #include "quadsim/scenario/comparison.hpp"
 
 #include <fstream>
+#include <memory>
 
 #include "quadsim/scenario/json_output.hpp"
 #include "quadsim/scenario/names.hpp"
@@ -29,7 +30,7 @@ BackendComparison compare_at(const Scenario& s, int rate_factor, const Deviation
       bullet, analytical, [&] { return make_inputs(s); }, s.duration_s, s.telemetry_decimation * rate_factor, sink);
 }
 
-// deviation.csv, one line per compared tick of vehicle 0, written as the run goes.
+// deviation.csv of one vehicle, one line per compared tick, written as the run goes.
 class DeviationCsv {
  public:
   explicit DeviationCsv(const fs::path& file) : file_(file), out_(file_.temp_path(), std::ios::binary) {
@@ -62,22 +63,33 @@ std::vector<ComparisonRow> rows(const TrajectoryDeviation& a, const TrajectoryDe
           {"body rate", "rad/s", a.body_rate_rad_s, b.body_rate_rad_s}};
 }
 
-void write_json(const Scenario& s, const ScenarioComparison& c, const fs::path& file) {
-  Json deviation = Json::array();
-  for (const ComparisonRow& r : c.rows) {
-    deviation.push_back({{"quantity", r.quantity},
-                         {"unit", r.unit},
-                         {"max", r.at_dt.max},
-                         {"rms", r.at_dt.rms},
-                         {"max_half_dt", r.at_half_dt.max},
-                         {"ratio", r.ratio()}});
+Json deviation(const std::vector<ComparisonRow>& rows) {
+  Json out = Json::array();
+  for (const ComparisonRow& r : rows) {
+    out.push_back({{"quantity", r.quantity},
+                   {"unit", r.unit},
+                   {"max", r.at_dt.max},
+                   {"rms", r.at_dt.rms},
+                   {"max_half_dt", r.at_half_dt.max},
+                   {"ratio", r.ratio()}});
   }
-  write_json_file({{"name", s.name},
-                   {"physics_rate_hz", s.model->config.physics_rate_hz},
-                   {"bullet_stop", c.at_dt.bullet_status.detail},
-                   {"analytical_stop", c.at_dt.analytical_status.detail},
-                   {"deviation", deviation}},
-                  file);
+  return out;
+}
+
+// With one vehicle its deviation at the top level; with several, each vehicle's.
+void write_json(const Scenario& s, const ScenarioComparison& c, const fs::path& file) {
+  Json j = {{"name", s.name},
+            {"physics_rate_hz", s.model->config.physics_rate_hz},
+            {"bullet_stop", c.at_dt.bullet_status.detail},
+            {"analytical_stop", c.at_dt.analytical_status.detail}};
+  if (c.vehicles.size() == 1) {
+    j["deviation"] = deviation(c.vehicles.front().rows);
+  } else {
+    Json vehicles = Json::array();
+    for (const VehicleComparison& v : c.vehicles) vehicles.push_back({{"name", v.name}, {"deviation", deviation(v.rows)}});
+    j["vehicles"] = std::move(vehicles);
+  }
+  write_json_file(j, file);
 }
 
 bool diverged(const BackendComparison& c) {
@@ -90,16 +102,25 @@ bool ScenarioComparison::diverged() const { return quadsim::diverged(at_dt) || q
 
 ScenarioComparison compare_scenario(const Scenario& s, const fs::path& out_dir) {
   create_output_directory(out_dir);
+  const SimModel& m = *s.model;
   ScenarioComparison c;
-  DeviationCsv csv(out_dir / "deviation.csv");
+  std::vector<std::unique_ptr<DeviationCsv>> csv;
+  for (int v = 0; v < m.vehicle_count(); ++v) {
+    VehicleComparison& vc = c.vehicles.emplace_back();
+    vc.name = m.config.vehicles[static_cast<std::size_t>(v)].name;
+    vc.file_suffix = vehicle_file_suffix(m, v);
+    csv.push_back(std::make_unique<DeviationCsv>(out_dir / ("deviation" + vc.file_suffix + ".csv")));
+  }
   c.at_dt = compare_at(s, 1, [&](const DeviationSample& d) {
-    if (d.vehicle != 0) return;
-    csv.add(d);
-    c.samples.add(d);
+    const auto v = static_cast<std::size_t>(d.vehicle);
+    csv[v]->add(d);
+    c.vehicles[v].samples.add(d);
   });
-  csv.finish();
+  for (const auto& file : csv) file->finish();
   c.at_half_dt = compare_at(s, 2, {});
-  c.rows = rows(c.at_dt.deviation.front(), c.at_half_dt.deviation.front());
+  for (std::size_t v = 0; v < c.vehicles.size(); ++v) {
+    c.vehicles[v].rows = rows(c.at_dt.deviation[v], c.at_half_dt.deviation[v]);
+  }
   write_json(s, c, out_dir / "compare.json");
   return c;
 }

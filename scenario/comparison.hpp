@@ -1,8 +1,9 @@
 #pragma once
 // Bullet against the analytical model for a scenario (`quadsim compare`): both backends
 // with the same force model, motors, sensors and controllers, at the scenario's physics
-// rate and at twice it, compared at the scenario's logged ticks as they run. Writes
-// deviation.csv (streamed) and compare.json.
+// rate and at twice it, compared at the scenario's logged ticks as they run, every vehicle
+// on its own until two vehicles touch. Writes deviation.csv (streamed; one per vehicle,
+// deviation_NAME.csv, with several) and compare.json.
 
 #include <filesystem>
 #include <span>
@@ -14,7 +15,7 @@
 
 namespace quadsim {
 
-// One quantity's deviation at dt and at dt/2 (vehicle 0).
+// One quantity's deviation at dt and at dt/2, of one vehicle.
 struct ComparisonRow {
   const char* quantity;
   const char* unit;
@@ -22,10 +23,16 @@ struct ComparisonRow {
   double ratio() const { return at_half_dt.max > 0.0 ? at_dt.max / at_half_dt.max : 0.0; }  // first order: 2
 };
 
+struct VehicleComparison {
+  std::string name;
+  std::string file_suffix;              // "" or "_NAME" (vehicle_file_suffix)
+  std::vector<ComparisonRow> rows;      // position, velocity, attitude, body rate
+  Thinned<DeviationSample> samples{1};  // at dt, for plots
+};
+
 struct ScenarioComparison {
   BackendComparison at_dt, at_half_dt;
-  std::vector<ComparisonRow> rows;      // position, velocity, attitude, body rate
-  Thinned<DeviationSample> samples{1};  // at dt, vehicle 0, for plots
+  std::vector<VehicleComparison> vehicles;
   bool diverged() const;
 };
 
