@@ -85,6 +85,7 @@ struct RunArgs {
   bool video = false;
   bool no_plots = false;
   std::optional<fs::path> camera;
+  std::optional<std::string> follow;  // the vehicle the video's camera follows
 };
 
 struct CompareArgs {
@@ -123,12 +124,26 @@ void print_report(const RunReport& r, const fs::path& out_dir, const RunArgs& ar
   std::cout << " summary.json" << (args.video ? ", flight.mp4" : "") << "\n";
 }
 
+// The index of the vehicle named `name`; else an error listing the vehicles.
+int vehicle_named(const Scenario& s, const std::string& name) {
+  const std::vector<VehicleConfig>& vehicles = s.model->config.vehicles;
+  std::string names;
+  for (std::size_t v = 0; v < vehicles.size(); ++v) {
+    if (vehicles[v].name == name) return static_cast<int>(v);
+    names += (v == 0 ? "" : ", ") + vehicles[v].name;
+  }
+  throw std::invalid_argument("--follow: " + s.file.string() + " has no vehicle named '" + name + "' (it has " +
+                              names + ")");
+}
+
 std::unique_ptr<VideoRecorder> open_video(const RunArgs& args, const Scenario& s, const fs::path& out_dir) {
   if (!args.video) return nullptr;
   VideoOptions video;
   video.camera = load_camera_preset(args.camera.value_or(asset_path("cameras/chase_720p.yaml")));
-  video.scenario_name = s.name;
-  video.controller_name = std::string(name_of(s.pilots.front().controller.kind));
+  video.follow = args.follow ? vehicle_named(s, *args.follow) : 0;
+  const auto followed = static_cast<std::size_t>(video.follow);
+  video.scenario_name = s.model->vehicle_count() == 1 ? s.name : s.name + " / " + s.model->config.vehicles[followed].name;
+  video.controller_name = std::string(name_of(s.pilots[followed].controller.kind));
   video.end_s = s.duration_s;
   create_output_directory(out_dir);
   return std::make_unique<VideoRecorder>(*s.model, out_dir / "flight.mp4", std::move(video));
@@ -232,6 +247,8 @@ void add_run(CLI::App& app, RunArgs& args) {
   run->add_flag("-q,--quiet", args.quiet, "No progress bar and no report; errors still go to stderr");
   run->add_flag("--no-plots", args.no_plots, "Skip DIR/tracking.png and DIR/rotors.png (gnuplot)");
   run->add_flag("--video", args.video, "Also render DIR/flight.mp4 (H.264, 30 fps of sim time)");
+  run->add_option("--follow", args.follow, "The vehicle the --video camera follows [default: the first]")
+      ->type_name("NAME");
   run->add_option("--camera", args.camera, "Camera preset for --video [default: assets/cameras/chase_720p.yaml]")
       ->type_name("FILE");
   run->footer(

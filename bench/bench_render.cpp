@@ -42,9 +42,9 @@ SceneSnapshot circle_flight(double t_s) {
   const double angle = omega_rad_s * t_s;
   SceneSnapshot snapshot;
   snapshot.t_s = t_s;
-  snapshot.p_W = {kCircleRadius_m * std::cos(angle), kCircleRadius_m * std::sin(angle), kAltitude_m};
+  snapshot.focused().p_W = {kCircleRadius_m * std::cos(angle), kCircleRadius_m * std::sin(angle), kAltitude_m};
   const double bank_rad = std::atan(omega_rad_s * omega_rad_s * kCircleRadius_m / 9.81);
-  snapshot.q_WB = Eigen::AngleAxisd(angle + std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
+  snapshot.focused().q_WB = Eigen::AngleAxisd(angle + std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
                   Eigen::AngleAxisd(-bank_rad, Eigen::Vector3d::UnitX());
   snapshot.hud.scenario = "bench_circle";
   snapshot.hud.controller = "synthetic";
@@ -69,11 +69,11 @@ int for_each_video_frame(const std::function<void(const SceneSnapshot&)>& frame)
     const double t_s = i * kPhysicsDt_s;
     for (int due = clock.take_due(t_s); due > 0; --due) {
       SceneSnapshot snapshot = circle_flight(t_s);
-      trail_W.push_back(snapshot.p_W);
+      trail_W.push_back(snapshot.focused().p_W);
       if (trail_W.size() > kTrailPoints) trail_W.erase(trail_W.begin());
       rotor_angle_rad = advance_rotor_angles(rotor_angle_rad, Eigen::Vector4d::Constant(kHoverSpeed_rad_s), 1.0 / kFps);
-      snapshot.trail_W = trail_W;
-      snapshot.rotor_angle_rad = rotor_angle_rad;
+      snapshot.focused().trail_W = trail_W;
+      snapshot.focused().rotor_angle_rad = rotor_angle_rad;
       snapshot.markers_W = {{kCircleRadius_m, 0.0, kAltitude_m}, {-kCircleRadius_m, 0.0, kAltitude_m}};
       frame(snapshot);
     }
@@ -114,7 +114,7 @@ void run(const std::string& video_file) {
   CameraDirector raw_director(chase);
   const Timing raw = measure([&] {
     raw_frames = for_each_video_frame([&](const SceneSnapshot& s) {
-      renderer.draw(s, chase.intrinsics, raw_director.next(s.p_W, s.q_WB, s.t_s));
+      renderer.draw(s, chase.intrinsics, raw_director.next(s.focused().p_W, s.focused().q_WB, s.t_s));
       renderer.finish();
     });
   });
@@ -124,7 +124,7 @@ void run(const std::string& video_file) {
   RgbImage frame;
   const Timing readback = measure([&] {
     readback_frames = for_each_video_frame([&](const SceneSnapshot& s) {
-      renderer.draw(s, chase.intrinsics, readback_director.next(s.p_W, s.q_WB, s.t_s));
+      renderer.draw(s, chase.intrinsics, readback_director.next(s.focused().p_W, s.focused().q_WB, s.t_s));
       renderer.read_rgb(frame);
     });
   });
@@ -153,7 +153,7 @@ void run(const std::string& video_file) {
     run.timing = measure([&] {
       Mp4Writer writer(video_file, video);
       run.frames = for_each_video_frame([&](const SceneSnapshot& s) {
-        renderer.draw(s, chase.intrinsics, director.next(s.p_W, s.q_WB, s.t_s));
+        renderer.draw(s, chase.intrinsics, director.next(s.focused().p_W, s.focused().q_WB, s.t_s));
         writer.write(renderer.read_rgb());
       });
       writer.close();
@@ -170,8 +170,8 @@ void run(const std::string& video_file) {
     for (int i = 0; i < kSensorFrames; ++i) {
       SceneSnapshot s = circle_flight(i * kDuration_s / kSensorFrames);
       s.hud.enabled = false;
-      s.show_vehicle = false;
-      renderer.draw(s, sensor.intrinsics, sensor_director.next(s.p_W, s.q_WB, s.t_s));
+      s.focused().visible = false;
+      renderer.draw(s, sensor.intrinsics, sensor_director.next(s.focused().p_W, s.focused().q_WB, s.t_s));
       renderer.read_rgb(rgb);
       renderer.read_depth(range);
     }

@@ -30,12 +30,14 @@ struct FreeTypeDeleter {
 
 std::vector<std::string> hud_lines(const SceneSnapshot& snapshot) {
   constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-  const EulerAngles eta = euler_from_rotation(snapshot.q_WB.toRotationMatrix()) * kRadToDeg;
-  std::vector<std::string> lines = {
-      format("t %8.3f s", snapshot.t_s) + "   scenario " + snapshot.hud.scenario + "   controller " +
-          snapshot.hud.controller,
-      format("x %+8.3f  y %+8.3f  z %+8.3f m", snapshot.p_W.x(), snapshot.p_W.y(), snapshot.p_W.z()),
-      format("roll %+7.2f  pitch %+7.2f  yaw %+7.2f deg", eta.x(), eta.y(), eta.z())};
+  std::vector<std::string> lines = {format("t %8.3f s", snapshot.t_s) + "   scenario " + snapshot.hud.scenario +
+                                    "   controller " + snapshot.hud.controller};
+  if (!snapshot.vehicles.empty()) {
+    const VehicleSnapshot& vehicle = snapshot.focused();
+    const EulerAngles eta = euler_from_rotation(vehicle.q_WB.toRotationMatrix()) * kRadToDeg;
+    lines.push_back(format("x %+8.3f  y %+8.3f  z %+8.3f m", vehicle.p_W.x(), vehicle.p_W.y(), vehicle.p_W.z()));
+    lines.push_back(format("roll %+7.2f  pitch %+7.2f  yaw %+7.2f deg", eta.x(), eta.y(), eta.z()));
+  }
   lines.insert(lines.end(), snapshot.hud.extra_lines.begin(), snapshot.hud.extra_lines.end());
   return lines;
 }

@@ -165,6 +165,15 @@ class Renderer::Impl {
     GpuMesh mesh;
     int rotor = -1;  // 0..3 for rotor_1..rotor_4
   };
+  // One vehicle mesh on the GPU, with where its propeller blades spin.
+  struct VehicleModel {
+    const MeshAsset* source = nullptr;
+    std::vector<VehiclePart> parts;
+    std::array<Eigen::Vector3f, 4> rotor_hub_B{};  // blade centres; spin axes pass through them along z_B [m]
+    std::array<float, 4> blade_span_m{};           // tip to tip [m]
+    std::array<Eigen::Vector3f, 4> blade_rgb{};
+    std::array<bool, 4> has_rotor{};
+  };
   struct PlacedMesh {
     GpuMesh mesh;
     Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  // object to world
@@ -178,15 +187,19 @@ class Renderer::Impl {
   struct Targets;
 
   void upload_scene(const SceneDescription& scene);
+  VehicleModel upload_vehicle(const MeshAsset& mesh) const;
   void ensure_targets(int width_px, int height_px);
   Eigen::Matrix4f light_view_proj(const Eigen::Vector3d& centre_W) const;
-  // Every vehicle part and propeller blade with its pose for this snapshot (none if hidden).
+  // Every part and propeller blade of every visible vehicle, posed for this snapshot.
   std::vector<VehicleDraw> vehicle_draws(const SceneSnapshot& snapshot) const;
+  void add_vehicle_draws(const VehicleModel& model, const VehicleSnapshot& vehicle,
+                         std::vector<VehicleDraw>& draws) const;
   void draw_shadow_casters(const std::vector<VehicleDraw>& vehicle, const Eigen::Matrix4f& light_vp);
   void draw_surfaces(const SceneSnapshot& snapshot, const std::vector<VehicleDraw>& vehicle, const CameraPose& pose);
   void draw_sky(const Eigen::Matrix4f& view_proj);
   void draw_translucent(const std::vector<VehicleDraw>& vehicle);
-  void draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eigen::Vector3d& camera_W);
+  void draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eigen::Vector3f& rgb,
+                  const Eigen::Vector3d& camera_W);
   void draw_overlay(const SceneSnapshot& snapshot);
   void draw_overlay_triangles(const std::vector<float>& xyuv, const Eigen::Vector4f& rgba, bool textured);
   void set_surface(const Eigen::Matrix4f& model, const Eigen::Vector3f& rgb, float alpha, int mode);
@@ -197,11 +210,8 @@ class Renderer::Impl {
   double shadow_extent_m_;
   float checker_m_;
   GlProgram surface_, shadow_, sky_, overlay_;
-  std::vector<VehiclePart> vehicle_;
-  std::array<Eigen::Vector3f, 4> rotor_hub_B_{};  // blade centres; spin axes pass through them along z_B [m]
-  std::array<float, 4> blade_span_m_{};           // tip to tip [m]
-  std::array<Eigen::Vector3f, 4> blade_rgb_{};
-  std::array<bool, 4> has_rotor_{};
+  std::vector<VehicleModel> vehicle_models_;  // one per distinct mesh
+  std::vector<std::size_t> model_of_vehicle_;  // per vehicle of the scene
   GpuMesh blade_;
   std::vector<PlacedMesh> obstacles_;
   GpuMesh ground_, marker_;
@@ -261,19 +271,31 @@ Renderer::Impl::~Impl() {
   }
 }
 
-void Renderer::Impl::upload_scene(const SceneDescription& scene) {
-  for (const MeshPart& part : scene.vehicle.parts) {
+Renderer::Impl::VehicleModel Renderer::Impl::upload_vehicle(const MeshAsset& mesh) const {
+  VehicleModel model;
+  model.source = &mesh;
+  for (const MeshPart& part : mesh.parts) {
     const int rotor = rotor_index(part.name);
     if (rotor >= 0) {
       Eigen::AlignedBox3f bounds;
       for (const Eigen::Vector3f& p : part.positions_m) bounds.extend(p);
-      rotor_hub_B_[rotor] = {bounds.center().x(), bounds.center().y(),
-                             bounds.max().z() + 0.5f * kBladeThickness_m + kBladeLift_m};
-      blade_span_m_[rotor] = kBladeSpan * bounds.sizes().x();
-      blade_rgb_[rotor] = 0.45f * part.rgb;
-      has_rotor_[rotor] = true;
+      model.rotor_hub_B[rotor] = {bounds.center().x(), bounds.center().y(),
+                                  bounds.max().z() + 0.5f * kBladeThickness_m + kBladeLift_m};
+      model.blade_span_m[rotor] = kBladeSpan * bounds.sizes().x();
+      model.blade_rgb[rotor] = 0.45f * part.rgb;
+      model.has_rotor[rotor] = true;
     }
-    vehicle_.push_back({upload(part), rotor});
+    model.parts.push_back({upload(part), rotor});
+  }
+  return model;
+}
+
+void Renderer::Impl::upload_scene(const SceneDescription& scene) {
+  for (const std::shared_ptr<const MeshAsset>& mesh : scene.vehicles) {
+    const auto same = std::find_if(vehicle_models_.begin(), vehicle_models_.end(),
+                                   [&](const VehicleModel& m) { return m.source == mesh.get(); });
+    model_of_vehicle_.push_back(static_cast<std::size_t>(same - vehicle_models_.begin()));
+    if (same == vehicle_models_.end()) vehicle_models_.push_back(upload_vehicle(*mesh));
   }
   for (const SceneObstacle& obstacle : scene.obstacles) {
     const Eigen::Matrix4f model = rigid(obstacle.obstacle.p_W_m, obstacle.obstacle.q_WO);
@@ -336,34 +358,46 @@ Eigen::Matrix4f Renderer::Impl::light_view_proj(const Eigen::Vector3d& centre_W)
 }
 
 std::vector<Renderer::Impl::VehicleDraw> Renderer::Impl::vehicle_draws(const SceneSnapshot& snapshot) const {
+  if (snapshot.vehicles.size() != model_of_vehicle_.size()) {
+    throw RenderError("Renderer::draw: the snapshot has " + std::to_string(snapshot.vehicles.size()) +
+                      " vehicles, the scene " + std::to_string(model_of_vehicle_.size()));
+  }
   std::vector<VehicleDraw> draws;
-  if (!snapshot.show_vehicle) return draws;
-  const Eigen::Matrix4f T_WB = rigid(snapshot.p_W, snapshot.q_WB);
+  for (std::size_t v = 0; v < snapshot.vehicles.size(); ++v) {
+    if (snapshot.vehicles[v].visible) add_vehicle_draws(vehicle_models_[model_of_vehicle_[v]], snapshot.vehicles[v], draws);
+  }
+  return draws;
+}
+
+void Renderer::Impl::add_vehicle_draws(const VehicleModel& vehicle_model, const VehicleSnapshot& vehicle,
+                                       std::vector<VehicleDraw>& draws) const {
+  const Eigen::Matrix4f T_WB = rigid(vehicle.p_W, vehicle.q_WB);
   std::array<Eigen::Matrix4f, 4> spin_B;
   for (int i = 0; i < 4; ++i) {
-    spin_B[i] = spin_about_z(rotor_hub_B_[i], static_cast<float>(snapshot.rotor_angle_rad[i]));
+    spin_B[i] = spin_about_z(vehicle_model.rotor_hub_B[i], static_cast<float>(vehicle.rotor_angle_rad[i]));
   }
-  draws.reserve(vehicle_.size() + 4);
-  for (const VehiclePart& part : vehicle_) {
+  for (const VehiclePart& part : vehicle_model.parts) {
     Eigen::Matrix4f model = T_WB;
     if (part.rotor >= 0) {
-      model *= spin_B[part.rotor] * Eigen::Affine3f(Eigen::Translation3f(-rotor_hub_B_[part.rotor])).matrix();
+      model *= spin_B[part.rotor] *
+               Eigen::Affine3f(Eigen::Translation3f(-vehicle_model.rotor_hub_B[part.rotor])).matrix();
     }
     draws.push_back({&part.mesh, model, part.mesh.rgb, part.mesh.alpha});
   }
   for (int i = 0; i < 4; ++i) {
-    if (!has_rotor_[i]) continue;
-    const Eigen::Matrix4f span = Eigen::Affine3f(Eigen::Scaling(blade_span_m_[i], 1.0f, 1.0f)).matrix();
-    draws.push_back({&blade_, T_WB * spin_B[i] * span, blade_rgb_[i], 1.0f});
+    if (!vehicle_model.has_rotor[i]) continue;
+    const Eigen::Matrix4f span = Eigen::Affine3f(Eigen::Scaling(vehicle_model.blade_span_m[i], 1.0f, 1.0f)).matrix();
+    draws.push_back({&blade_, T_WB * spin_B[i] * span, vehicle_model.blade_rgb[i], 1.0f});
   }
-  return draws;
 }
 
 void Renderer::Impl::draw(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics, const CameraPose& pose) {
   context_.make_current();
   ensure_targets(intrinsics.width_px, intrinsics.height_px);
   const std::vector<VehicleDraw> vehicle = vehicle_draws(snapshot);
-  const Eigen::Matrix4f light_vp = light_view_proj(snapshot.p_W);
+  // The shadow map follows the focused vehicle (the origin in a scene without vehicles).
+  const Eigen::Vector3d shadow_centre_W = snapshot.vehicles.empty() ? Eigen::Vector3d::Zero() : snapshot.focused().p_W;
+  const Eigen::Matrix4f light_vp = light_view_proj(shadow_centre_W);
   draw_shadow_casters(vehicle, light_vp);
 
   glBindFramebuffer(GL_FRAMEBUFFER, targets_->framebuffer.id());
@@ -450,7 +484,9 @@ void Renderer::Impl::draw_surfaces(const SceneSnapshot& snapshot, const std::vec
     set_surface(rigid(marker_W, Eigen::Quaterniond::Identity()), palette_.marker, 1.0f, kUnlit);
     marker_.draw();
   }
-  draw_trail(snapshot.trail_W, pose.p_WC);
+  for (std::size_t v = 0; v < snapshot.vehicles.size() && !palette_.trails.empty(); ++v) {
+    draw_trail(snapshot.vehicles[v].trail_W, palette_.trails[v % palette_.trails.size()], pose.p_WC);
+  }
 }
 
 void Renderer::Impl::draw_sky(const Eigen::Matrix4f& view_proj) {
@@ -480,7 +516,8 @@ void Renderer::Impl::draw_translucent(const std::vector<VehicleDraw>& vehicle) {
   glDisablei(GL_BLEND, 0);
 }
 
-void Renderer::Impl::draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eigen::Vector3d& camera_W) {
+void Renderer::Impl::draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eigen::Vector3f& rgb,
+                                const Eigen::Vector3d& camera_W) {
   if (trail_W.size() < 2) return;
   // A camera-facing ribbon of constant width in metres, as a triangle strip.
   scratch_.clear();
@@ -494,7 +531,7 @@ void Renderer::Impl::draw_trail(const std::vector<Eigen::Vector3d>& trail_W, con
       scratch_.insert(scratch_.end(), {p.x(), p.y(), p.z(), 0.0f, 0.0f, 1.0f});
     }
   }
-  set_surface(Eigen::Matrix4f::Identity(), palette_.trail, 1.0f, kUnlit);
+  set_surface(Eigen::Matrix4f::Identity(), rgb, 1.0f, kUnlit);
   glBindVertexArray(trail_vao_.id());
   glBindBuffer(GL_ARRAY_BUFFER, trail_vbo_.id());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data(),

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 #include "quadsim/render/camera.hpp"
 #include "quadsim/render/image.hpp"
@@ -16,7 +17,9 @@ namespace quadsim {
 struct Palette {
   Eigen::Vector3f sky_zenith{0.30f, 0.50f, 0.82f};
   Eigen::Vector3f sky_horizon{0.78f, 0.85f, 0.93f};
-  Eigen::Vector3f trail{1.0f, 0.55f, 0.10f};
+  // Trail colours, vehicle i drawn in trails[i % size]: orange, cyan, lime, violet, gold, rose.
+  std::vector<Eigen::Vector3f> trails{{1.0f, 0.55f, 0.10f}, {0.10f, 0.80f, 0.95f}, {0.45f, 0.90f, 0.20f},
+                                      {0.60f, 0.35f, 0.95f}, {0.95f, 0.85f, 0.15f}, {0.95f, 0.35f, 0.55f}};
   Eigen::Vector3f marker{0.90f, 0.20f, 0.85f};
   Eigen::Vector3f contact_flash{1.0f, 0.12f, 0.08f};
   float contact_flash_alpha = 0.35f;
@@ -34,7 +37,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Draws one frame at the intrinsics' resolution (width and height >= 1).
+  // Draws one frame at the intrinsics' resolution (width and height >= 1). The snapshot
+  // has one VehicleSnapshot per vehicle of the scene (else RenderError).
   void draw(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics, const CameraPose& pose);
   // Waits until the last draw has finished (for timing the raw draw rate).
   void finish();

@@ -14,7 +14,7 @@ SceneObstacle scene_obstacle(std::string name, ObstacleShape shape, const Eigen:
 
 SceneDescription default_scene() {
   SceneDescription scene;
-  scene.vehicle = load_mesh(VehicleDesc{}.mesh_file);
+  scene.vehicles = {load_mesh_shared(VehicleDesc{}.mesh_file, 1.0f)};
   return scene;
 }
 

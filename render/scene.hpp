@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,9 @@ SceneObstacle scene_obstacle(std::string name, ObstacleShape shape, const Eigen:
                              const Eigen::Vector3f& rgb = SceneObstacle{}.rgb);
 
 struct SceneDescription {
-  MeshAsset vehicle;  // body frame B; parts named rotor_1..rotor_4 spin visually
+  // One mesh per vehicle, in SceneSnapshot::vehicles order: body frame B, parts named
+  // rotor_1..rotor_4 spin visually. Vehicles sharing a mesh share its GPU copy.
+  std::vector<std::shared_ptr<const MeshAsset>> vehicles;
   std::vector<SceneObstacle> obstacles;
   double ground_half_size_m = 200.0;                // ground plane z = 0 spans +-this in x and y [m]
   double checker_size_m = 1.0;                      // side of one ground square [m]
@@ -33,7 +36,7 @@ struct SceneDescription {
   double shadow_extent_m = 12.0;                    // half width of the shadow-mapped square around the vehicle [m]
 };
 
-// The default vehicle (VehicleDesc: assets/meshes/quadcopter.glb) and no obstacles.
+// One default vehicle (VehicleDesc: assets/meshes/quadcopter.glb) and no obstacles.
 SceneDescription default_scene();
 
 struct HudText {
@@ -43,16 +46,25 @@ struct HudText {
   std::vector<std::string> extra_lines;  // appended below the standard lines
 };
 
-struct SceneSnapshot {
-  double t_s = 0.0;                                           // sim time [s]
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();              // vehicle centre of mass [m]
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();   // vehicle attitude
+// One vehicle in one frame.
+struct VehicleSnapshot {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();              // centre of mass [m]
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();   // attitude
   Eigen::Vector4d rotor_angle_rad = Eigen::Vector4d::Zero();  // visual spin angles, see rotor_spin.hpp [rad]
   std::vector<Eigen::Vector3d> trail_W;                       // past CoM positions, oldest first [m]
-  std::vector<Eigen::Vector3d> markers_W;                     // reference / waypoint positions [m]
-  bool contact_flash = false;                                 // a collision event fired this frame
-  bool show_vehicle = true;  // false for onboard cameras that should see the world, not the airframe
+  bool visible = true;  // false for an onboard camera, which sees the world, not its own airframe
+};
+
+struct SceneSnapshot {
+  double t_s = 0.0;                           // sim time [s]
+  std::vector<VehicleSnapshot> vehicles{1};   // parallel to SceneDescription::vehicles
+  int focus = 0;                              // the vehicle the HUD reads out and the shadows centre on
+  std::vector<Eigen::Vector3d> markers_W;     // reference / waypoint positions [m]
+  bool contact_flash = false;                 // a collision event fired this frame
   HudText hud;
+
+  VehicleSnapshot& focused() { return vehicles.at(static_cast<std::size_t>(focus)); }
+  const VehicleSnapshot& focused() const { return vehicles.at(static_cast<std::size_t>(focus)); }
 };
 
 }  // namespace quadsim

@@ -1,12 +1,13 @@
 #include "quadsim/scenario/video_recorder.hpp"
 
+#include "quadsim/render/render_error.hpp"
 #include "quadsim/render/rotor_spin.hpp"
 
 namespace quadsim {
 
 SceneDescription scene_from_model(const SimModel& model) {
   SceneDescription scene;
-  scene.vehicle = *model.vehicles.front().mesh;
+  for (const VehicleConstants& v : model.vehicles) scene.vehicles.push_back(v.mesh);
   for (const Obstacle& o : model.config.world.obstacles) scene.obstacles.push_back({o});
   return scene;
 }
@@ -28,21 +29,32 @@ VideoRecorder::VideoRecorder(const SimModel& model, const std::filesystem::path&
       director_(options_.camera),
       clock_(options_.fps),
       renderer_(scene_from_model(model)),
-      writer_(mp4_file, video_settings(options_.camera, options_.fps)) {}
+      writer_(mp4_file, video_settings(options_.camera, options_.fps)),
+      rotor_angle_rad_(model.vehicles.size(), Eigen::Vector4d::Zero()),
+      trail_W_(model.vehicles.size()) {
+  if (options_.follow < 0 || options_.follow >= model.vehicle_count()) {
+    throw RenderError("VideoRecorder: no vehicle " + std::to_string(options_.follow) + " to follow");
+  }
+}
 
 SceneSnapshot VideoRecorder::snapshot(const SimData& data) {
   const double frame_dt_s = 1.0 / clock_.fps();
-  rotor_angle_rad_ = advance_rotor_angles(rotor_angle_rad_, data.w_rad_s.front(), frame_dt_s);
-  trail_W_.push_back(data.state.front().p_W);
-  while (static_cast<double>(trail_W_.size()) > options_.trail_s * clock_.fps()) trail_W_.pop_front();
-
   SceneSnapshot s;
   s.t_s = data.t_s;
-  s.p_W = data.state.front().p_W;
-  s.q_WB = data.state.front().q_WB;
-  s.rotor_angle_rad = rotor_angle_rad_;
-  s.trail_W.assign(trail_W_.begin(), trail_W_.end());
-  s.markers_W.push_back(data.reference.front().p_W);
+  s.vehicles.resize(data.state.size());
+  s.focus = options_.follow;
+  for (std::size_t v = 0; v < data.state.size(); ++v) {
+    rotor_angle_rad_[v] = advance_rotor_angles(rotor_angle_rad_[v], data.w_rad_s[v], frame_dt_s);
+    std::deque<Eigen::Vector3d>& trail_W = trail_W_[v];
+    trail_W.push_back(data.state[v].p_W);
+    while (static_cast<double>(trail_W.size()) > options_.trail_s * clock_.fps()) trail_W.pop_front();
+    VehicleSnapshot& vehicle = s.vehicles[v];
+    vehicle.p_W = data.state[v].p_W;
+    vehicle.q_WB = data.state[v].q_WB;
+    vehicle.rotor_angle_rad = rotor_angle_rad_[v];
+    vehicle.trail_W.assign(trail_W.begin(), trail_W.end());
+  }
+  s.markers_W.push_back(data.reference[static_cast<std::size_t>(options_.follow)].p_W);
   s.contact_flash = flash_;
   flash_ = false;
   s.hud.scenario = options_.scenario_name;
@@ -54,7 +66,8 @@ std::int64_t VideoRecorder::observe(const SimModel& model, const SimData& data) 
   if (data.t_s >= options_.end_s) return kNeverTick;
   for (int due = clock_.take_due(data.t_s); due > 0; --due) {
     const SceneSnapshot s = snapshot(data);
-    renderer_.draw(s, options_.camera.intrinsics, director_.next(s.p_W, s.q_WB, s.t_s));
+    const VehicleSnapshot& followed = s.focused();
+    renderer_.draw(s, options_.camera.intrinsics, director_.next(followed.p_W, followed.q_WB, s.t_s));
     writer_.write(renderer_.read_rgb());  // moved into the encoder's queue, not copied
   }
   return clock_.first_tick_due(data.tick + 1, model.dt_s);

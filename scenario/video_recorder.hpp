@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "quadsim/engine/observer.hpp"
 #include "quadsim/engine/sim.hpp"
@@ -23,12 +24,13 @@ struct VideoOptions {
   int fps = 30;                 // video frames per second of sim time
   std::string scenario_name;    // for the HUD
   std::string controller_name;  // for the HUD
-  double trail_s = 8.0;         // how much past path the trail shows [s]
+  double trail_s = 8.0;         // how much past path each vehicle's trail shows [s]
+  int follow = 0;               // the vehicle the camera follows and the HUD reads out
   // Frames fall at t = k / fps for t < end_s: a run of T seconds has exactly fps T frames.
   double end_s = std::numeric_limits<double>::infinity();
 };
 
-// The scene the renderer builds from the world's description: the vehicle mesh and
+// The scene the renderer builds from the world's description: every vehicle's mesh and
 // every obstacle, primitives in a neutral stone colour.
 SceneDescription scene_from_model(const SimModel& model);
 
@@ -57,8 +59,9 @@ class VideoRecorder final : public Observer {
   FrameClock clock_;
   Renderer renderer_;
   Mp4Writer writer_;
-  Eigen::Vector4d rotor_angle_rad_ = Eigen::Vector4d::Zero();
-  std::deque<Eigen::Vector3d> trail_W_;
+  // Per vehicle: its propellers' visual angles and its trail.
+  std::vector<Eigen::Vector4d> rotor_angle_rad_;
+  std::vector<std::deque<Eigen::Vector3d>> trail_W_;
   bool flash_ = false;  // a contact began since the last frame
 };
 

@@ -66,6 +66,8 @@ cli_test(option_errors ${CLI_TESTS}/option_errors.sh $<TARGET_FILE:quadsim> ${CL
 cli_test(paper ${CLI_TESTS}/paper.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/paper)
 cli_test(video ${CLI_TESTS}/video.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/video ${SCENARIOS}/hover.yaml
          ${CLI_DATA}/cli/chase_160x90.yaml 10)
+cli_test(video_swarm ${CLI_TESTS}/video.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/video_swarm ${SCENARIOS}/swarm/head_on.yaml
+         ${CLI_DATA}/cli/chase_160x90.yaml 5 --follow blue)
 cli_test(video_interrupt ${CLI_TESTS}/video_interrupt.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/video_interrupt
          ${CLI_DATA}/cli/long_hover.yaml ${CLI_DATA}/cli/chase_160x90.yaml)
 cli_test(compare ${CLI_TESTS}/compare.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/compare ${SCENARIOS}/paper/s2_x_pd.yaml)

@@ -27,6 +27,11 @@ expect_error "$data/far_limit_analytical.yaml:7:19: 'world.ground.half_size_m' m
   run "$data/far_limit_analytical.yaml" --backend bullet
 expect_error "command line --set duration_s=-3: 'duration_s' must be > 0 (got -3)" \
   compare "$hover" --set duration_s=-3
+swarm=$(dirname "$0")/../../assets/scenarios/swarm/head_on.yaml
+expect_error "--follow: $swarm has no vehicle named 'green' (it has red, blue)" \
+  run "$swarm" --video --follow green
+expect_error "command line --set vehicles[1].initial.p_W_m=[-2.8, 0, 2]: 'vehicles[1].initial.p_W_m' starts inside vehicle \"red\" (their collision shapes overlap)" \
+  run "$swarm" --set "vehicles[1].initial.p_W_m=[-2.8, 0, 2]"
 "$quadsim" run "$data/far_limit_analytical.yaml" --quiet --out "$work/ok" || fail "the file alone is valid"
 "$quadsim" run "$hover" --quiet --no-plots --set airframe.mass_kg=0.5 --set 'initial.p_W_m=[0, 0, 2]' \
   --out "$work/set" || fail "--set with valid values should run"

@@ -15,9 +15,9 @@ inline const CameraIntrinsics kSmallCamera{160, 120, 50.0, 0.02, 400.0};
 inline SceneSnapshot vehicle_at_known_pose() {
   SceneSnapshot snapshot;
   snapshot.t_s = 2.5;
-  snapshot.p_W = {0.3, 0.2, 1.0};
-  snapshot.q_WB = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX());
-  snapshot.rotor_angle_rad = {0.2, 0.7, 1.3, 2.9};
+  snapshot.focused().p_W = {0.3, 0.2, 1.0};
+  snapshot.focused().q_WB = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX());
+  snapshot.focused().rotor_angle_rad = {0.2, 0.7, 1.3, 2.9};
   snapshot.hud.enabled = false;
   return snapshot;
 }

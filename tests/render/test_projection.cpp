@@ -47,8 +47,8 @@ Eigen::Vector3d rotor_centre_B(int rotor) {
 
 // Distance along a ray to the hub box (half extents 0.05, 0.05, 0.02 m in B), slab method.
 double ray_hits_hub_m(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& ray_W, const SceneSnapshot& s) {
-  const Eigen::Matrix3d R_BW = s.q_WB.toRotationMatrix().transpose();
-  const Eigen::Vector3d o_B = R_BW * (origin_W - s.p_W), d_B = R_BW * ray_W;
+  const Eigen::Matrix3d R_BW = s.focused().q_WB.toRotationMatrix().transpose();
+  const Eigen::Vector3d o_B = R_BW * (origin_W - s.focused().p_W), d_B = R_BW * ray_W;
   const Eigen::Vector3d half(0.05, 0.05, 0.02);
   double t_near = -1e9, t_far = 1e9;
   for (int i = 0; i < 3; ++i) {
@@ -64,7 +64,7 @@ TEST(Projection, CentreOfMassPixelShowsTheHubAtTheRightRange) {
   const CameraPose pose = overhead_camera();
   const Frame frame = render_known_pose(pose);
   const SceneSnapshot snapshot = test::vehicle_at_known_pose();
-  const Eigen::Vector2d com_px = *project_px(kSmallCamera, pose, snapshot.p_W);
+  const Eigen::Vector2d com_px = *project_px(kSmallCamera, pose, snapshot.focused().p_W);
   const Eigen::Vector2i px = pixel_of(com_px);
   // The hub's diffuse colour (0.25, 0.25, 0.27) is a neutral dark grey; shading scales it.
   const Eigen::Vector3d rgb = rgb_at(frame.rgb, px);
@@ -83,7 +83,7 @@ TEST(Projection, RotorCentresLandWhereThePinholeModelSays) {
   const SceneSnapshot snapshot = test::vehicle_at_known_pose();
   const double f_px = kSmallCamera.focal_px();
   for (int rotor = 0; rotor < 4; ++rotor) {
-    const Eigen::Vector3d centre_W = snapshot.p_W + snapshot.q_WB * rotor_centre_B(rotor);
+    const Eigen::Vector3d centre_W = snapshot.focused().p_W + snapshot.focused().q_WB * rotor_centre_B(rotor);
     const Eigen::Vector2d expected_px = *project_px(kSmallCamera, pose, centre_W);
     // Back-project the rendered surface at the expected pixel: it must be the rotor hub,
     // within 3 px measured in the image plane (the blade and disc add < 1 cm of height).
@@ -97,7 +97,7 @@ TEST(Projection, RotorCentresLandWhereThePinholeModelSays) {
     EXPECT_LT(offset_W.norm(), 0.02) << "rotor " << rotor + 1;
   }
   // Rotor 1 is the red one: the centroid of its red silhouette is its projected centre.
-  const Eigen::Vector3d centre_W = snapshot.p_W + snapshot.q_WB * rotor_centre_B(0);
+  const Eigen::Vector3d centre_W = snapshot.focused().p_W + snapshot.focused().q_WB * rotor_centre_B(0);
   const Eigen::Vector2d expected_px = *project_px(kSmallCamera, pose, centre_W);
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int count = 0;
@@ -135,7 +135,7 @@ TEST(Determinism, SameFrameTwiceGivesIdenticalBytes) {
   SceneSnapshot snapshot = test::vehicle_at_known_pose();
   snapshot.hud.enabled = true;
   snapshot.hud.scenario = "determinism";
-  snapshot.trail_W = {{-1, 0, 1}, {0, 0.1, 1}, {0.3, 0.2, 1}};
+  snapshot.focused().trail_W = {{-1, 0, 1}, {0, 0.1, 1}, {0.3, 0.2, 1}};
   snapshot.markers_W = {{1, 1, 1}};
   Renderer& renderer = test::shared_renderer();
   renderer.draw(snapshot, kSmallCamera, overhead_camera());

@@ -35,7 +35,7 @@ TEST(Scene, ObstaclePrimitivesAppearAtTheirPosesAndRanges) {
   Renderer renderer(scene);
   SceneSnapshot snapshot;
   snapshot.hud.enabled = false;
-  snapshot.show_vehicle = false;
+  snapshot.vehicles.clear();  // a scene of obstacles only
   for (std::size_t i = 0; i < std::size(cases); ++i) {
     const Eigen::Vector3d centre_W(3.0, 10.0 * i, 1.5);
     renderer.draw(snapshot, kSmallCamera, look_at(centre_W - Eigen::Vector3d(3.0, 0.0, 0.0), centre_W));
@@ -52,11 +52,11 @@ TEST(Scene, HiddenVehicleLeavesTheGroundVisible) {
   Renderer& renderer = test::shared_renderer();
   SceneSnapshot snapshot = test::vehicle_at_known_pose();
   const CameraPose pose = test::overhead_camera();
-  const Eigen::Vector2d com_px = *project_px(kSmallCamera, pose, snapshot.p_W);
+  const Eigen::Vector2d com_px = *project_px(kSmallCamera, pose, snapshot.focused().p_W);
   const int u = static_cast<int>(com_px.x()), v = static_cast<int>(com_px.y());
   renderer.draw(snapshot, kSmallCamera, pose);
   const float shown_m = renderer.read_depth().at(u, v);
-  snapshot.show_vehicle = false;
+  snapshot.focused().visible = false;
   renderer.draw(snapshot, kSmallCamera, pose);
   EXPECT_GT(renderer.read_depth().at(u, v), shown_m + 0.9) << "the ray now reaches the ground";
 }
@@ -87,6 +87,45 @@ TEST(Scene, HudShowsTimePositionAttitudeAndNames) {
   EXPECT_GT(white, 50);
 }
 
+// Several vehicles: each drawn at its own pose with its own trail colour; the snapshot
+// must describe as many vehicles as the scene has.
+TEST(Scene, EveryVehicleIsDrawnWithItsOwnTrailColour) {
+  SceneDescription scene = default_scene();
+  scene.vehicles.push_back(scene.vehicles.front());  // the same mesh: one GPU copy
+  Palette palette;
+  palette.trail_width_m = 0.3f;  // several pixels wide from 5 m
+  Renderer renderer(scene, palette);
+  SceneSnapshot snapshot;
+  snapshot.hud.enabled = false;
+  snapshot.vehicles.resize(2);
+  snapshot.vehicles[0].p_W = {0.0, -1.0, 1.0};
+  snapshot.vehicles[1].p_W = {0.0, 1.0, 1.0};
+  snapshot.vehicles[0].trail_W = {{-3, -1, 1.0}, {-0.5, -1, 1.0}};
+  snapshot.vehicles[1].trail_W = {{-3, 1, 1.0}, {-0.5, 1, 1.0}};
+  const CameraPose pose = look_at({0.0, 0.0, 6.0}, {0.0, 0.0, 1.0});
+  renderer.draw(snapshot, kSmallCamera, pose);
+  const RgbImage rgb = renderer.read_rgb();
+  const DepthImage range = renderer.read_depth();
+  for (const VehicleSnapshot& v : snapshot.vehicles) {
+    const Eigen::Vector2d px = *project_px(kSmallCamera, pose, v.p_W);
+    EXPECT_LT(range.at(static_cast<int>(px.x()), static_cast<int>(px.y())), 5.2) << "a vehicle, not the ground";
+  }
+  const auto trail_pixel = [&](int vehicle) -> Eigen::Vector3f {
+    const Eigen::Vector2d px = *project_px(kSmallCamera, pose, {-2.0, vehicle == 0 ? -1.0 : 1.0, 1.0});
+    const std::uint8_t* p = rgb.pixel(static_cast<int>(px.x()), static_cast<int>(px.y()));
+    return Eigen::Vector3f(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])) / 255.0f;
+  };
+  EXPECT_LT((trail_pixel(0) - palette.trails[0]).norm(), 0.1f) << "orange";
+  EXPECT_LT((trail_pixel(1) - palette.trails[1]).norm(), 0.1f) << "cyan";
+  snapshot.vehicles.pop_back();
+  try {
+    renderer.draw(snapshot, kSmallCamera, pose);
+    FAIL() << "drew a snapshot of one vehicle in a scene of two";
+  } catch (const RenderError& e) {
+    EXPECT_STREQ(e.what(), "Renderer::draw: the snapshot has 1 vehicles, the scene 2");
+  }
+}
+
 TEST(Scene, MeshObstaclesLoadThroughTheEngineLoader) {
   SceneDescription scene;
   scene.obstacles.push_back(scene_obstacle("pillar", MeshShape{"meshes/pillar.glb"}, Eigen::Vector3d(2, 0, 0)));
@@ -97,13 +136,15 @@ TEST(Scene, MeshObstaclesLoadThroughTheEngineLoader) {
 
 TEST(Scene, ADivergedStateStillRendersAFrame) {
   // A run that blows up must still be able to render (and so finalise) its last frames.
-  Renderer renderer(SceneDescription{});
+  SceneDescription scene;
+  scene.vehicles = default_scene().vehicles;
+  Renderer renderer(scene);
   EXPECT_THROW(renderer.read_rgb(), RenderError);
   SceneSnapshot snapshot;
-  snapshot.p_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  snapshot.trail_W = {Eigen::Vector3d::Zero(), snapshot.p_W};
+  snapshot.focused().p_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  snapshot.focused().trail_W = {Eigen::Vector3d::Zero(), snapshot.focused().p_W};
   CameraDirector camera(CameraSpec{kSmallCamera, ChaseRig{}});
-  EXPECT_NO_THROW(renderer.draw(snapshot, kSmallCamera, camera.next(snapshot.p_W, snapshot.q_WB, 0.0)));
+  EXPECT_NO_THROW(renderer.draw(snapshot, kSmallCamera, camera.next(snapshot.focused().p_W, snapshot.focused().q_WB, 0.0)));
   EXPECT_EQ(renderer.read_rgb().rgb.size(), 3u * kSmallCamera.width_px * kSmallCamera.height_px);
 }
 

@@ -175,7 +175,7 @@ TEST(Mp4Writer, RenderedFramesEncodeToo) {
     Mp4Writer writer(dir / "rendered.mp4", settings);
     SceneSnapshot snapshot = test::vehicle_at_known_pose();
     for (int i = 0; i < 10; ++i) {
-      snapshot.p_W.z() = 1.0 + 0.02 * i;
+      snapshot.focused().p_W.z() = 1.0 + 0.02 * i;
       renderer.draw(snapshot, intrinsics, test::overhead_camera());
       writer.write(renderer.read_rgb());
     }
