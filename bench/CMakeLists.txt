@@ -14,3 +14,7 @@ target_link_libraries(bench_render PRIVATE quadsim_scenario CLI11::CLI11)
 # obstacles. (a) calls Bullet directly, so this target links it too.
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE quadsim_scenario PkgConfig::BULLET benchmark::benchmark)
+
+# swarm: the cost per vehicle-tick of 1, 10 and 100 vehicles, and the downwash's share.
+add_executable(bench_swarm bench_swarm.cpp)
+target_link_libraries(bench_swarm PRIVATE quadsim_scenario benchmark::benchmark)

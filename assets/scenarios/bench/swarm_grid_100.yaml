@@ -1,0 +1,114 @@
+# bench/bench_swarm's grid of 100 vehicles, 2 m apart at 10 m: each the full tick of
+# full_tick.yaml (the PD every tick on noisy sensors at their default rates, a 100 Hz
+# log), holding its position. Side by side, no vehicle is in another's wake, but the
+# downwash is still evaluated for every pair. Also a test: every vehicle holds.
+name: bench_swarm_grid_100
+duration_s: 2
+control_rate_hz: 1000
+outputs:
+  telemetry_decimation: 10
+vehicles:
+  - {name: v00, initial: {p_W_m: [-9, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v01, initial: {p_W_m: [-7, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v02, initial: {p_W_m: [-5, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v03, initial: {p_W_m: [-3, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v04, initial: {p_W_m: [-1, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v05, initial: {p_W_m: [1, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v06, initial: {p_W_m: [3, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v07, initial: {p_W_m: [5, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v08, initial: {p_W_m: [7, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v09, initial: {p_W_m: [9, -9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v10, initial: {p_W_m: [-9, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v11, initial: {p_W_m: [-7, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v12, initial: {p_W_m: [-5, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v13, initial: {p_W_m: [-3, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v14, initial: {p_W_m: [-1, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v15, initial: {p_W_m: [1, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v16, initial: {p_W_m: [3, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v17, initial: {p_W_m: [5, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v18, initial: {p_W_m: [7, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v19, initial: {p_W_m: [9, -7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v20, initial: {p_W_m: [-9, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v21, initial: {p_W_m: [-7, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v22, initial: {p_W_m: [-5, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v23, initial: {p_W_m: [-3, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v24, initial: {p_W_m: [-1, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v25, initial: {p_W_m: [1, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v26, initial: {p_W_m: [3, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v27, initial: {p_W_m: [5, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v28, initial: {p_W_m: [7, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v29, initial: {p_W_m: [9, -5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v30, initial: {p_W_m: [-9, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v31, initial: {p_W_m: [-7, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v32, initial: {p_W_m: [-5, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v33, initial: {p_W_m: [-3, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v34, initial: {p_W_m: [-1, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v35, initial: {p_W_m: [1, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v36, initial: {p_W_m: [3, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v37, initial: {p_W_m: [5, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v38, initial: {p_W_m: [7, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v39, initial: {p_W_m: [9, -3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v40, initial: {p_W_m: [-9, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v41, initial: {p_W_m: [-7, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v42, initial: {p_W_m: [-5, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v43, initial: {p_W_m: [-3, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v44, initial: {p_W_m: [-1, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v45, initial: {p_W_m: [1, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v46, initial: {p_W_m: [3, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v47, initial: {p_W_m: [5, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v48, initial: {p_W_m: [7, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v49, initial: {p_W_m: [9, -1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v50, initial: {p_W_m: [-9, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v51, initial: {p_W_m: [-7, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v52, initial: {p_W_m: [-5, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v53, initial: {p_W_m: [-3, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v54, initial: {p_W_m: [-1, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v55, initial: {p_W_m: [1, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v56, initial: {p_W_m: [3, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v57, initial: {p_W_m: [5, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v58, initial: {p_W_m: [7, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v59, initial: {p_W_m: [9, 1, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v60, initial: {p_W_m: [-9, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v61, initial: {p_W_m: [-7, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v62, initial: {p_W_m: [-5, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v63, initial: {p_W_m: [-3, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v64, initial: {p_W_m: [-1, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v65, initial: {p_W_m: [1, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v66, initial: {p_W_m: [3, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v67, initial: {p_W_m: [5, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v68, initial: {p_W_m: [7, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v69, initial: {p_W_m: [9, 3, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v70, initial: {p_W_m: [-9, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v71, initial: {p_W_m: [-7, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v72, initial: {p_W_m: [-5, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v73, initial: {p_W_m: [-3, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v74, initial: {p_W_m: [-1, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v75, initial: {p_W_m: [1, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v76, initial: {p_W_m: [3, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v77, initial: {p_W_m: [5, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v78, initial: {p_W_m: [7, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v79, initial: {p_W_m: [9, 5, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v80, initial: {p_W_m: [-9, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v81, initial: {p_W_m: [-7, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v82, initial: {p_W_m: [-5, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v83, initial: {p_W_m: [-3, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v84, initial: {p_W_m: [-1, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v85, initial: {p_W_m: [1, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v86, initial: {p_W_m: [3, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v87, initial: {p_W_m: [5, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v88, initial: {p_W_m: [7, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v89, initial: {p_W_m: [9, 7, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v90, initial: {p_W_m: [-9, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v91, initial: {p_W_m: [-7, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v92, initial: {p_W_m: [-5, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v93, initial: {p_W_m: [-3, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v94, initial: {p_W_m: [-1, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v95, initial: {p_W_m: [1, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v96, initial: {p_W_m: [3, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v97, initial: {p_W_m: [5, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v98, initial: {p_W_m: [7, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+  - {name: v99, initial: {p_W_m: [9, 9, 10]}, sensors: {noise: true, measurement: sensors}}
+expectations:
+  - no_collision: true
+  - max_tilt: 5
+  - min_separation: {min_m: 1.9}
