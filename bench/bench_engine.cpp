@@ -18,12 +18,12 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "quadsim/engine/detail/bullet_shapes.hpp"
+#include "bench_support.hpp"
 #include "quadsim/engine/input.hpp"
 #include "quadsim/engine/recorder.hpp"
 #include "quadsim/scenario/scenario.hpp"
@@ -93,13 +93,6 @@ std::vector<Override> obstacle_field() {
   return {{"world.obstacles", list + "]", "bench_engine (c)"}};
 }
 
-// Discards the rows: the recorder's own cost (a row per vehicle every tenth tick) is
-// what (b) measures, not a file's.
-class NullSink final : public RowSink {
- public:
-  void on_row(int, const LogRow& row) override { benchmark::DoNotOptimize(row); }
-};
-
 enum class Logging { none, recorder_100_hz };
 
 // (b), (b0) and (c) fly the scenario file assets/scenarios/bench/full_tick.yaml: the PD
@@ -110,7 +103,7 @@ void BM_FullTick(benchmark::State& state, Logging logging, bool obstacles) {
   const SimModel& model = *scenario.model;
   SimData data(model);
   std::vector<InputSource> inputs = make_inputs(scenario);
-  NullSink sink;
+  bench::NullSink sink;
   Recorder recorder(scenario.telemetry_decimation, {&sink});
   if (logging == Logging::recorder_100_hz) attach(model, data, recorder);
   for (auto _ : state) step(model, data, inputs);
@@ -126,31 +119,12 @@ BENCHMARK_CAPTURE(BM_FullTick, obstacles, Logging::recorder_100_hz, true)
     ->Name("c_full_tick_100_obstacles")
     ->MinTime(1.0);
 
-// Keeps each benchmark's CPU time per tick (the median with --benchmark_repetitions)
-// for the summary. CPU time, because the machine is shared: wall time counts waiting.
-class SummaryReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
-      ns_per_tick[run.run_name.function_name] = run.GetAdjustedCPUTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, double> ns_per_tick;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
-  SummaryReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto get = [&](const std::string& name) {
-    const auto it = reporter.ns_per_tick.find(name);
-    return it == reporter.ns_per_tick.end() ? 0.0 : it->second;
-  };
+  bench::SummaryReporter reporter;
+  if (!bench::run_benchmarks(argc, argv, reporter)) return 2;
+  const auto get = [&](const std::string& name) { return reporter.ns(name); };
   const double a = get("a_bare_bullet"), b = get("b_full_tick_recorder"), b0 = get("b0_full_tick_no_observer"),
                c = get("c_full_tick_100_obstacles");
   const auto line = [](const char* label, double ns, const char* note) {

@@ -8,10 +8,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "quadsim/engine/input.hpp"
 #include "quadsim/engine/recorder.hpp"
 #include "quadsim/scenario/scenario.hpp"
@@ -20,11 +20,6 @@ namespace {
 
 using namespace quadsim;
 
-class NullSink final : public RowSink {
- public:
-  void on_row(int, const LogRow& row) override { benchmark::DoNotOptimize(row); }
-};
-
 void BM_Swarm(benchmark::State& state, int vehicles, bool downwash) {
   const std::vector<Override> off{{"world.downwash.enabled", "false", "bench_swarm"}};
   const Scenario scenario = load_scenario(
@@ -32,7 +27,7 @@ void BM_Swarm(benchmark::State& state, int vehicles, bool downwash) {
   const SimModel& model = *scenario.model;
   SimData data(model);
   std::vector<InputSource> inputs = make_inputs(scenario);
-  NullSink sink;
+  bench::NullSink sink;
   Recorder recorder(scenario.telemetry_decimation, {&sink});
   attach(model, data, recorder);
   for (auto _ : state) step(model, data, inputs);
@@ -48,30 +43,12 @@ BENCHMARK_CAPTURE(BM_Swarm, v10_still, 10, false)->Name("swarm_10_no_downwash")-
 BENCHMARK_CAPTURE(BM_Swarm, v100, 100, true)->Name("swarm_100")->MinTime(1.0);
 BENCHMARK_CAPTURE(BM_Swarm, v100_still, 100, false)->Name("swarm_100_no_downwash")->MinTime(1.0);
 
-// Keeps each benchmark's CPU time per tick (the median with --benchmark_repetitions).
-class SummaryReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
-      ns_per_tick[run.run_name.function_name] = run.GetAdjustedCPUTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, double> ns_per_tick;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
-  SummaryReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto per_vehicle = [&](const std::string& name, int vehicles) {
-    const auto it = reporter.ns_per_tick.find(name);
-    return it == reporter.ns_per_tick.end() ? 0.0 : it->second / vehicles;
-  };
+  bench::SummaryReporter reporter;
+  if (!bench::run_benchmarks(argc, argv, reporter)) return 2;
+  const auto per_vehicle = [&](const std::string& name, int vehicles) { return reporter.ns(name) / vehicles; };
   const double one = per_vehicle("swarm_1", 1), ten = per_vehicle("swarm_10", 10),
                ten_still = per_vehicle("swarm_10_no_downwash", 10), hundred = per_vehicle("swarm_100", 100),
                hundred_still = per_vehicle("swarm_100_no_downwash", 100);

@@ -80,52 +80,38 @@ Json vehicles(const RunReport& r) {
   return out;
 }
 
-Json several_vehicles_summary(const RunReport& r) {
-  return {{"name", r.name},
-          {"scenario", r.file.string()},
-          {"status", name_of(r.outcome)},
-          {"exit_code", exit_code(r.outcome)},
-          {"stop_reason", name_of(r.status.reason)},
-          {"stop_detail", r.status.detail},
-          {"backend", name_of(r.backend)},
-          {"seed", r.seed},
-          {"duration_s", r.duration_s},
-          {"sim_time_s", r.sim_time_s},
-          {"wall_time_s", r.wall_time_s},
-          {"real_time_factor", r.real_time_factor},
-          {"expectations", expectations(r.expectations)},
-          {"vehicles", vehicles(r)},
-          {"inter_vehicle_contacts", inter_vehicle_contacts(r)},
-          {"collisions_not_listed", r.contacts_dropped}};
+// One vehicle's summary has its vehicle's fields at the top level, where they have always
+// been; several vehicles' have them in "vehicles".
+Json summary(const RunReport& r) {
+  const VehicleReport* only = r.vehicles.size() == 1 ? &r.vehicles.front() : nullptr;
+  Json j = {{"name", r.name},
+            {"scenario", r.file.string()},
+            {"status", name_of(r.outcome)},
+            {"exit_code", exit_code(r.outcome)},
+            {"stop_reason", name_of(r.status.reason)},
+            {"stop_detail", r.status.detail},
+            {"backend", name_of(r.backend)}};
+  if (only) j["controller"] = name_of(only->controller);
+  j["seed"] = r.seed;
+  j["duration_s"] = r.duration_s;
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["real_time_factor"] = r.real_time_factor;
+  if (only) j["vehicle_radius_m"] = only->radius_m;
+  j["expectations"] = expectations(r.expectations);
+  if (only) {
+    j["collisions"] = contacts(r.contacts, 0);
+  } else {
+    j["vehicles"] = vehicles(r);
+    j["inter_vehicle_contacts"] = inter_vehicle_contacts(r);
+  }
+  j["collisions_not_listed"] = r.contacts_dropped;
+  if (only) j["metrics"] = metrics(only->metrics);
+  return j;
 }
 
 }  // namespace
 
-void write_summary_json(const RunReport& r, const std::filesystem::path& file) {
-  if (r.vehicles.size() > 1) {
-    write_json_file(several_vehicles_summary(r), file);
-    return;
-  }
-  const VehicleReport& vehicle = r.vehicles.front();
-  const Json j = {{"name", r.name},
-                  {"scenario", r.file.string()},
-                  {"status", name_of(r.outcome)},
-                  {"exit_code", exit_code(r.outcome)},
-                  {"stop_reason", name_of(r.status.reason)},
-                  {"stop_detail", r.status.detail},
-                  {"backend", name_of(r.backend)},
-                  {"controller", name_of(vehicle.controller)},
-                  {"seed", r.seed},
-                  {"duration_s", r.duration_s},
-                  {"sim_time_s", r.sim_time_s},
-                  {"wall_time_s", r.wall_time_s},
-                  {"real_time_factor", r.real_time_factor},
-                  {"vehicle_radius_m", vehicle.radius_m},
-                  {"expectations", expectations(r.expectations)},
-                  {"collisions", contacts(r.contacts, 0)},
-                  {"collisions_not_listed", r.contacts_dropped},
-                  {"metrics", metrics(vehicle.metrics)}};
-  write_json_file(j, file);
-}
+void write_summary_json(const RunReport& r, const std::filesystem::path& file) { write_json_file(summary(r), file); }
 
 }  // namespace quadsim

@@ -14,6 +14,16 @@
 
 namespace quadsim::test {
 
+// The message make_model throws for this config, or "" if it builds.
+inline std::string error_of(const SimConfig& c) {
+  try {
+    make_model(c);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // The one vehicle of a one-vehicle config.
 inline VehicleConfig& vehicle(SimConfig& c) { return c.vehicles.front(); }
 inline const VehicleConfig& vehicle(const SimConfig& c) { return c.vehicles.front(); }

@@ -11,14 +11,7 @@
 namespace quadsim {
 namespace {
 
-std::string error_of(const SimConfig& c) {
-  try {
-    make_model(c);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(SimModelErrors, MeshErrorsNameTheFile) {
   const std::filesystem::path data = QUADSIM_TEST_DATA_DIR "/meshes";

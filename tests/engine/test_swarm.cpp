@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include "engine_test_util.hpp"
-#include "quadsim/models/config_error.hpp"
 
 namespace quadsim {
 namespace {
@@ -184,30 +183,21 @@ TEST(Swarm, TheWakeRunsAreBitIdentical) {
   EXPECT_EQ(test::hash_log(first_vehicle_log(c)), test::hash_log(first_vehicle_log(c)));
 }
 
-std::string config_error(const SimConfig& c) {
-  try {
-    make_model(c);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
 TEST(Swarm, VehiclesMayNotStartInsideEachOtherOrShareAName) {
   SimConfig c;
   c.vehicles = {named("a", {0, 0, 1}), named("b", {0.5, 0, 1})};  // rotor discs 0.69 m across
-  EXPECT_EQ(config_error(c),
+  EXPECT_EQ(test::error_of(c),
             "vehicles[1].initial.p_W_m starts inside vehicle \"a\" (their collision shapes overlap)");
   c.vehicles[1].initial.state.p_W = {0.8, 0, 1};
-  EXPECT_EQ(config_error(c), "no error");
+  EXPECT_EQ(test::error_of(c), "");
   c.backend = Backend::analytical;
   c.vehicles[1].initial.state.p_W = {0.5, 0, 1};
-  EXPECT_EQ(config_error(c), "vehicles[1].initial.p_W_m starts inside vehicle \"a\" (their collision shapes overlap)")
+  EXPECT_EQ(test::error_of(c), "vehicles[1].initial.p_W_m starts inside vehicle \"a\" (their collision shapes overlap)")
       << "either backend";
   c.vehicles[1] = named("a", {5, 0, 1});
-  EXPECT_EQ(config_error(c), "vehicles[1].name \"a\" is not unique");
+  EXPECT_EQ(test::error_of(c), "vehicles[1].name \"a\" is not unique");
   c.vehicles[1].name = "ground";
-  EXPECT_EQ(config_error(c), "vehicles[1].name \"ground\" already names the ground");
+  EXPECT_EQ(test::error_of(c), "vehicles[1].name \"ground\" already names the ground");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
-// Files for the scenario tests: a scratch folder per test process, and reading a file whole.
+// Files for the scenario tests: a scratch folder per test process, reading a file whole,
+// and the message a bad scenario gives.
 
 #include <unistd.h>
 
@@ -8,7 +9,19 @@
 #include <sstream>
 #include <string>
 
+#include "quadsim/scenario/scenario.hpp"
+
 namespace quadsim::test {
+
+// The message of the ScenarioError that loading `yaml` (named `file`) throws, or "no error".
+inline std::string scenario_error(const std::string& yaml, const std::filesystem::path& file) {
+  try {
+    parse_scenario(yaml, file);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "no error";
+}
 
 inline std::string read_file(const std::filesystem::path& file) {
   std::ostringstream out;

@@ -102,14 +102,7 @@ TEST(Run, ARunOfAnyLengthHoldsBoundedMemory) {
   fs::remove_all(out);
 }
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_scenario(yaml, "x.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::string& yaml) { return test::scenario_error(yaml, "x.yaml"); }
 
 TEST(Run, WhatCannotRunIsRefusedUpFront) {
   EXPECT_EQ(error_of("duration_s: 1.0e13\n"),

@@ -69,14 +69,7 @@ TEST(Vehicles, EachVehicleHasItsTelemetryAndTheSummaryEveryContactBetweenThem) {
   fs::remove_all(out);
 }
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_scenario(yaml, "v.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::string& yaml) { return test::scenario_error(yaml, "v.yaml"); }
 
 const std::string kTwo =
     "vehicles:\n  - {name: a, initial: {p_W_m: [0, 0, 1]}}\n  - {name: b, initial: {p_W_m: [2, 0, 1]}}\n";
