@@ -382,7 +382,15 @@ std::optional<double> BulletBackend::cast_ray_m(int vehicle, const Eigen::Vector
   RayExcept hit(to_bt(from_W), to_bt(to_W), vehicles_[static_cast<std::size_t>(vehicle)].body.get());
   world_.rayTest(hit.m_rayFromWorld, hit.m_rayToWorld, hit);
   if (!hit.hasHit()) return std::nullopt;
-  return hit.m_closestHitFraction * (to_W - from_W).norm();
+  const double length_m = (to_W - from_W).norm();
+  const double range_m = hit.m_closestHitFraction * length_m;
+  // Another vehicle's hulls are inflated by their margin, outward along the surface
+  // normal: the mesh lies margin / cos(incidence) further along the ray (capped at 60
+  // degrees from the normal, where the correction is twice the margin).
+  const int other = hit.m_collisionObject->getUserIndex() - vehicles_.front().body_id;
+  if (other < 0) return range_m;
+  const double cos_incidence = std::abs(to_eigen(hit.m_hitNormalWorld).dot((to_W - from_W) / length_m));
+  return range_m + assets_->vehicles[static_cast<std::size_t>(other)]->margin_m / std::max(cos_incidence, 0.5);
 }
 
 // A vehicle compound per mesh and margin, shared by every model in the process: a swarm

@@ -112,7 +112,7 @@ TEST(Swarm, ARangefinderSeesTheVehicleBelowNeverItsOwnBody) {
     }
   }
   ASSERT_TRUE(d.sensors[0].range.valid);
-  EXPECT_NEAR(d.sensors[0].range.range_m, 3.0 - (1.5 + top_z), 1e-3) << "upper reads lower's top";
+  EXPECT_NEAR(d.sensors[0].range.range_m, 3.0 - (1.5 + top_z), 1e-4) << "upper reads lower's top, not its hull margin";
   std::printf("rangefinder over a vehicle: %.6f m, its top %.6f m below\n", d.sensors[0].range.range_m,
               3.0 - (1.5 + top_z));
   ASSERT_TRUE(d.sensors[1].range.valid);
