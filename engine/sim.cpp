@@ -145,8 +145,9 @@ void validate_config(const SimConfig& c) {
       throw ConfigError(prefix + "name", "\"" + c.vehicles[v].name + "\" is not unique");
     }
   }
-  // One name space for every body (SimModel::body_name).
-  for (std::size_t v = 0; v < c.vehicles.size(); ++v) {
+  // One name space for every body (SimModel::body_name). A lone vehicle's name names
+  // nothing in a contact or an output, so only several vehicles need it.
+  for (std::size_t v = 0; v < c.vehicles.size() && c.vehicles.size() > 1; ++v) {
     const std::string& name = c.vehicles[v].name;
     const bool obstacle = std::any_of(c.world.obstacles.begin(), c.world.obstacles.end(),
                                       [&](const Obstacle& o) { return o.name == name; });

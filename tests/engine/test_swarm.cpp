@@ -198,6 +198,12 @@ TEST(Swarm, VehiclesMayNotStartInsideEachOtherOrShareAName) {
   EXPECT_EQ(test::error_of(c), "vehicles[1].name \"a\" is not unique");
   c.vehicles[1].name = "ground";
   EXPECT_EQ(test::error_of(c), "vehicles[1].name \"ground\" already names the ground");
+  SimConfig lone;
+  Obstacle crate;
+  crate.name = lone.vehicles[0].name;  // "vehicle", the default
+  crate.p_W_m = {5, 0, 1};
+  lone.world.obstacles.push_back(crate);
+  EXPECT_EQ(test::error_of(lone), "") << "a lone vehicle's name names nothing in any output";
 }
 
 }  // namespace
