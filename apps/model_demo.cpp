@@ -59,7 +59,7 @@ int run(const std::filesystem::path& out_dir) {
     const ControlInput U = manoeuvre(p, t);
     const RotorState rotors{mix(p, U).w_cmd_rad_s, RotorVector::Zero()};
     const double h = rotor_angular_momentum(p, rotors.w_rad_s);
-    ne = newton_euler::step(p, g_W, ne, rotors, kDt_s, Eigen::Vector3d::Zero());
+    ne = newton_euler::step(p, g_W, ne, rotors, kDt_s, AirOverStep{});
     el = euler_lagrange::step(p, g_W, el, rotors, kDt_s);
     X_lin = rk4_step(
         [&](double, const PaperStateVector& X) { return PaperStateVector(hover_linear::derivative(linear, X, U)); },

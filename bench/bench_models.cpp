@@ -18,7 +18,7 @@ void NewtonEulerRk4Step(benchmark::State& state) {
   s.p_W.z() = 5.0;
   s.w_B = Eigen::Vector3d(0.1, -0.2, 0.3);
   for (auto _ : state) {
-    s = quadsim::newton_euler::step(params, g_W, s, rotors, 1e-3, Eigen::Vector3d::Zero());
+    s = quadsim::newton_euler::step(params, g_W, s, rotors, 1e-3, quadsim::AirOverStep{});
     benchmark::DoNotOptimize(s);
   }
   state.counters["steps_per_s"] =

@@ -1,6 +1,6 @@
 // The analytical backend: RK4 of the Newton-Euler ODE (models/newton_euler), the same
 // force model as Bullet, each vehicle on its own. It has no world: no ground, obstacles,
-// contacts or ray hits.
+// contacts or ray hits. Its ground effect sees the flat ground.
 
 #include "quadsim/engine/detail/physics.hpp"
 #include "quadsim/models/newton_euler.hpp"
@@ -11,7 +11,7 @@ namespace {
 
 class AnalyticalBackend final : public PhysicsBackend {
  public:
-  explicit AnalyticalBackend(const SimModel& model) : g_W_(model.config.world.g_W_m_s2) {
+  explicit AnalyticalBackend(const SimModel& model) : g_W_(model.config.world.g_W_m_s2), ground_(model.config.world.ground) {
     for (const VehicleConfig& v : model.config.vehicles) {
       airframes_.push_back(v.airframe);
       states_.push_back(v.initial.state);
@@ -23,18 +23,24 @@ class AnalyticalBackend final : public PhysicsBackend {
     states_[static_cast<std::size_t>(vehicle)] = state;
   }
   RigidBodyState state(int vehicle) const override { return states_[static_cast<std::size_t>(vehicle)]; }
-  void step(std::span<const RotorState> rotors, std::span<const Eigen::Vector3d> wind_W, double dt_s) override {
+  void step(std::span<const RotorState> rotors, std::span<const AirOverStep> air, double dt_s) override {
     for (std::size_t v = 0; v < states_.size(); ++v) {
-      states_[v] = newton_euler::step(airframes_[v], g_W_, states_[v], rotors[v], dt_s, wind_W[v]);
+      states_[v] = newton_euler::step(airframes_[v], g_W_, states_[v], rotors[v], dt_s, air[v]);
     }
   }
   const std::vector<ContactSample>& touching() const override { return none_; }
   std::optional<double> cast_ray_m(int, const Eigen::Vector3d&, const Eigen::Vector3d&) const override {
     return std::nullopt;
   }
+  std::optional<double> height_above_surface_m(int, const Eigen::Vector3d& p_W, double reach_m) const override {
+    const double z_m = p_W.z() - ground_.height_m;
+    if (!ground_.enabled || z_m >= reach_m) return std::nullopt;
+    return std::max(z_m, 0.0);
+  }
 
  private:
   Eigen::Vector3d g_W_;
+  GroundDesc ground_;  // for the ground effect only: the vehicles fly through it
   std::vector<AirframeParams> airframes_;
   std::vector<RigidBodyState> states_;
   std::vector<ContactSample> none_;

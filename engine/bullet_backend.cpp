@@ -99,10 +99,14 @@ class BulletBackend final : public PhysicsBackend {
   void reset(std::span<const RigidBodyState> states) override;
   void set_state(int vehicle, const RigidBodyState& state) override;
   RigidBodyState state(int vehicle) const override;
-  void step(std::span<const RotorState> rotors, std::span<const Eigen::Vector3d> wind_W, double dt_s) override;
+  void step(std::span<const RotorState> rotors, std::span<const AirOverStep> air, double dt_s) override;
   const std::vector<ContactSample>& touching() const override { return touching_; }
   std::optional<double> cast_ray_m(int vehicle, const Eigen::Vector3d& from_W,
                                    const Eigen::Vector3d& to_W) const override;
+  std::optional<double> height_above_surface_m(int vehicle, const Eigen::Vector3d& p_W,
+                                               double reach_m) const override {
+    return cast_ray_m(vehicle, p_W, p_W - Eigen::Vector3d(0.0, 0.0, reach_m));
+  }
 
  private:
   struct Vehicle {
@@ -112,7 +116,7 @@ class BulletBackend final : public PhysicsBackend {
     int body_id = 0;
     std::unique_ptr<btRigidBody> body;
     RotorState rotors;           // this tick's rotor speeds, linear over the tick
-    Eigen::Vector3d wind_W;      // this tick's air velocity at the vehicle [m/s]
+    AirOverStep air;             // this tick's air (sim.hpp's SimData::air)
     btVector3 p0_W, v0_W, w0_W;  // motion at the start of the tick, for contact speeds
   };
 
@@ -272,7 +276,8 @@ void BulletBackend::apply_wrench(Vehicle& v, double dt_s) const {
   const Eigen::Vector3d w_B = R_WB.transpose() * to_eigen(body.getAngularVelocity());
   const RotorState rotors = rotors_at(v.rotors, substep_offset_s_);
   // Thrust, drag and the rotors' drag torque: the force model without rotor inertia.
-  const BodyWrench wrench = body_wrench(v.airframe_without_rotor_inertia, R_WB, v_W, w_B, rotors, v.wind_W);
+  const BodyWrench wrench = body_wrench(v.airframe_without_rotor_inertia, R_WB, v_W, w_B, rotors,
+                                        v.air.at(to_eigen(X_WB.getOrigin()), substep_offset_s_));
   const Eigen::Vector3d tau_W_Nm = R_WB * wrench.tau_B_Nm + rotor_momentum_torque_W(v, R_WB, w_B, wrench, dt_s);
   // Bullet clears forces only once per stepSimulation: start each internal step from
   // gravity alone, so that the wrench is never accumulated twice.
@@ -310,11 +315,11 @@ Eigen::Vector3d BulletBackend::rotor_momentum_torque_W(const Vehicle& v, const E
   return -(h1 * z1_W - h0 * R_WB.col(2)) / dt_s;
 }
 
-void BulletBackend::step(std::span<const RotorState> rotors, std::span<const Eigen::Vector3d> wind_W, double dt_s) {
+void BulletBackend::step(std::span<const RotorState> rotors, std::span<const AirOverStep> air, double dt_s) {
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     Vehicle& v = vehicles_[i];
     v.rotors = rotors[i];
-    v.wind_W = wind_W[i];
+    v.air = air[i];
     v.p0_W = v.body->getCenterOfMassPosition();
     v.v0_W = v.body->getLinearVelocity();
     v.w0_W = v.body->getAngularVelocity();

@@ -18,6 +18,7 @@ constexpr double kMaxPhysicsRate_hz = 1e6;
 constexpr double kMaxMeshScale = 1e6;
 // Beyond 2^53 ticks, tick * dt no longer tells consecutive ticks apart.
 constexpr double kMaxTicks = 9007199254740992.0;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 std::string number(double v) {
   std::ostringstream out;
@@ -157,6 +158,8 @@ void validate_config(const SimConfig& c) {
     }
   }
   validate(c.downwash);
+  validate(c.wind);
+  validate(c.ground_effect);
 }
 
 // Vehicles that start inside each other are not a start.
@@ -325,9 +328,10 @@ void check_divergence(const SimModel& m, SimData& d, int vehicle) {
   d.status = {StopReason::diverged, d.t_s, why.str()};
 }
 
-// Each vehicle's wake from its state and rotor speeds at the tick's start, and the wind
-// at each vehicle: the sum of the others' wakes at its centre of mass, O(n^2) pairs of
-// which most end at one dot product (beside or above the source, or beyond its range).
+// Each vehicle's wake from its state and rotor speeds at the tick's start, and the sum
+// of the others' wakes at each vehicle's centre of mass, added to its held wind: O(n^2)
+// pairs of which most end at one dot product (beside or above the source, or beyond its
+// range).
 void blow_wakes(const SimModel& m, SimData& d) {
   const std::size_t n = m.vehicles.size();
   for (std::size_t v = 0; v < n; ++v) {
@@ -337,11 +341,54 @@ void blow_wakes(const SimModel& m, SimData& d) {
                             a.thrust_coeff_N_s2 * w.squaredNorm(), a.rotor_radius_m};
   }
   for (std::size_t v = 0; v < n; ++v) {
-    Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
     for (std::size_t source = 0; source < n; ++source) {
-      if (source != v) wind_W += wake_velocity_W(m.config.downwash, d.wakes[source], d.state[v].p_W);
+      if (source != v) d.air[v].held.wind_W += wake_velocity_W(m.config.downwash, d.wakes[source], d.state[v].p_W);
     }
-    d.wind_W_m_s[v] = wind_W;
+  }
+}
+
+std::array<double, 5> five_deviates(NormalRng& rng) {
+  std::array<double, 5> n{};
+  for (double& x : n) x = rng();
+  return n;
+}
+
+// Each rotor's ground effect from the height of its hub above whatever is below it.
+RotorVector ground_effect_ratios(const SimModel& m, const SimData& d, int vehicle) {
+  const auto i = static_cast<std::size_t>(vehicle);
+  const AirframeParams& a = m.config.vehicles[i].airframe;
+  const GroundEffectParams& g = m.config.ground_effect;
+  const double reach_m = g.max_height_ratio * a.rotor_radius_m;
+  RotorVector ratio;
+  for (int r = 0; r < 4; ++r) {
+    const Eigen::Vector3d hub_W = d.state[i].p_W + d.state[i].q_WB * rotor_position_B_m(a, r + 1);
+    const std::optional<double> z_m = d.physics->height_above_surface_m(vehicle, hub_W, reach_m);
+    ratio[r] = ground_effect_ratio(g, a.rotor_radius_m, z_m.value_or(kInfinity));
+  }
+  return ratio;
+}
+
+bool air_moves(const SimModel& m) {
+  return m.config.wind.any() || (m.vehicle_count() > 1 && m.config.downwash.enabled) || m.config.ground_effect.enabled;
+}
+
+// The air each vehicle flies through over the coming tick, from the state at its start:
+// the others' wakes, its turbulence (advancing its filters), its ground effect, and the
+// wind field the backend evaluates.
+void update_air(const SimModel& m, SimData& d) {
+  const SimConfig& c = m.config;
+  const std::size_t n = m.vehicles.size();
+  for (std::size_t v = 0; v < n; ++v) d.air[v] = AirOverStep{{}, c.wind.any() ? &c.wind : nullptr, d.t_s};
+  if (n > 1 && c.downwash.enabled) blow_wakes(m, d);
+  for (std::size_t v = 0; v < n; ++v) {
+    AirAtBody& held = d.air[v].held;
+    if (c.wind.turbulence.enabled) {
+      TurbulenceState& t = d.turbulence[v];
+      held.wind_W += sample_turbulence_W(c.wind, t.filters, d.state[v].p_W, d.state[v].v_W, d.t_s, m.dt_s,
+                                         five_deviates(t.rng));
+    }
+    if (c.ground_effect.enabled) held.thrust_ratio = ground_effect_ratios(m, d, static_cast<int>(v));
+    d.wind_W_m_s[v] = d.air[v].at(d.state[v].p_W, 0.0).wind_W;
   }
 }
 
@@ -381,7 +428,7 @@ std::vector<InitialCondition> initial_conditions(const SimModel& m, const ResetO
 }
 
 // Everything but the physics back to t = 0 at these initial conditions.
-void restart(SimData& d, const std::vector<InitialCondition>& initial, std::uint64_t seed) {
+void restart(const SimModel& m, SimData& d, const std::vector<InitialCondition>& initial, std::uint64_t seed) {
   d.tick = 0;
   d.t_s = 0.0;
   d.status = {};
@@ -401,13 +448,24 @@ void restart(SimData& d, const std::vector<InitialCondition>& initial, std::uint
   d.reference.assign(n, Reference{});
   d.sensors.assign(n, SensorReadings{});
   d.rotors.assign(n, RotorState{});
+  d.air.assign(n, AirOverStep{});
   d.wind_W_m_s.assign(n, Eigen::Vector3d::Zero());
   d.wakes.assign(n, WakeSource{});
+  d.turbulence.clear();
+  for (std::size_t v = 0; v < n && m.config.wind.turbulence.enabled; ++v) {
+    // Stationary from t = 0, at the time scales of the initial state.
+    TurbulenceState& t = d.turbulence.emplace_back(seed, static_cast<int>(v));
+    const RigidBodyState& s = d.state[v];
+    t.filters = stationary_dryden(dryden_time_scales_s(m.config.wind, s.p_W, s.v_W, 0.0), five_deviates(t.rng));
+  }
   d.contacts.clear();
   d.previous_contacts.clear();
 }
 
 }  // namespace
+
+TurbulenceState::TurbulenceState(std::uint64_t seed, int vehicle)
+    : rng(splitmix64(seed, (std::uint64_t{1} << 40) + static_cast<std::uint64_t>(vehicle))) {}
 
 const std::string& SimModel::body_name(int id) const {
   static const std::string ground = kGroundName;
@@ -421,6 +479,7 @@ SimModel make_model(const SimConfig& config) {
   validate_config(config);
   SimModel m;
   m.config = config;
+  m.config.wind.ground_height_m = config.world.ground.height_m;
   for (VehicleConfig& v : m.config.vehicles) v.initial.state.q_WB.normalize();
   m.dt_s = 1.0 / config.physics_rate_hz;
   m.control_period_ticks = period_ticks(config.physics_rate_hz, config.control_rate_hz, "control_rate_hz");
@@ -443,7 +502,7 @@ std::int64_t ticks_in(const SimModel& model, double duration_s) {
 }
 
 SimData::SimData(const SimModel& model) : physics(make_backend(model)) {
-  restart(*this, initial_conditions(model, {}), model.config.seed);
+  restart(model, *this, initial_conditions(model, {}), model.config.seed);
 }
 
 SimData::SimData(SimData&&) noexcept = default;
@@ -452,7 +511,7 @@ SimData::~SimData() = default;
 
 void reset(const SimModel& m, SimData& d, const ResetOptions& options) {
   const std::vector<InitialCondition> initial = initial_conditions(m, options);
-  restart(d, initial, options.seed.value_or(m.config.seed));
+  restart(m, d, initial, options.seed.value_or(m.config.seed));
   d.physics->reset(d.state);
   d.observers.restart(m, d);
 }
@@ -499,8 +558,8 @@ void act(const SimModel& m, SimData& d) {
     d.rotors[v] = RotorState{d.w_rad_s[v], motor.wdot_rad_s2};
     d.w_rad_s[v] = motor.w_rad_s;
   }
-  if (n > 1 && m.config.downwash.enabled) blow_wakes(m, d);
-  d.physics->step(d.rotors, d.wind_W_m_s, m.dt_s);
+  if (air_moves(m)) update_air(m, d);
+  d.physics->step(d.rotors, d.air, m.dt_s);
   for (std::size_t v = 0; v < n; ++v) {
     const Eigen::Vector3d v_before_W = d.state[v].v_W;
     d.state[v] = d.physics->state(static_cast<int>(v));

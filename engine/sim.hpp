@@ -27,10 +27,12 @@
 #include "quadsim/controllers/interface.hpp"
 #include "quadsim/engine/contact.hpp"
 #include "quadsim/engine/observer.hpp"
+#include "quadsim/engine/random.hpp"
 #include "quadsim/engine/sensors.hpp"
 #include "quadsim/models/airframe.hpp"
 #include "quadsim/models/downwash.hpp"
 #include "quadsim/models/force_model.hpp"
+#include "quadsim/models/ground_effect.hpp"
 #include "quadsim/models/mixer.hpp"
 #include "quadsim/models/rigid_body.hpp"
 #include "quadsim/world/mesh.hpp"
@@ -67,10 +69,12 @@ struct SimConfig {
   WorldDesc world;                         // shared by every vehicle
   std::vector<VehicleConfig> vehicles{1};  // at least one; names unique, and not an obstacle's
   DownwashParams downwash;                 // each vehicle's wake on the others (models/downwash.hpp)
+  WindParams wind;                         // the air's own motion (models/wind.hpp); make_model sets its ground_height_m
+  GroundEffectParams ground_effect;        // per rotor, above the ground and the obstacles (models/ground_effect.hpp)
   Backend backend = Backend::bullet;
   double physics_rate_hz = 1000.0;  // fixed step 1/rate, at most 1 MHz [Hz]
   double control_rate_hz = 500.0;   // input.hpp's closed loop; must divide the physics rate [Hz]
-  std::uint64_t seed = 1;           // sensor noise
+  std::uint64_t seed = 1;           // sensor noise and turbulence
   bool stop_on_first_contact = false;
   DivergenceLimits limits;
 };
@@ -127,6 +131,14 @@ struct RunStatus {
 
 class PhysicsBackend;  // engine-internal
 
+// A vehicle's Dryden filters and their noise stream (splitmix64(seed, 2^40 + vehicle),
+// apart from the sensors' streams 3 vehicle + 0..2).
+struct TurbulenceState {
+  TurbulenceState(std::uint64_t seed, int vehicle);
+  NormalRng rng;
+  DrydenState filters;
+};
+
 struct SimData {
   // At t = 0 in the model's initial condition (see reset).
   explicit SimData(const SimModel& model);
@@ -143,8 +155,13 @@ struct SimData {
   std::vector<Eigen::Vector3d> a_W_m_s2;  // (v(t) - v(t - dt)) / dt; zero at t = 0 [m/s^2]
   std::vector<RotorVector> w_rad_s;       // rotor speeds now [rad/s]
   std::vector<RotorState> rotors;         // over the last tick: speeds at its start, and their slope
-  std::vector<Eigen::Vector3d> wind_W_m_s;  // the air's velocity at the vehicle over the last tick [m/s]
+  // The air over the last tick: the part held over it (turbulence, the others' wakes, the
+  // ground effect) and the wind field from its start; and the air's velocity at the
+  // vehicle at its start, all parts together [m/s].
+  std::vector<AirOverStep> air;
+  std::vector<Eigen::Vector3d> wind_W_m_s;
   std::vector<WakeSource> wakes;            // the vehicle's wake over the last tick (SimConfig::downwash)
+  std::vector<TurbulenceState> turbulence;  // with SimConfig::wind.turbulence
   std::vector<SensorReadings> sensors;
   std::vector<SensorState> sensor_state;
 
@@ -162,7 +179,7 @@ struct SimData {
 };
 
 struct ResetOptions {
-  std::optional<std::uint64_t> seed = {};      // sensor noise; default: the model's
+  std::optional<std::uint64_t> seed = {};      // sensor noise and turbulence; default: the model's
   std::vector<InitialCondition> initial = {};  // one per vehicle; empty: the model's
 };
 

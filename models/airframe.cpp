@@ -11,10 +11,10 @@ AirframeParams luukkonen2011() { return AirframeParams{}; }
 
 namespace {
 
-enum class Bound { Positive, NonNegative };
+enum class Bound { Positive, NonNegative, Finite };
 
 void require(double value, const char* field, Bound bound) {
-  const bool ok = std::isfinite(value) && (bound == Bound::Positive ? value > 0.0 : value >= 0.0);
+  const bool ok = std::isfinite(value) && (bound == Bound::Finite || (bound == Bound::Positive ? value > 0.0 : value >= 0.0));
   if (ok) return;
   std::ostringstream why;
   if (!std::isfinite(value)) {
@@ -35,6 +35,8 @@ void validate(const AirframeParams& p) {
   require(p.drag_torque_coeff_Nm_s2, "drag_torque_coeff_Nm_s2", Bound::NonNegative);
   require(p.rotor_inertia_kg_m2, "rotor_inertia_kg_m2", Bound::NonNegative);
   require(p.rotor_radius_m, "rotor_radius_m", Bound::Positive);
+  require(p.rotor_height_m, "rotor_height_m", Bound::Finite);
+  require(p.rotor_drag_coeff_kg, "rotor_drag_coeff_kg", Bound::NonNegative);
   const char* inertia_names[3] = {"inertia_kg_m2.xx", "inertia_kg_m2.yy", "inertia_kg_m2.zz"};
   const char* drag_names[3] = {"linear_drag_kg_s.x", "linear_drag_kg_s.y", "linear_drag_kg_s.z"};
   for (int i = 0; i < 3; ++i) {
@@ -59,6 +61,13 @@ void validate(const AirframeParams& p) {
     why << "must be < 1 (got " << p.motor.idle_throttle << ")";
     throw ConfigError("airframe.motor.idle_throttle", why.str());
   }
+}
+
+Eigen::Vector3d rotor_position_B_m(const AirframeParams& p, int rotor) {
+  // Rotors 1..4 on +x, -y, -x, +y.
+  static constexpr double kArm[4][2] = {{1.0, 0.0}, {0.0, -1.0}, {-1.0, 0.0}, {0.0, 1.0}};
+  const auto i = static_cast<std::size_t>(rotor - 1);
+  return {p.arm_length_m * kArm[i][0], p.arm_length_m * kArm[i][1], p.rotor_height_m};
 }
 
 double hover_rotor_speed_rad_s(const AirframeParams& p, double gravity_m_s2) {

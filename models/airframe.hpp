@@ -22,6 +22,10 @@ struct AirframeParams {
   double drag_torque_coeff_Nm_s2 = 1.140e-7;                    // b: tau_i = b w_i^2 [N m s^2]
   double rotor_inertia_kg_m2 = 3.357e-5;                        // I_m, one rotor about its axis [kg m^2]
   double rotor_radius_m = 0.12;                                 // R, the rotor discs of the default mesh [m]
+  double rotor_height_m = 0.035;                                // the rotor discs' height above the centre of mass, along z_B [m]
+  // k_d: rotor i's in-plane drag f_i = -k_d w_i v_perp,i (the blade flapping and induced
+  // drag of RotorS and RotorPy); 0, the default, leaves it out [N / (rad/s m/s) = kg]
+  double rotor_drag_coeff_kg = 0.0;
   Eigen::Vector3d inertia_kg_m2{4.856e-3, 4.856e-3, 8.801e-3};  // diag(Ixx, Iyy, Izz) [kg m^2]
   Eigen::Vector3d linear_drag_kg_s{0.25, 0.25, 0.25};           // D_x, D_y, D_z, inertial frame [kg/s]
   MotorParams motor;
@@ -33,6 +37,10 @@ AirframeParams luukkonen2011();
 // Throws ConfigError (models/config_error.hpp) naming the first non-physical field and its value,
 // e.g. "airframe.mass_kg must be > 0 (got -1)".
 void validate(const AirframeParams& params);
+
+// Rotor i's hub (1..4) in the body frame: l along its arm (docs/conventions.md), at the
+// rotor discs' height [m].
+Eigen::Vector3d rotor_position_B_m(const AirframeParams& params, int rotor);
 
 // Rotor speed at which the four rotors together carry the weight: sqrt(m g / 4k) [rad/s].
 double hover_rotor_speed_rad_s(const AirframeParams& params, double gravity_m_s2);

@@ -66,7 +66,7 @@ StateVector derivative(const AirframeParams& p, const Eigen::Vector3d& g_W, cons
   const Eigen::Matrix3d W = euler_rates_to_body_rates(eta);
   // The paper's model: still air.
   const BodyWrench wrench =
-      body_wrench(p, rotation_from_euler(eta), x.segment<3>(3), W * eta_dot, rotors, Eigen::Vector3d::Zero());
+      body_wrench(p, rotation_from_euler(eta), x.segment<3>(3), W * eta_dot, rotors, AirAtBody{});
 
   const Eigen::Vector3d generalized_torque = W.transpose() * wrench.tau_B_Nm;
   StateVector dx;

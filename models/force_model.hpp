@@ -10,6 +10,7 @@
 
 #include "quadsim/models/airframe.hpp"
 #include "quadsim/models/mixer.hpp"
+#include "quadsim/models/wind.hpp"
 
 namespace quadsim {
 
@@ -23,6 +24,26 @@ struct BodyWrench {
   Eigen::Vector3d tau_B_Nm = Eigen::Vector3d::Zero();  // torque about the centre of mass, body frame [N m]
 };
 
+// The air around a vehicle, as the force model sees it.
+struct AirAtBody {
+  Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();  // the air's velocity at the centre of mass [m/s]
+  RotorVector thrust_ratio = RotorVector::Ones();     // ground effect, T_IGE / T_OGE per rotor [-]
+};
+
+// The air over one step from t0: a part held over the step (turbulence, other vehicles'
+// wakes, the ground effect: sampled at its start) plus the deterministic field
+// (models/wind.hpp), evaluated where and when an integrator asks.
+struct AirOverStep {
+  AirAtBody held;
+  const WindParams* field = nullptr;  // none: the held part only
+  double t0_s = 0.0;                  // the step's start [s]
+
+  AirAtBody at(const Eigen::Vector3d& p_W_m, double offset_s) const {
+    if (field == nullptr) return held;
+    return {held.wind_W + wind_field_W(*field, p_W_m, t0_s + offset_s), held.thrust_ratio};
+  }
+};
+
 // Rotor state a time offset [s] into a step over which the speeds vary linearly.
 inline RotorState rotors_at(const RotorState& start, double offset_s) {
   return {start.w_rad_s + start.wdot_rad_s2 * offset_s, start.wdot_rad_s2};
@@ -31,15 +52,17 @@ inline RotorState rotors_at(const RotorState& start, double offset_s) {
 // Net rotor angular momentum about +z_B: h = I_m (w1 - w2 + w3 - w4) [kg m^2/s] (E3).
 double rotor_angular_momentum(const AirframeParams& params, const RotorVector& w_rad_s);
 
-// Rotor wrench plus linear drag:
-//   thrust       f = R_WB (0, 0, k sum w_i^2)                     Eq. (8)
-//   roll, pitch  tau_xy from the allocation matrix                 Eq. (9), E7
+// Rotor wrench plus drag, with T_i = k w_i^2 c_i (c_i the ground effect's thrust_ratio):
+//   thrust       f = R_WB (0, 0, sum T_i)                          Eq. (8)
+//   roll, pitch  tau_x = l (T_4 - T_2), tau_y = l (T_3 - T_1)       Eq. (9), E7
 //   yaw          sum -spin_i b w_i^2  - dh/dt                       Eq. (7), (9)
 //   precession   -w_B x (h e_z)                                     E3
 //   drag         -D (v_W - wind_W), inertial frame                  Eq. (31), E6
-// wind_W is the air's velocity at the vehicle [m/s] (another vehicle's wake,
-// models/downwash.hpp); the paper's model is still air, wind_W = 0.
+//   rotor drag   f_i = -k_d w_i v_perp,i at hub r_i, torque r_i x f_i (RotorS, RotorPy)
+// where v_perp,i is the in-plane part of the air-relative hub velocity
+// R_WB^T (v_W - wind_W) + w_B x r_i. The paper's model is still air, no ground effect
+// and k_d = 0: AirAtBody{}.
 BodyWrench body_wrench(const AirframeParams& params, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& v_W,
-                       const Eigen::Vector3d& w_B, const RotorState& rotors, const Eigen::Vector3d& wind_W);
+                       const Eigen::Vector3d& w_B, const RotorState& rotors, const AirAtBody& air);
 
 }  // namespace quadsim

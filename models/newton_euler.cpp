@@ -20,13 +20,13 @@ RigidBodyState unpack(const StateVector& x) {
 }
 
 StateVector derivative(const AirframeParams& p, const Eigen::Vector3d& g_W, const StateVector& x,
-                       const RotorState& rotors, const Eigen::Vector3d& wind_W) {
+                       const RotorState& rotors, const AirAtBody& air) {
   const Eigen::Vector3d v_W = x.segment<3>(3);
   // The quaternion is not renormalised inside a step; toRotationMatrix assumes unit norm,
   // and the drift within one step is O(dt^5).
   const Eigen::Quaterniond q_WB(x[6], x[7], x[8], x[9]);
   const Eigen::Vector3d w_B = x.segment<3>(10);
-  const BodyWrench wrench = body_wrench(p, q_WB.toRotationMatrix(), v_W, w_B, rotors, wind_W);
+  const BodyWrench wrench = body_wrench(p, q_WB.toRotationMatrix(), v_W, w_B, rotors, air);
 
   const Eigen::Vector3d& I = p.inertia_kg_m2;
   const Eigen::Vector3d Iw = I.cwiseProduct(w_B);
@@ -46,9 +46,9 @@ StateVector derivative(const AirframeParams& p, const Eigen::Vector3d& g_W, cons
 }
 
 RigidBodyState step(const AirframeParams& p, const Eigen::Vector3d& g_W, const RigidBodyState& s,
-                    const RotorState& rotors, double dt, const Eigen::Vector3d& wind_W) {
+                    const RotorState& rotors, double dt, const AirOverStep& air) {
   const auto f = [&](double offset_s, const StateVector& x) {
-    return derivative(p, g_W, x, rotors_at(rotors, offset_s), wind_W);
+    return derivative(p, g_W, x, rotors_at(rotors, offset_s), air.at(x.segment<3>(0), offset_s));
   };
   RigidBodyState next = unpack(rk4_step(f, pack(s), dt));
   next.q_WB.normalize();

@@ -19,15 +19,16 @@ using StateVector = Eigen::Matrix<double, 13, 1>;
 StateVector pack(const RigidBodyState& x);
 RigidBodyState unpack(const StateVector& x);
 
-// d/dt of the state for the given rotor speeds and accelerations, in air moving at
-// wind_W [m/s] (force_model.hpp).
+// d/dt of the state for the given rotor speeds and accelerations, in the given air
+// (force_model.hpp).
 StateVector derivative(const AirframeParams& params, const Eigen::Vector3d& g_W, const StateVector& x,
-                       const RotorState& rotors, const Eigen::Vector3d& wind_W);
+                       const RotorState& rotors, const AirAtBody& air);
 
 // One RK4 step of dt [s]. Over the step the rotor speeds vary linearly,
 // w(s) = rotors.w + rotors.wdot * s, as the motor model's secant says. The quaternion
-// is renormalised after the step. The wind is constant over the step.
+// is renormalised after the step. Each stage evaluates the air's deterministic field at
+// its own position and time; the held part is constant over the step.
 RigidBodyState step(const AirframeParams& params, const Eigen::Vector3d& g_W, const RigidBodyState& x,
-                    const RotorState& rotors, double dt, const Eigen::Vector3d& wind_W);
+                    const RotorState& rotors, double dt, const AirOverStep& air);
 
 }  // namespace quadsim::newton_euler

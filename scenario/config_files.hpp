@@ -10,6 +10,7 @@
 #include "quadsim/controllers/fuzzy_controller.hpp"
 #include "quadsim/controllers/pd.hpp"
 #include "quadsim/controllers/reference.hpp"
+#include "quadsim/models/wind.hpp"
 #include "quadsim/render/camera.hpp"
 #include "quadsim/scenario/error.hpp"
 
@@ -30,6 +31,13 @@ FuzzyConfig load_fuzzy_config(const std::filesystem::path& file, const AirframeP
 // terms must appear exactly once. Errors are at the field's line and column.
 std::vector<FuzzyRule> load_rule_table(const std::filesystem::path& file, const FuzzyInput& error_input,
                                        const FuzzyInput& rate_input);
+
+// A wind table (world.wind.table.file, docs/scenarios.md):
+//   # comment lines and blank lines are ignored
+//   t,wx,wy,wz                         <- the header, as written
+//   0,0,0,0                            <- t [s], then the wind in the world frame [m/s]
+// Times strictly increase; errors are at the field's line and column.
+std::vector<WindRow> load_wind_table(const std::filesystem::path& file);
 
 // A reference (the `reference:` format of docs/scenarios.md) on its own, from a file or
 // from YAML text that `source` names in messages.

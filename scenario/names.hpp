@@ -53,6 +53,14 @@ struct EnumNames<StopReason> {
   static constexpr std::array<std::string_view, 5> names{"none", "duration", "stop_requested", "contact", "diverged"};
 };
 template <>
+struct EnumNames<ShearLaw> {
+  static constexpr std::array<std::string_view, 3> names{"none", "power", "log"};
+};
+template <>
+struct EnumNames<TurbulenceIntensity> {
+  static constexpr std::array<std::string_view, 3> names{"light", "moderate", "severe"};
+};
+template <>
 struct EnumNames<Outcome> {
   static constexpr std::array<std::string_view, 4> names{"ok", "failed_expectations", "diverged", "interrupted"};
 };

@@ -51,6 +51,8 @@ const Keys kAirframeKeys{"preset",
                          "drag_torque_coeff_Nm_s2",
                          "rotor_inertia_kg_m2",
                          "rotor_radius_m",
+                         "rotor_height_m",
+                         "rotor_drag_coeff_kg",
                          "inertia_kg_m2",
                          "linear_drag_kg_s",
                          "motor"};
@@ -70,6 +72,8 @@ AirframeParams read_airframe(const Value& v) {
   a.drag_torque_coeff_Nm_s2 = m.number("drag_torque_coeff_Nm_s2", a.drag_torque_coeff_Nm_s2);
   a.rotor_inertia_kg_m2 = m.number("rotor_inertia_kg_m2", a.rotor_inertia_kg_m2);
   a.rotor_radius_m = m.number("rotor_radius_m", a.rotor_radius_m);
+  a.rotor_height_m = m.number("rotor_height_m", a.rotor_height_m);
+  a.rotor_drag_coeff_kg = m.number("rotor_drag_coeff_kg", a.rotor_drag_coeff_kg);
   a.inertia_kg_m2 = m.vector3("inertia_kg_m2", a.inertia_kg_m2);
   a.linear_drag_kg_s = m.vector3("linear_drag_kg_s", a.linear_drag_kg_s);
   const Map motor = m.map("motor", {"w_max_rad_s", "time_constant_s", "idle_throttle"});
@@ -153,11 +157,98 @@ DownwashParams read_downwash(const Map& world) {
   return d;
 }
 
-// The world, and the downwash between the vehicles in it.
+Keys shear_keys(std::string_view law) {
+  if (law == "power") return {"law", "exponent", "reference_height_m"};
+  if (law == "log") return {"law", "roughness_m", "reference_height_m"};
+  return {"law"};
+}
+
+WindShear read_shear(const Map& wind) {
+  WindShear s;
+  if (!wind.has("shear")) return s;
+  const auto& laws = EnumNames<ShearLaw>::names;
+  std::string law;
+  const Map m = tagged_map(wind.at("shear"), "law", Keys(laws.begin(), laws.end()), shear_keys, law);
+  s.law = enum_named<ShearLaw>(law);
+  s.reference_height_m = m.number("reference_height_m", s.reference_height_m, kPositive);
+  s.exponent = m.number("exponent", s.exponent, Range{0.0, 1.0});
+  s.roughness_m = m.number("roughness_m", s.roughness_m, kPositive);
+  return s;
+}
+
+// Inline rows [t_s, wx, wy, wz], or {file: a CSV table}.
+std::vector<WindRow> read_wind_table(const Map& wind) {
+  const Value v = wind.at("table");
+  if (!v.present()) return {};
+  if (v.is_map()) return load_wind_table(Map(v, {"file"}).require("file").existing_file());
+  if (!v.is_sequence() || v.size() == 0) {
+    v.fail(in_quotes(v.path()) + " must be a list of [t_s, wx, wy, wz] rows or {file: CSV}");
+  }
+  std::vector<WindRow> rows;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Value row = v.element(i);
+    const std::vector<double> r = row.numbers(4);
+    if (!rows.empty() && !(r[0] > rows.back().t_s)) row.fail(in_quotes(row.path()) + ": times must increase");
+    rows.push_back({r[0], Eigen::Vector3d(r[1], r[2], r[3])});
+  }
+  return rows;
+}
+
+DiscreteGust read_gust(const Value& v) {
+  const Map m(v, {"amplitude_m_s", "length_m", "start_s", "speed_m_s"});
+  DiscreteGust g;
+  g.amplitude_W_m_s = m.require("amplitude_m_s").vector3();
+  g.length_m = m.require("length_m").vector3(kPositive);
+  g.start_s = m.vector3("start_s", g.start_s);
+  g.speed_m_s = m.required_number("speed_m_s", kPositive);
+  return g;
+}
+
+DrydenParams read_turbulence(const Map& wind) {
+  DrydenParams d;
+  if (!wind.has("turbulence")) return d;
+  const Map m = wind.map("turbulence", {"intensity", "w20_m_s", "airspeed_floor_m_s"});
+  d.enabled = true;
+  if (m.has("intensity") == m.has("w20_m_s")) {
+    m.value().fail(in_quotes(m.path()) + " needs one of 'intensity' (light, moderate, severe) and 'w20_m_s'");
+  }
+  d.w20_m_s = m.has("w20_m_s") ? m.required_number("w20_m_s", kNonNegative)
+                               : w20_m_s(read_enum<TurbulenceIntensity>(m.at("intensity")));
+  d.airspeed_floor_m_s = m.number("airspeed_floor_m_s", d.airspeed_floor_m_s, kPositive);
+  return d;
+}
+
+WindParams read_wind(const Map& world) {
+  WindParams w;
+  const Map m = world.map("wind", {"mean_W_m_s", "shear", "table", "gusts", "turbulence"});
+  w.mean_W_m_s = m.vector3("mean_W_m_s", w.mean_W_m_s);
+  w.shear = read_shear(m);
+  w.table = read_wind_table(m);
+  if (m.has("gusts")) {
+    const Value list = m.at("gusts");
+    if (!list.is_sequence()) list.fail(in_quotes(list.path()) + " must be a list");
+    for (std::size_t i = 0; i < list.size(); ++i) w.gusts.push_back(read_gust(list.element(i)));
+  }
+  w.turbulence = read_turbulence(m);
+  return w;
+}
+
+GroundEffectParams read_ground_effect(const Map& world) {
+  GroundEffectParams g;
+  const Map m = world.map("ground_effect", {"enabled", "min_height_ratio", "max_height_ratio"});
+  g.enabled = m.boolean("enabled", g.enabled);
+  g.min_height_ratio = m.number("min_height_ratio", g.min_height_ratio, Range{0.3, kInf});
+  g.max_height_ratio = m.number("max_height_ratio", g.max_height_ratio, kPositive);
+  return g;
+}
+
+// The world, the downwash between the vehicles in it, its wind and its ground effect.
 void read_world(const Map& root, ReadContext& ctx, SimConfig& c) {
   WorldDesc& w = c.world;
-  const Map m = root.map("world", {"g_W_m_s2", "ground", "obstacles", "downwash"});
+  const Map m = root.map("world", {"g_W_m_s2", "ground", "obstacles", "downwash", "wind", "ground_effect"});
   c.downwash = read_downwash(m);
+  c.wind = read_wind(m);
+  c.ground_effect = read_ground_effect(m);
   w.g_W_m_s2 = m.vector3("g_W_m_s2", w.g_W_m_s2);
   const Map g = m.map("ground", {"enabled", "height_m", "half_size_m", "material"});
   w.ground.enabled = g.boolean("enabled", w.ground.enabled);

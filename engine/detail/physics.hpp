@@ -33,15 +33,20 @@ class PhysicsBackend {
   virtual void reset(std::span<const RigidBodyState> states) = 0;
   virtual void set_state(int vehicle, const RigidBodyState& state) = 0;
   virtual RigidBodyState state(int vehicle) const = 0;
-  // Advances dt_s with each vehicle's rotor speeds varying linearly over the step, in air
-  // moving at its wind_W (constant over the step); the wrench is the force model's,
-  // evaluated by the backend on its own state.
-  virtual void step(std::span<const RotorState> rotors, std::span<const Eigen::Vector3d> wind_W, double dt_s) = 0;
+  // Advances dt_s with each vehicle's rotor speeds varying linearly over the step, in its
+  // air (the held part constant over the step, the field where the backend evaluates the
+  // force model); the wrench is the force model's, evaluated by the backend on its own state.
+  virtual void step(std::span<const RotorState> rotors, std::span<const AirOverStep> air, double dt_s) = 0;
   // Pairs touching in the last step, ordered by vehicle, then other_id.
   virtual const std::vector<ContactSample>& touching() const = 0;
   // Distance [m] along the segment to the first body hit, ignoring the vehicle itself.
   virtual std::optional<double> cast_ray_m(int vehicle, const Eigen::Vector3d& from_W,
                                            const Eigen::Vector3d& to_W) const = 0;
+  // The height [m] of p_W above the first surface straight below it, within reach_m,
+  // ignoring the vehicle itself: the ground and the obstacles on Bullet, the flat ground
+  // (if enabled) on the analytical backend.
+  virtual std::optional<double> height_above_surface_m(int vehicle, const Eigen::Vector3d& p_W,
+                                                       double reach_m) const = 0;
 };
 
 std::unique_ptr<PhysicsBackend> make_bullet_backend(const SimModel& model);

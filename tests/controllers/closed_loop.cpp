@@ -46,7 +46,7 @@ FlightLog fly(const AirframeParams& af, const RigidBodyState& initial, const Ref
               const Controller& controller, const LoopTiming& timing) {
   return fly(af, initial, reference, controller, timing,
              [](const AirframeParams& p, const Eigen::Vector3d& g_W, const RigidBodyState& s, const RotorState& rotors,
-                double dt_s) { return newton_euler::step(p, g_W, s, rotors, dt_s, Eigen::Vector3d::Zero()); });
+                double dt_s) { return newton_euler::step(p, g_W, s, rotors, dt_s, AirOverStep{}); });
 }
 
 namespace {

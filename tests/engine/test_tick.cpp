@@ -265,7 +265,7 @@ void expect_table_followed_exactly(double physics_rate_hz) {
     const RotorVector slope = (to.w_rad_s - from.w_rad_s) / (to.t_s - from.t_s);
     return [&, slope, from](double t, const State& x) {
       return newton_euler::derivative(a, c.world.g_W_m_s2, x, RotorState{from.w_rad_s + slope * (t - from.t_s), slope},
-                                       Eigen::Vector3d::Zero());
+                                       AirAtBody{});
     };
   };
   State x = newton_euler::pack(test::vehicle(c).initial.state);

@@ -39,7 +39,7 @@ template <class Observer>
 RigidBodyState fly_newton_euler(const AirframeParams& p, const Eigen::Vector3d& g_W, RigidBodyState s,
                                 const RotorProfile& rotors, double dt, int n, Observer observe) {
   for (int i = 0; i < n; ++i) {
-    s = newton_euler::step(p, g_W, s, rotors(i * dt), dt, Eigen::Vector3d::Zero());
+    s = newton_euler::step(p, g_W, s, rotors(i * dt), dt, AirOverStep{});
     observe((i + 1) * dt, s);
   }
   return s;

@@ -57,7 +57,7 @@ TEST(Mixer, AgreesWithForceModel) {
   p.rotor_inertia_kg_m2 = 0.0;
   const BodyWrench wrench =
       body_wrench(p, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), rotors,
-                  Eigen::Vector3d::Zero());
+                  AirAtBody{});
   EXPECT_NEAR(wrench.f_W_N.z(), U[0], 1e-12);
   EXPECT_LT((wrench.tau_B_Nm - U.tail<3>()).cwiseAbs().maxCoeff(), 1e-14);
 }

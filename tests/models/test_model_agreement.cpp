@@ -38,7 +38,7 @@ Deviation newton_euler_vs_euler_lagrange(const RigidBodyState& start) {
   euler_lagrange::StateVector el = euler_lagrange::from_rigid_body(start);
   Deviation worst;
   for (int i = 0; i < 5000; ++i) {
-    ne = newton_euler::step(p, kGravity_W, ne, rotors, 1e-3, Eigen::Vector3d::Zero());
+    ne = newton_euler::step(p, kGravity_W, ne, rotors, 1e-3, AirOverStep{});
     el = euler_lagrange::step(p, kGravity_W, el, rotors, 1e-3);
     const RigidBodyState el_rb = euler_lagrange::to_rigid_body(el);
     worst.position_m = std::max(worst.position_m, (ne.p_W - el_rb.p_W).norm());
@@ -132,7 +132,7 @@ ModelError compare_to_nonlinear(double scale, int axis, const Reduced& reduced) 
   Eigen::Vector2d worst = Eigen::Vector2d::Zero(), size = Eigen::Vector2d::Zero();
   const double dt = 1e-3;
   for (int i = 0; i < 500; ++i) {
-    nl = newton_euler::step(p, kGravity_W, nl, rotors, dt, Eigen::Vector3d::Zero());
+    nl = newton_euler::step(p, kGravity_W, nl, rotors, dt, AirOverStep{});
     X = rk4_step([&](double, const PaperStateVector& x) { return PaperStateVector(reduced(x, U, h)); }, X, dt);
     const PaperStateVector X_nl = relative_to_hover(nl);
     for (int block = 0; block < 2; ++block) {
@@ -225,7 +225,7 @@ TEST(HoverLinear, SmallRollAcceleratesTowardMinusY) {
   RigidBodyState s;
   s.q_WB = quaternion_from_euler(EulerAngles(0.01, 0.0, 0.0));
   const RotorState hover{RotorVector::Constant(hover_rotor_speed_rad_s(p, 9.81)), RotorVector::Zero()};
-  const newton_euler::StateVector dx = newton_euler::derivative(p, kGravity_W, newton_euler::pack(s), hover, Eigen::Vector3d::Zero());
+  const newton_euler::StateVector dx = newton_euler::derivative(p, kGravity_W, newton_euler::pack(s), hover, AirAtBody{});
   EXPECT_NEAR(dx[4], -9.81 * std::sin(0.01), 1e-12);
   // E5: the y row of Eq. (30) has -S_phi C_psi, as Eq. (12); the paper's +C_psi S_phi has the wrong sign.
   EXPECT_LT(dx[4], 0.0);

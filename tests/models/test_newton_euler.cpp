@@ -36,7 +36,7 @@ TEST(NewtonEuler, ExactHoverSpeedsGiveNoAcceleration) {
   s.p_W = Eigen::Vector3d(0.0, 0.0, 5.0);
   const newton_euler::StateVector dx =
       newton_euler::derivative(p, kGravity_W, newton_euler::pack(s), RotorState{hover, RotorVector::Zero()},
-                               Eigen::Vector3d::Zero());
+                               AirAtBody{});
   EXPECT_LT(dx.cwiseAbs().maxCoeff(), 1e-12);
   const RigidBodyState end = test::fly_newton_euler(p, kGravity_W, s, test::constant_rotors(hover), 1e-3, 10000);
   EXPECT_LT((end.p_W - s.p_W).norm(), 1e-9);
@@ -130,7 +130,7 @@ double gyro_momentum_drift(bool paper_sign) {
     const RotorState r0 = gyro_profile(i * dt);
     const auto f = [&](double offset, const newton_euler::StateVector& x) {
       const RotorState r = rotors_at(r0, offset);
-      newton_euler::StateVector dx = newton_euler::derivative(p, kNoGravity_W, x, r, Eigen::Vector3d::Zero());
+      newton_euler::StateVector dx = newton_euler::derivative(p, kNoGravity_W, x, r, AirAtBody{});
       if (paper_sign) {
         // Paper: +I_m w_B x e_z w_Gamma with w_Gamma = -h / I_m, i.e. +w x (h e_z): flip ours.
         const Eigen::Vector3d w_B = x.segment<3>(10);

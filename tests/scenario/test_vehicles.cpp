@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <nlohmann/json.hpp>
 
 #include "quadsim/scenario/run.hpp"
 #include "scratch.hpp"
@@ -17,8 +17,10 @@ namespace fs = std::filesystem;
 
 // summary.json without its wall-clock fields, which no two runs share.
 std::string summary_without_timing(const fs::path& file) {
-  const std::string text = test::read_file(file);
-  return std::regex_replace(text, std::regex(R"re("(wall_time_s|real_time_factor)": [^,\n]*)re"), "");
+  nlohmann::json j = nlohmann::json::parse(test::read_file(file));
+  j.erase("wall_time_s");
+  j.erase("real_time_factor");
+  return j.dump(1);
 }
 
 RunReport run_into(const std::string& yaml, const fs::path& out) {
@@ -61,9 +63,11 @@ TEST(Vehicles, EachVehicleHasItsTelemetryAndTheSummaryEveryContactBetweenThem) {
   EXPECT_FALSE(fs::exists(out / "telemetry.csv"));
   const std::string summary = test::read_file(out / "summary.json");
   EXPECT_NE(summary.find(R"("telemetry": "telemetry_blue.csv")"), std::string::npos);
-  const std::regex strike(
-      R"re("inter_vehicle_contacts": \[\s*\{\s*"t_s": [0-9.]+,\s*"phase": "begin",\s*"other": "blue",\s*"part": "rotor_1",)re");
-  EXPECT_TRUE(std::regex_search(summary, strike)) << summary.substr(0, 2000);
+  const nlohmann::json strike = nlohmann::json::parse(summary).at("inter_vehicle_contacts").at(0);
+  EXPECT_GT(strike.at("t_s").get<double>(), 0.0);
+  EXPECT_EQ(strike.at("phase"), "begin");
+  EXPECT_EQ(strike.at("other"), "blue");
+  EXPECT_EQ(strike.at("part"), "rotor_1");
   EXPECT_NE(summary.find(R"("vehicle": "red")"), std::string::npos);
   EXPECT_NE(summary.find(R"("other_part": "rotor_1")"), std::string::npos);
   fs::remove_all(out);
