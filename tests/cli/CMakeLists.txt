@@ -37,6 +37,7 @@ endforeach()
 
 # The swarm scenarios as a suite, the way a CI job would run them.
 add_test(NAME cli.check.swarm COMMAND quadsim check ${SCENARIOS}/swarm)
+add_test(NAME cli.check.wind COMMAND quadsim check ${SCENARIOS}/wind)
 cli_test(check_jobs ${CLI_TESTS}/check_jobs.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/check_jobs ${SCENARIOS}
          ${CLI_DATA}/cli/arch_too_high.yaml ${CLI_DATA}/cli/diverge.yaml)
 cli_test(determinism ${CLI_TESTS}/determinism.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/determinism

@@ -1,0 +1,25 @@
+# The collision suite's platform landing (top at z = 0.5 m) with the ground effect on:
+# over the platform the rotors feel its top, not the ground 0.5 m further down, and the
+# PD needs less rotor speed as it descends onto it.
+name: platform_ground_effect
+duration_s: 12
+initial:
+  p_W_m: [0, 0, 1.2]
+world:
+  obstacles:
+    - {name: platform, shape: box, half_extents_m: [0.5, 0.5, 0.25], p_W_m: [1.5, 0, 0.25]}
+  ground_effect: {enabled: true}
+controller:
+  type: pd
+reference:
+  type: waypoints
+  travel_speed_m_s: 0.5
+  waypoints:
+    - {p_W: [0, 0, 1.2], dwell_s: 0.5}
+    - {p_W: [1.5, 0, 1.2], dwell_s: 2.0}
+    - {p_W: [1.5, 0, 0.5], dwell_s: 0}
+expectations:
+  - collides_with: platform
+  - no_collision: {ignore: [platform]}
+  - max_tilt: {max_deg: 10, after_s: 7.0}
+  - final_position: {p_W_m: [1.5, 0, 0.58], tolerance_m: 0.05}
