@@ -55,8 +55,19 @@ constexpr double kTimeResolution_s = 0.01;
 constexpr double kOvershootResolution_percent = 0.1;
 constexpr double kErrorResolution_m = 1e-3;
 
-enum class Variant { nominal, noise, mass_low, mass_high, analytical };
-constexpr Variant kVariants[] = {Variant::noise, Variant::mass_low, Variant::mass_high, Variant::analytical};
+// Wind: judged from this time on, when every S1-S3 step has settled (within 6 s of steps
+// at 1 s and 3 s); the gust starts then.
+constexpr double kDisturbedFrom_s = 9.0;
+// The wind rows' specifications: what a user flying outdoors needs of a position hold.
+constexpr double kWindSteadyStateError_m = 0.25;  // in 5 m/s constant wind, and 3 m/s after the gust
+constexpr double kGustPeak_m = 0.5;               // the 3 m/s gust's peak deviation
+constexpr double kTurbulenceRms_m = 0.5;          // in moderate turbulence
+constexpr double kTurbulencePeak_m = 1.5;
+
+enum class Variant { nominal, noise, mass_low, mass_high, analytical, wind, turbulence, gust };
+constexpr Variant kVariants[] = {Variant::noise, Variant::mass_low,   Variant::mass_high, Variant::analytical,
+                                 Variant::wind,  Variant::turbulence, Variant::gust};
+bool is_wind(Variant v) { return v == Variant::wind || v == Variant::turbulence || v == Variant::gust; }
 
 struct VariantName {
   const char* label;   // for the report
@@ -75,6 +86,12 @@ VariantName variant_name(Variant v) {
       return {"mass +20 %", "+mass+20"};
     case Variant::analytical:
       return {"analytical backend", "+analytical"};
+    case Variant::wind:
+      return {"wind 5 m/s", "+wind"};
+    case Variant::turbulence:
+      return {"moderate turbulence", "+turbulence"};
+    case Variant::gust:
+      return {"gust 3 m/s", "+gust"};
   }
   return {"?", ""};
 }
@@ -92,6 +109,7 @@ struct CaseMetrics {
   std::optional<StepMetrics> step;  // S1-S3
   TrackingMetrics tracking{};       // after the step (S1-S3), or over [2, 10] s (S4-S6)
   ControlEffort effort{};           // over the same window
+  TrackingMetrics disturbed{};      // S1-S3: from kDisturbedFrom_s on (the wind rows' RMS and peak)
 };
 
 struct StudyRun {
@@ -102,16 +120,52 @@ struct StudyRun {
 
 // --- Building the runs ----------------------------------------------------------------
 
-Expectation robust_steady_state(TrackedSignal signal) {
+Expectation bound_on(TrackedSignal signal, MetricKind metric, double max, double after_s = 0.0) {
   MetricBound bound;
   bound.signal = signal;
-  bound.metric = MetricKind::steady_state_error;
-  bound.max = kRobustSteadyStateError_m;
-  return {bound, "steady_state_error of " + std::string(name_of(signal)) + " <= 0.05"};
+  bound.metric = metric;
+  bound.max = max;
+  bound.window.after_s = after_s;
+  std::ostringstream label;
+  label << name_of(metric) << " of " << name_of(signal) << " <= " << max;
+  if (after_s > 0.0) label << " after " << after_s << " s";
+  return {bound, label.str()};
+}
+
+// The specification of a variant's row.
+std::vector<Expectation> specification(const StudyCase& study, Variant v) {
+  const TrackedSignal x = study.signal;
+  switch (v) {
+    case Variant::analytical:  // judged by agreement with Bullet instead
+    case Variant::nominal:
+      return {};
+    case Variant::wind:
+      return {bound_on(x, MetricKind::steady_state_error, kWindSteadyStateError_m)};
+    case Variant::gust:
+      return {bound_on(x, MetricKind::steady_state_error, kWindSteadyStateError_m),
+              bound_on(x, MetricKind::max_error, kGustPeak_m, kDisturbedFrom_s)};
+    case Variant::turbulence:
+      return {bound_on(x, MetricKind::rms_error, kTurbulenceRms_m, kDisturbedFrom_s),
+              bound_on(x, MetricKind::max_error, kTurbulencePeak_m, kDisturbedFrom_s)};
+    case Variant::noise:
+    case Variant::mass_low:
+    case Variant::mass_high:
+      return {bound_on(x, MetricKind::steady_state_error, kRobustSteadyStateError_m)};
+  }
+  return {};
+}
+
+// The wind's direction as YAML: along the case's horizontal axis (y for S3, else x; a
+// horizontal wind for the altitude step too).
+std::string along_axis(const StudyCase& study, double value) {
+  std::ostringstream out;
+  const bool y = study.signal == TrackedSignal::y;
+  out << "[" << (y ? 0.0 : value) << ", " << (y ? value : 0.0) << ", 0]";
+  return out.str();
 }
 
 // A variant is the nominal file with a few values replaced, validated as the file is.
-std::vector<Override> overrides_of(const Scenario& nominal, Variant v) {
+std::vector<Override> overrides_of(const Scenario& nominal, const StudyCase& study, Variant v) {
   const std::string origin = std::string("quadsim paper (") + label(v) + ")";
   std::vector<Override> o{{"name", nominal.name + variant_name(v).suffix, origin}};
   switch (v) {
@@ -128,6 +182,20 @@ std::vector<Override> overrides_of(const Scenario& nominal, Variant v) {
     case Variant::analytical:
       o.push_back({"backend", "analytical", origin});
       break;
+    case Variant::wind:
+      o.push_back({"world.wind.mean_W_m_s", along_axis(study, 5.0), origin});
+      break;
+    case Variant::turbulence:
+      o.push_back({"world.wind.turbulence", "{intensity: moderate}", origin});
+      break;
+    case Variant::gust: {
+      const std::string t = std::to_string(kDisturbedFrom_s);
+      o.push_back({"world.wind.gusts",
+                   "[{amplitude_m_s: " + along_axis(study, 3.0) + ", length_m: [5, 5, 5], start_s: [" + t + ", " + t +
+                       ", " + t + "], speed_m_s: 5}]",
+                   origin});
+      break;
+    }
     case Variant::nominal:
       break;
   }
@@ -135,10 +203,8 @@ std::vector<Override> overrides_of(const Scenario& nominal, Variant v) {
 }
 
 Scenario variant_of(const fs::path& file, const Scenario& nominal, const StudyCase& study, Variant v) {
-  Scenario s = load_scenario(file, {overrides_of(nominal, v)});
-  // Judged by agreement with Bullet instead, on the analytical backend.
-  s.expectations.clear();
-  if (v != Variant::analytical) s.expectations = {robust_steady_state(study.signal)};
+  Scenario s = load_scenario(file, {overrides_of(nominal, study, v)});
+  s.expectations = specification(study, v);
   return s;
 }
 
@@ -180,6 +246,7 @@ class CaseMonitor final : public RowSink {
       // S1-S3: tracking and effort from the step to the end.
       if (!tracking_ && step_.step_time_s()) start(*step_.step_time_s(), kInfinity);
     }
+    if (study_.step) disturbed_.add(x.t_s, x.reference, x.actual);
     if (!tracking_) return;
     tracking_->add(x.t_s, x.reference, x.actual);
     effort_->add(x.t_s, M_ * row.w_rad_s.cwiseAbs2());
@@ -187,7 +254,10 @@ class CaseMonitor final : public RowSink {
 
   CaseMetrics result() const {
     CaseMetrics m;
-    if (study_.step) m.step = step_.result();
+    if (study_.step) {
+      m.step = step_.result();
+      m.disturbed = disturbed_.result();
+    }
     m.tracking = tracking_->result();
     m.effort = effort_->result();
     return m;
@@ -206,6 +276,7 @@ class CaseMonitor final : public RowSink {
   StepAccumulator step_;
   std::optional<TrackingAccumulator> tracking_;
   std::optional<EffortAccumulator> effort_;
+  TrackingAccumulator disturbed_{kDisturbedFrom_s, kInfinity};
 };
 
 const StudyRun* find_run(const std::vector<StudyRun>& runs, const StudyCase& study, ControllerKind c, Variant v) {
@@ -297,7 +368,8 @@ struct Study {
   std::vector<StudyRun> runs;
   std::vector<Agreement> agreement;
   std::vector<Claim> claims;
-  bool all_specifications_hold = true;
+  bool all_specifications_hold = true;   // the paper's, robustness and agreement
+  bool wind_specifications_hold = true;  // the wind rows', reported apart from the paper's
 };
 
 Json metrics_json(const CaseMetrics& m) {
@@ -307,6 +379,8 @@ Json metrics_json(const CaseMetrics& m) {
     j["settling_time_s"] = m.step->settling_time_s;
     j["overshoot_percent"] = m.step->overshoot_percent;
     j["steady_state_error"] = m.step->steady_state_error;
+    j["rms_error_after_9_s"] = m.disturbed.rms_error;
+    j["max_error_after_9_s"] = m.disturbed.max_error;
   }
   j["rms_error"] = m.tracking.rms_error;
   j["max_error"] = m.tracking.max_error;
@@ -324,7 +398,7 @@ void write_report_json(const Study& study, const fs::path& file) {
                     {"variant", label(r.key.variant)},
                     {"backend", name_of(r.report.backend)},
                     {"status", name_of(r.report.outcome)},
-                    {"specification_holds", passed(r)},
+                    {is_wind(r.key.variant) ? "wind_specification_holds" : "specification_holds", passed(r)},
                     {"metrics", metrics_json(r.metrics)}});
   }
   for (const Agreement& a : study.agreement) {
@@ -338,6 +412,7 @@ void write_report_json(const Study& study, const fs::path& file) {
   for (const Claim& c : study.claims)
     claims.push_back({{"claim", c.text}, {"holds", c.holds}, {"evidence", c.evidence}});
   write_json_file({{"all_specifications_hold", study.all_specifications_hold},
+                   {"wind_specifications_hold", study.wind_specifications_hold},
                    {"runs", runs},
                    {"agreement", agreement},
                    {"claims", claims}},
@@ -382,9 +457,25 @@ void write_robustness_table(std::ostream& md, const Study& study) {
      << "Steady-state error (mean |e| over the last second) must stay within 5 cm.\n\n"
      << "| scenario | controller | variant | steady-state error [m] | holds |\n|---|---|---|---|---|\n";
   for (const StudyRun& r : study.runs) {
-    if (r.key.variant == Variant::nominal || r.key.variant == Variant::analytical) continue;
+    if (r.key.variant == Variant::nominal || r.key.variant == Variant::analytical || is_wind(r.key.variant)) continue;
     md << "| " << r.key.study->id << " | " << name_of(r.key.controller) << " | " << label(r.key.variant) << " | "
        << fmt(r.metrics.step->steady_state_error) << " | " << yes_no(passed(r)) << " |\n";
+  }
+}
+
+void write_wind_table(std::ostream& md, const Study& study) {
+  md << "\n## Wind (S1-S3)\n\n"
+     << "A constant 5 m/s wind, moderate Dryden turbulence (MIL-F-8785C low altitude, W20 = 30 knots) and a 3 m/s "
+        "1 - cos gust (5 m at 5 m/s, from 9 s), along the case's axis (x for S1 and S2, y for S3). After 9 s every "
+        "step has settled. Specifications: steady-state error within 25 cm in the constant wind and after the gust, "
+        "the gust's peak deviation within 50 cm, and in turbulence an RMS error within 50 cm and a peak within 1.5 m.\n\n"
+     << "| scenario | controller | variant | steady-state error [m] | RMS error after 9 s [m] | peak deviation after 9 s "
+        "[m] | holds |\n|---|---|---|---|---|---|---|\n";
+  for (const StudyRun& r : study.runs) {
+    if (!is_wind(r.key.variant)) continue;
+    md << "| " << r.key.study->id << " | " << name_of(r.key.controller) << " | " << label(r.key.variant) << " | "
+       << fmt(r.metrics.step->steady_state_error) << " | " << fmt(r.metrics.disturbed.rms_error) << " | "
+       << fmt(r.metrics.disturbed.max_error) << " | " << yes_no(passed(r)) << " |\n";
   }
 }
 
@@ -405,10 +496,12 @@ void write_report_md(const Study& study, const fs::path& file) {
      << "Bhatia, Jiang and Zhen, Section 3: PD against T-S fuzzy on the Bullet backend, default airframe, noise off, "
         "1 kHz physics, 500 Hz control. Scenario files: `assets/scenarios/paper/`. Metric definitions: "
         "`docs/controllers.md`. Plots: `plots/`.\n\n"
-     << "Every specification holds: " << yes_no(study.all_specifications_hold) << "\n\n";
+     << "Every specification holds: " << yes_no(study.all_specifications_hold)
+     << ". The wind rows' specifications (not the paper's) hold: " << yes_no(study.wind_specifications_hold) << "\n\n";
   write_step_table(md, study);
   write_sine_table(md, study);
   write_robustness_table(md, study);
+  write_wind_table(md, study);
   write_agreement_table(md, study);
   md << "\n## The paper's claims\n\n";
   for (const Claim& c : study.claims) {
@@ -513,9 +606,13 @@ int run_paper_study(const PaperOptions& options, std::ostream& log) {
   }
   study.agreement = agreements(study.runs);
   study.claims = claims(study.runs);
+  const auto holds = [](bool wind) {
+    return [wind](const StudyRun& r) { return is_wind(r.key.variant) != wind || passed(r); };
+  };
   study.all_specifications_hold =
-      std::all_of(study.runs.begin(), study.runs.end(), passed) &&
+      std::all_of(study.runs.begin(), study.runs.end(), holds(false)) &&
       std::all_of(study.agreement.begin(), study.agreement.end(), [](const Agreement& a) { return a.agrees; });
+  study.wind_specifications_hold = std::all_of(study.runs.begin(), study.runs.end(), holds(true));
 
   write_report_md(study, options.out_dir / "report.md");
   write_report_json(study, options.out_dir / "report.json");
@@ -527,6 +624,7 @@ int run_paper_study(const PaperOptions& options, std::ostream& log) {
   if (options.video) write_video(options, options.out_dir / "s2_x_pd.mp4", log);
   for (const Claim& c : study.claims)
     log << "  " << (c.holds ? "holds:         " : "does not hold: ") << c.text << "\n";
+  log << "paper: the wind rows' specifications hold: " << (study.wind_specifications_hold ? "yes" : "no") << "\n";
   log << "paper: every specification holds: " << (study.all_specifications_hold ? "yes" : "no") << "\n";
   return study.all_specifications_hold ? 0 : 1;
 }

@@ -2,8 +2,9 @@
 // `quadsim paper`: the paper's simulation study (Section 3) on the Bullet backend, PD
 // against T-S fuzzy. It runs the scenario files in assets/scenarios/paper/ (S1-S6 per
 // controller, each with its specification as expectations), then for S1-S3 three
-// robustness runs (sensor noise on, controller mass -20 % and +20 %) and the same
-// scenario on the analytical backend. It writes report.md, report.json, the plots of
+// robustness runs (sensor noise on, controller mass -20 % and +20 %), three wind runs
+// (5 m/s wind, moderate turbulence, a 3 m/s gust; their specifications reported apart
+// from the paper's) and the same scenario on the analytical backend. It writes report.md, report.json, the plots of
 // Figs. 7-12, and with `video` a 720p MP4 of S2 (PD).
 
 #include <atomic>

@@ -368,10 +368,6 @@ RotorVector ground_effect_ratios(const SimModel& m, const SimData& d, int vehicl
   return ratio;
 }
 
-bool air_moves(const SimModel& m) {
-  return m.config.wind.any() || (m.vehicle_count() > 1 && m.config.downwash.enabled) || m.config.ground_effect.enabled;
-}
-
 // The air each vehicle flies through over the coming tick, from the state at its start:
 // the others' wakes, its turbulence (advancing its filters), its ground effect, and the
 // wind field the backend evaluates.
@@ -496,6 +492,10 @@ SimModel make_model(const SimConfig& config) {
   return m;
 }
 
+bool has_wind(const SimModel& m) {
+  return m.config.wind.any() || (m.vehicle_count() > 1 && m.config.downwash.enabled);
+}
+
 std::int64_t ticks_in(const SimModel& model, double duration_s) {
   const double ticks = std::round(duration_s / model.dt_s);
   return ticks >= kMaxTicks ? static_cast<std::int64_t>(kMaxTicks) : std::llround(std::max(ticks, 0.0));
@@ -558,7 +558,7 @@ void act(const SimModel& m, SimData& d) {
     d.rotors[v] = RotorState{d.w_rad_s[v], motor.wdot_rad_s2};
     d.w_rad_s[v] = motor.w_rad_s;
   }
-  if (air_moves(m)) update_air(m, d);
+  if (has_wind(m) || m.config.ground_effect.enabled) update_air(m, d);
   d.physics->step(d.rotors, d.air, m.dt_s);
   for (std::size_t v = 0; v < n; ++v) {
     const Eigen::Vector3d v_before_W = d.state[v].v_W;

@@ -205,6 +205,9 @@ void act(const SimModel& model, SimData& data);
 // sense, then act.
 void step(const SimModel& model, SimData& data);
 
+// Whether any vehicle can fly in moving air: a wind, or another vehicle's wake.
+bool has_wind(const SimModel& model);
+
 // The number of ticks in `duration_s` of sim time.
 std::int64_t ticks_in(const SimModel& model, double duration_s);
 

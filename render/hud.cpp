@@ -37,6 +37,10 @@ std::vector<std::string> hud_lines(const SceneSnapshot& snapshot) {
     const EulerAngles eta = euler_from_rotation(vehicle.q_WB.toRotationMatrix()) * kRadToDeg;
     lines.push_back(format("x %+8.3f  y %+8.3f  z %+8.3f m", vehicle.p_W.x(), vehicle.p_W.y(), vehicle.p_W.z()));
     lines.push_back(format("roll %+7.2f  pitch %+7.2f  yaw %+7.2f deg", eta.x(), eta.y(), eta.z()));
+    if (vehicle.wind_W_m_s) {
+      const Eigen::Vector3d& w = *vehicle.wind_W_m_s;
+      lines.push_back(format("wind %+6.2f %+6.2f %+6.2f m/s  |w| %5.2f m/s", w.x(), w.y(), w.z(), w.norm()));
+    }
   }
   lines.insert(lines.end(), snapshot.hud.extra_lines.begin(), snapshot.hud.extra_lines.end());
   return lines;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,8 @@ struct VehicleSnapshot {
   Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();   // attitude
   Eigen::Vector4d rotor_angle_rad = Eigen::Vector4d::Zero();  // visual spin angles, see rotor_spin.hpp [rad]
   std::vector<Eigen::Vector3d> trail_W;                       // past CoM positions, oldest first [m]
+  // The air's velocity at the vehicle, world frame, shown by the HUD; none in still air [m/s].
+  std::optional<Eigen::Vector3d> wind_W_m_s;
   bool visible = true;  // false for an onboard camera, which sees the world, not its own airframe
 };
 

@@ -37,7 +37,7 @@ VideoRecorder::VideoRecorder(const SimModel& model, const std::filesystem::path&
   }
 }
 
-SceneSnapshot VideoRecorder::snapshot(const SimData& data) {
+SceneSnapshot VideoRecorder::snapshot(const SimModel& model, const SimData& data) {
   const double frame_dt_s = 1.0 / clock_.fps();
   SceneSnapshot s;
   s.t_s = data.t_s;
@@ -53,6 +53,7 @@ SceneSnapshot VideoRecorder::snapshot(const SimData& data) {
     vehicle.q_WB = data.state[v].q_WB;
     vehicle.rotor_angle_rad = rotor_angle_rad_[v];
     vehicle.trail_W.assign(trail_W.begin(), trail_W.end());
+    if (has_wind(model)) vehicle.wind_W_m_s = data.wind_W_m_s[v];
   }
   s.markers_W.push_back(data.reference[static_cast<std::size_t>(options_.follow)].p_W);
   s.contact_flash = flash_;
@@ -65,7 +66,7 @@ SceneSnapshot VideoRecorder::snapshot(const SimData& data) {
 std::int64_t VideoRecorder::observe(const SimModel& model, const SimData& data) {
   if (data.t_s >= options_.end_s) return kNeverTick;
   for (int due = clock_.take_due(data.t_s); due > 0; --due) {
-    const SceneSnapshot s = snapshot(data);
+    const SceneSnapshot s = snapshot(model, data);
     const VehicleSnapshot& followed = s.focused();
     renderer_.draw(s, options_.camera.intrinsics, director_.next(followed.p_W, followed.q_WB, s.t_s));
     writer_.write(renderer_.read_rgb());  // moved into the encoder's queue, not copied

@@ -52,7 +52,7 @@ class VideoRecorder final : public Observer {
   std::int64_t frames() const { return clock_.frames_taken(); }
 
  private:
-  SceneSnapshot snapshot(const SimData& data);
+  SceneSnapshot snapshot(const SimModel& model, const SimData& data);
 
   VideoOptions options_;
   CameraDirector director_;

@@ -73,6 +73,11 @@ TEST(Scene, HudShowsTimePositionAttitudeAndNames) {
   EXPECT_NE(lines[1].find("+0.300"), std::string::npos) << lines[1];
   EXPECT_NE(lines[2].find("roll   +5.73"), std::string::npos) << lines[2];  // 0.1 rad
   EXPECT_NE(lines[2].find("yaw  +28.65"), std::string::npos) << lines[2];   // 0.5 rad
+  snapshot.focused().wind_W_m_s = Eigen::Vector3d(3.0, -4.0, 0.0);
+  const std::vector<std::string> windy = hud_lines(snapshot);
+  ASSERT_EQ(windy.size(), 4u) << "a wind line in moving air";
+  EXPECT_EQ(windy[3], "wind  +3.00  -4.00  +0.00 m/s  |w|  5.00 m/s");
+  snapshot.focused().wind_W_m_s.reset();
 
   // Drawn: white glyph pixels appear in the top-left box.
   snapshot.hud.enabled = true;

@@ -9,6 +9,7 @@
 
 #include "quadsim/models/ground_effect.hpp"
 #include "quadsim/scenario/run.hpp"
+#include "quadsim/world/assets.hpp"
 
 namespace quadsim {
 namespace {
@@ -65,6 +66,24 @@ TEST(GroundEffect, FollowsThePlatformsTop) {
   const SteadyHover h = hover(hover_yaml(1.0 + 1.5 * R, platform));
   EXPECT_NEAR(h.w_rad_s / predicted_rad_s(h, 1.0), 1.0, 0.005) << "1.5 R above the top";
   EXPECT_LT(predicted_rad_s(h, 1.0), predicted_rad_s(h, 0.0) - 1.0) << "rad/s: the top, not the ground, counts";
+}
+
+// Without integral action the PD holds off in a constant wind: the tilt that balances the
+// drag, tan(theta) = D w / m g, is what the x loop commands, theta = kp_x e, with
+// kp_x = slow fast / g from the loop's poles (assets/rules/pd.yaml: 1.2 and 3.0 rad/s).
+TEST(Wind, PdHoldsOffByTheTiltThatBalancesTheDrag) {
+  const Scenario s = load_scenario(asset_path("scenarios/paper/s2_x_pd.yaml"),
+                                   {{{"world.wind.mean_W_m_s", "[5, 0, 0]", "test"}, {"duration_s", "25", "test"}}});
+  RowBuffer rows;
+  RunRequest request;
+  request.row_sinks = {&rows};
+  run_scenario(s, request);
+  const AirframeParams a = s.model->config.vehicles[0].airframe;
+  const double g = -s.model->config.world.g_W_m_s2.z();
+  const double expected_m = std::atan(a.linear_drag_kg_s.x() * 5.0 / (a.mass_kg * g)) / (1.2 * 3.0 / g);
+  const double offset_m = rows.rows(0).back().state.p_W.x() - 5.0;  // downwind
+  std::printf("x offset in 5 m/s wind: %.4f m against %.4f m\n", offset_m, expected_m);
+  EXPECT_NEAR(offset_m / expected_m, 1.0, 1e-6);
 }
 
 }  // namespace
