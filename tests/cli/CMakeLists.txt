@@ -72,3 +72,4 @@ cli_test(video_swarm ${CLI_TESTS}/video.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/vi
 cli_test(video_interrupt ${CLI_TESTS}/video_interrupt.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/video_interrupt
          ${CLI_DATA}/cli/long_hover.yaml ${CLI_DATA}/cli/chase_160x90.yaml)
 cli_test(compare ${CLI_TESTS}/compare.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/compare ${SCENARIOS}/paper/s2_x_pd.yaml)
+cli_test(compare.wind ${CLI_TESTS}/compare.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/compare_wind ${SCENARIOS}/wind/gap_gust.yaml)
