@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "apps/compare.hpp"
+#include "quadsim/scenario/input_export.hpp"
 #include "apps/flight_plots.hpp"
 #include "apps/paper.hpp"
 #include "apps/progress.hpp"
@@ -86,6 +87,7 @@ struct RunArgs {
   bool no_plots = false;
   std::optional<fs::path> camera;
   std::optional<std::string> follow;  // the vehicle the video's camera follows
+  std::optional<fs::path> export_inputs;  // the rotor speeds reached, as open-loop tables
 };
 
 struct CompareArgs {
@@ -153,13 +155,17 @@ int run_command(const RunArgs& args) {
   const Scenario s = load_scenario(args.scenario, args.options.load_options());
   const fs::path out_dir = args.out_dir.value_or(fs::path("quadsim-out") / s.name);
   std::unique_ptr<VideoRecorder> film = open_video(args, s, out_dir);
+  std::unique_ptr<InputExporter> inputs;
+  if (args.export_inputs) inputs = std::make_unique<InputExporter>(s, *args.export_inputs);
   RunRequest request{out_dir, &g_stop_requested, {}, {}, {}, !args.no_plots};
   if (film) request.observers.push_back(film.get());
+  if (inputs) request.observers.push_back(inputs.get());
   ProgressBar bar(s.name, s.duration_s, !args.quiet);
   request.on_progress = [&](double t_s) { bar.update(t_s); };
   const RunReport r = run_scenario(s, request);
   bar.finish();
   if (film) film->close();  // also for a diverged or interrupted run: the video so far plays
+  if (inputs) inputs->finish();  // likewise: the rotor speeds up to then
   for (const VehicleReport& v : args.no_plots ? std::span<const VehicleReport>() : std::span(r.vehicles)) {
     plot_flight(r.vehicles.size() == 1 ? r.name : r.name + " / " + v.name, v.trace, out_dir, v.file_suffix);
   }
@@ -168,6 +174,11 @@ int run_command(const RunArgs& args) {
               << "; telemetry up to then is in " << out_dir.string() << '\n';
   }
   if (!args.quiet) print_report(r, out_dir, args);
+  if (inputs && !args.quiet) {
+    std::cout << "inputs:";
+    for (const fs::path& f : inputs->files()) std::cout << ' ' << f.string();
+    std::cout << '\n';
+  }
   return exit_code(r.outcome);
 }
 
@@ -250,6 +261,10 @@ void add_run(CLI::App& app, RunArgs& args) {
   run->add_option("--follow", args.follow, "The vehicle the --video camera follows [default: the first]")
       ->type_name("NAME");
   run->add_option("--camera", args.camera, "Camera preset for --video [default: assets/cameras/chase_720p.yaml]")
+      ->type_name("FILE");
+  run->add_option("--export-inputs", args.export_inputs,
+                  "Write the rotor speeds reached at every tick as an open-loop table: FILE.csv (t,w1..w4), or "
+                  "FILE.yaml, a scenario that replays them (docs/compare.md)")
       ->type_name("FILE");
   run->footer(
       "Exit codes: 0 ok, 1 failed expectations, 2 bad input, 3 diverged, 130 interrupted (Ctrl-C; the telemetry "

@@ -30,32 +30,6 @@ BackendComparison compare_at(const Scenario& s, int rate_factor, const Deviation
       bullet, analytical, [&] { return make_inputs(s); }, s.duration_s, s.telemetry_decimation * rate_factor, sink);
 }
 
-// deviation.csv of one vehicle, one line per compared tick, written as the run goes.
-class DeviationCsv {
- public:
-  explicit DeviationCsv(const fs::path& file) : file_(file), out_(file_.temp_path(), std::ios::binary) {
-    if (!out_) throw OutputError("cannot write " + file.string());
-    out_ << "t,position_m,velocity_m_s,attitude_rad,body_rate_rad_s\n";
-  }
-  void add(const DeviationSample& s) {
-    std::string line;
-    for (double v : {s.t_s, s.position_m, s.velocity_m_s, s.attitude_rad, s.body_rate_rad_s}) {
-      if (!line.empty()) line += ',';
-      append_number(line, v);
-    }
-    out_ << line << '\n';
-  }
-  void finish() {
-    out_.close();
-    if (out_.fail()) throw OutputError("cannot write " + file_.final_path().string());
-    file_.commit();
-  }
-
- private:
-  PendingFile file_;
-  std::ofstream out_;
-};
-
 std::vector<ComparisonRow> rows(const TrajectoryDeviation& a, const TrajectoryDeviation& b) {
   return {{"position", "m", a.position_m, b.position_m},
           {"velocity", "m/s", a.velocity_m_s, b.velocity_m_s},
@@ -104,16 +78,17 @@ ScenarioComparison compare_scenario(const Scenario& s, const fs::path& out_dir) 
   create_output_directory(out_dir);
   const SimModel& m = *s.model;
   ScenarioComparison c;
-  std::vector<std::unique_ptr<DeviationCsv>> csv;
+  std::vector<std::unique_ptr<CsvFile>> csv;  // one line per compared tick, written as the run goes
   for (int v = 0; v < m.vehicle_count(); ++v) {
     VehicleComparison& vc = c.vehicles.emplace_back();
     vc.name = m.config.vehicles[static_cast<std::size_t>(v)].name;
     vc.file_suffix = vehicle_file_suffix(m, v);
-    csv.push_back(std::make_unique<DeviationCsv>(out_dir / ("deviation" + vc.file_suffix + ".csv")));
+    csv.push_back(std::make_unique<CsvFile>(out_dir / ("deviation" + vc.file_suffix + ".csv"),
+                                            "t,position_m,velocity_m_s,attitude_rad,body_rate_rad_s"));
   }
   c.at_dt = compare_at(s, 1, [&](const DeviationSample& d) {
     const auto v = static_cast<std::size_t>(d.vehicle);
-    csv[v]->add(d);
+    csv[v]->append_row({d.t_s, d.position_m, d.velocity_m_s, d.attitude_rad, d.body_rate_rad_s});
     c.vehicles[v].samples.add(d);
   });
   for (const auto& file : csv) file->finish();

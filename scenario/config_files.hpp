@@ -10,6 +10,7 @@
 #include "quadsim/controllers/fuzzy_controller.hpp"
 #include "quadsim/controllers/pd.hpp"
 #include "quadsim/controllers/reference.hpp"
+#include "quadsim/engine/input.hpp"
 #include "quadsim/models/wind.hpp"
 #include "quadsim/render/camera.hpp"
 #include "quadsim/scenario/error.hpp"
@@ -38,6 +39,11 @@ std::vector<FuzzyRule> load_rule_table(const std::filesystem::path& file, const 
 //   0,0,0,0                            <- t [s], then the wind in the world frame [m/s]
 // Times strictly increase; errors are at the field's line and column.
 std::vector<WindRow> load_wind_table(const std::filesystem::path& file);
+
+// A rotor-speed table (an open_loop controller's rotor_speeds_rad_s: {file: CSV}, and what
+// `quadsim run --export-inputs` writes), the same way with the header t,w1,w2,w3,w4:
+// t [s], then rotor i's speed [rad/s], >= 0.
+RotorSpeedTable load_rotor_speed_table(const std::filesystem::path& file);
 
 // A reference (the `reference:` format of docs/scenarios.md) on its own, from a file or
 // from YAML text that `source` names in messages.

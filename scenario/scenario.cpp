@@ -336,7 +336,10 @@ Keys controller_keys(std::string_view kind) {
 }
 
 RotorSpeedTable read_rotor_table(const Value& v) {
-  if (!v.is_sequence() || v.size() == 0) v.fail(in_quotes(v.path()) + " must be a list of [t_s, w1, w2, w3, w4] rows");
+  if (v.is_map()) return load_rotor_speed_table(Map(v, {"file"}).require("file").existing_file());
+  if (!v.is_sequence() || v.size() == 0) {
+    v.fail(in_quotes(v.path()) + " must be a list of [t_s, w1, w2, w3, w4] rows or {file: CSV}");
+  }
   std::vector<RotorSpeedRow> rows;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Value row = v.element(i);
@@ -528,7 +531,18 @@ Scenario load_scenario(const fs::path& file, const LoadOptions& options) {
 
 Scenario parse_scenario(const std::string& yaml, const fs::path& file, const LoadOptions& options) {
   const Document doc(file, yaml, "scenario", options.overrides);
-  return read_scenario(doc);
+  Scenario s = read_scenario(doc);
+  s.source_yaml = yaml;
+  s.overrides = options.overrides;
+  return s;
+}
+
+std::string resolved_scenario_yaml(const Scenario& scenario, const std::vector<Override>& more) {
+  std::vector<Override> overrides = scenario.overrides;
+  overrides.insert(overrides.end(), more.begin(), more.end());
+  const Document doc(scenario.file, scenario.source_yaml, "scenario", overrides);
+  read_scenario(doc);
+  return doc.resolved_yaml();
 }
 
 std::vector<InputSource> make_inputs(const Scenario& s) {

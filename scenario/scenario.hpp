@@ -43,6 +43,8 @@ struct Pilot {
 
 struct Scenario {
   std::filesystem::path file;
+  std::string source_yaml;           // the file's text, as read
+  std::vector<Override> overrides;   // applied to it as it was read
   std::string name;                       // default: the file's stem
   double duration_s = 10.0;               // [s]
   int telemetry_decimation = 1;           // log every n-th physics tick (and t = 0) [ticks]
@@ -56,6 +58,11 @@ struct LoadOptions {
   // file's own, and an error in one names its origin.
   std::vector<Override> overrides;
 };
+
+// The scenario as it was read, as a YAML file that reads the same from any folder: its
+// overrides applied, then `more` (validated like the others), and every file path
+// absolute (schema::Document::resolved_yaml). Throws ScenarioError.
+std::string resolved_scenario_yaml(const Scenario& scenario, const std::vector<Override>& more = {});
 
 // Reads and validates a scenario file. Throws ScenarioError.
 Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options = {});

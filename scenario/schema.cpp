@@ -177,6 +177,57 @@ void Document::check_overrides_used() const {
   }
 }
 
+namespace {
+
+// Where `path` ("a.b[2].c") leads in `root`, creating mappings on the way.
+YAML::Node node_at(YAML::Node root, const std::string& path) {
+  YAML::Node node = root;
+  std::size_t at = 0;
+  while (at < path.size()) {
+    if (path[at] == '.') ++at;
+    if (path[at] == '[') {
+      const std::size_t close = path.find(']', at);
+      const std::size_t index = std::stoul(path.substr(at + 1, close - at - 1));
+      YAML::Node next = node[index];
+      node.reset(next);
+      at = close + 1;
+    } else {
+      const std::size_t end = path.find_first_of(".[", at);
+      const std::string key = path.substr(at, end == std::string::npos ? std::string::npos : end - at);
+      YAML::Node next = node[key];
+      node.reset(next);
+      at = end == std::string::npos ? path.size() : end;
+    }
+  }
+  return node;
+}
+
+}  // namespace
+
+std::string Document::resolved_yaml() const {
+  YAML::Node root = YAML::Clone(root_);
+  // Outer paths first, so that an override below one ("a.b" below "a") still applies, as
+  // it does when read (Value::child looks for an override of its own path first).
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < overrides_.size(); ++i) {
+    if (used_[i]) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return overrides_[a].key_path.size() < overrides_[b].key_path.size();
+  });
+  for (std::size_t i : order) {
+    YAML::Node target = node_at(root, overrides_[i].key_path);
+    target = YAML::Clone(override_nodes_[i]);
+  }
+  for (const auto& [path, file] : files_) {
+    YAML::Node target = node_at(root, path);
+    target = fs::absolute(file).lexically_normal().string();
+  }
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
 fs::path Document::resolve(const fs::path& path) const {
   if (path.is_absolute()) return path;
   const fs::path beside = file_.parent_path() / path;
@@ -300,6 +351,7 @@ fs::path Value::existing_file() const {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     fail("file not found: " + in_quotes(name) + " (looked for " + file.string() + ")");
+  doc_->files_[path_] = file;
   return file;
 }
 

@@ -57,16 +57,16 @@ void append_telemetry_row(std::string& line, const LogRow& row) {
   line += row.in_contact ? "1\n" : "0\n";
 }
 
-TelemetryWriter::TelemetryWriter(std::filesystem::path file, int vehicle) : file_(std::move(file)), vehicle_(vehicle) {
+CsvFile::CsvFile(std::filesystem::path file, const std::string& header) : file_(std::move(file)) {
   out_.open(file_.temp_path(), std::ios::binary | std::ios::trunc);
   if (!out_) throw OutputError("cannot write " + file_.final_path().string());
-  out_ << telemetry_columns() << '\n';
+  out_ << header << '\n';
   out_.flush();
 }
 
-TelemetryWriter::~TelemetryWriter() {
+CsvFile::~CsvFile() {
   if (!out_.is_open()) return;
-  // Not finished (an exception unwound the run): keep what was written, complete rows.
+  // Not finished (an exception unwound the run): keep what was written, complete lines.
   flush();
   out_.close();
   try {
@@ -76,23 +76,43 @@ TelemetryWriter::~TelemetryWriter() {
   }
 }
 
-void TelemetryWriter::on_row(int vehicle, const LogRow& row) {
-  if (vehicle != vehicle_) return;
-  append_telemetry_row(buffer_, row);
+void CsvFile::append(const std::string& lines) {
+  buffer_ += lines;
   if (buffer_.size() >= kFlushBytes) flush();
 }
 
-void TelemetryWriter::flush() {
+void CsvFile::append_row(std::initializer_list<double> values) {
+  bool first = true;
+  for (double v : values) {
+    if (!first) buffer_ += ',';
+    append_number(buffer_, v);
+    first = false;
+  }
+  buffer_ += '\n';
+  if (buffer_.size() >= kFlushBytes) flush();
+}
+
+void CsvFile::flush() {
   out_ << buffer_;
   out_.flush();
   buffer_.clear();
 }
 
-void TelemetryWriter::finish() {
+void CsvFile::finish() {
   flush();
   out_.close();
   if (out_.fail()) throw OutputError("cannot write " + file_.final_path().string());
   file_.commit();
+}
+
+TelemetryWriter::TelemetryWriter(std::filesystem::path file, int vehicle)
+    : csv_(std::move(file), telemetry_columns()), vehicle_(vehicle) {}
+
+void TelemetryWriter::on_row(int vehicle, const LogRow& row) {
+  if (vehicle != vehicle_) return;
+  line_.clear();
+  append_telemetry_row(line_, row);
+  csv_.append(line_);
 }
 
 }  // namespace quadsim

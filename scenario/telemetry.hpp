@@ -27,25 +27,45 @@ const char* telemetry_columns();
 // The row's values in telemetry_columns() order, appended to `line` with a newline.
 void append_telemetry_row(std::string& line, const LogRow& row);
 
-// A row sink writing one vehicle's rows. The file is written under a temporary name next
-// to `file` (world/output_file.hpp) and renamed into place by finish(), so readers never
-// see a half-written telemetry.csv under its final name.
-class TelemetryWriter final : public RowSink {
+// A CSV file streamed as it is written: under a temporary name next to `file`
+// (world/output_file.hpp), buffered, and renamed into place by finish(), so readers never
+// see a half-written file under its final name. Destroyed unfinished (an exception
+// unwound the run), it keeps the complete lines written so far.
+class CsvFile {
  public:
-  // Throws OutputError naming the file if it cannot be created.
-  TelemetryWriter(std::filesystem::path file, int vehicle);
-  TelemetryWriter(const TelemetryWriter&) = delete;
-  TelemetryWriter& operator=(const TelemetryWriter&) = delete;
-  ~TelemetryWriter() override;
+  // Writes the header line; throws OutputError naming the file if it cannot be created.
+  CsvFile(std::filesystem::path file, const std::string& header);
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
+  ~CsvFile();
 
-  void on_row(int vehicle, const LogRow& row) override;  // other vehicles' rows are ignored
-  void flush();                                          // everything so far reaches the file
-  void finish();                                         // flush, close, rename into place; throws OutputError
+  // Appends whole lines (each ending in a newline).
+  void append(const std::string& lines);
+  // The numbers as one line, shortest round-trip.
+  void append_row(std::initializer_list<double> values);
+  void flush();   // everything so far reaches the file
+  void finish();  // flush, close, rename into place; throws OutputError
+  const std::filesystem::path& path() const { return file_.final_path(); }
 
  private:
   PendingFile file_;
   std::ofstream out_;
   std::string buffer_;
+};
+
+// A row sink writing one vehicle's rows to its telemetry file.
+class TelemetryWriter final : public RowSink {
+ public:
+  // Throws OutputError naming the file if it cannot be created.
+  TelemetryWriter(std::filesystem::path file, int vehicle);
+
+  void on_row(int vehicle, const LogRow& row) override;  // other vehicles' rows are ignored
+  void flush() { csv_.flush(); }
+  void finish() { csv_.finish(); }
+
+ private:
+  CsvFile csv_;
+  std::string line_;
   int vehicle_;
 };
 

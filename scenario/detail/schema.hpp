@@ -85,6 +85,11 @@ class Document {
   // else under the asset root.
   std::filesystem::path resolve(const std::filesystem::path& path) const;
 
+  // The document as read: the file with every override used applied at its key path and
+  // every file named by a value read (Value::existing_file) made absolute, as YAML that
+  // reads the same from any folder. Comments are not kept.
+  std::string resolved_yaml() const;
+
  private:
   friend class Value;
   friend class Map;
@@ -107,6 +112,7 @@ class Document {
   mutable std::vector<bool> used_;              // per override
   mutable std::map<std::string, Origin> seen_;  // every value read, by path
   mutable std::map<std::string, Keys> maps_;    // every mapping opened, with its keys
+  mutable std::map<std::string, std::filesystem::path> files_;  // every file read, by path, resolved
 };
 
 // A value at a key path: from the file, from an override, or absent (neither).
