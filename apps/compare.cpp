@@ -4,14 +4,19 @@
 
 #include "apps/plot.hpp"
 #include "quadsim/scenario/comparison.hpp"
+#include "quadsim/scenario/names.hpp"
 
 namespace quadsim {
 
 namespace {
 
-void print_table(std::ostream& out, const Scenario& s, const VehicleComparison& v, bool several) {
+const std::string kBackends = "Bullet against analytical (RK4)";
+
+// `what`: "Bullet against analytical (RK4)", "bullet against traj.csv".
+void print_table(std::ostream& out, const Scenario& s, const VehicleComparison& v, bool several,
+                 const std::string& what) {
   const double dt_ms = 1e3 * s.model->dt_s;
-  out << s.name << (several ? " / " + v.name : "") << ": Bullet against analytical (RK4), " << s.duration_s << " s\n"
+  out << s.name << (several ? " / " + v.name : "") << ": " << what << ", " << s.duration_s << " s\n"
       << std::left << std::setw(12) << "quantity" << std::setw(10) << "unit" << std::setw(14)
       << ("max @" + std::to_string(dt_ms).substr(0, 5) + "ms") << std::setw(14) << "rms" << std::setw(14) << "max @dt/2"
       << "ratio (first order: 2)\n";
@@ -21,9 +26,10 @@ void print_table(std::ostream& out, const Scenario& s, const VehicleComparison& 
   }
 }
 
-void plot(const std::string& title, std::span<const DeviationSample> samples, const std::filesystem::path& file) {
+void plot(const std::string& title, const std::string& what, std::span<const DeviationSample> samples,
+          const std::filesystem::path& file) {
   const auto panel = [&](const char* label, double DeviationSample::*field) {
-    PlotSeries series{"Bullet - analytical", {}, {}, false};
+    PlotSeries series{"deviation", {}, {}, false};
     for (const DeviationSample& d : samples) {
       series.x.push_back(d.t_s);
       series.y.push_back(d.*field);
@@ -31,7 +37,7 @@ void plot(const std::string& title, std::span<const DeviationSample> samples, co
     return PlotPanel{label, {series}};
   };
   Figure f;
-  f.title = title + ": Bullet against analytical (RK4)";
+  f.title = title + ": " + what;
   f.panels = {panel("position [m]", &DeviationSample::position_m),
               panel("velocity [m/s]", &DeviationSample::velocity_m_s),
               panel("attitude [rad]", &DeviationSample::attitude_rad),
@@ -47,9 +53,9 @@ int compare_command(const Scenario& scenario, const std::filesystem::path& out_d
   const bool several = c.vehicles.size() > 1;
   std::string written;
   for (const VehicleComparison& v : c.vehicles) {
-    print_table(out, scenario, v, several);
+    print_table(out, scenario, v, several, kBackends);
     const std::string title = several ? scenario.name + " / " + v.name : scenario.name;
-    if (plots) plot(title, v.samples.items(), out_dir / ("deviation" + v.file_suffix + ".png"));
+    if (plots) plot(title, kBackends, v.samples.items(), out_dir / ("deviation" + v.file_suffix + ".png"));
     written += " deviation" + v.file_suffix + ".csv," + (plots ? " deviation" + v.file_suffix + ".png," : "");
   }
   out << "wrote in " << out_dir.string() << ":" << written << " compare.json\n";
@@ -57,6 +63,26 @@ int compare_command(const Scenario& scenario, const std::filesystem::path& out_d
   if (c.diverged()) {
     out << "a backend diverged: " << c.at_dt.bullet_status.detail << " / " << c.at_dt.analytical_status.detail << '\n';
     return 3;
+  }
+  return 0;
+}
+
+int compare_against_command(const Scenario& scenario, const Trajectory& trajectory,
+                            const std::filesystem::path& out_dir, bool plots, std::optional<double> tolerance_m,
+                            std::ostream& out) {
+  const TrajectoryComparison c = compare_with_trajectory(scenario, trajectory, out_dir);
+  const std::string what = std::string(name_of(scenario.model->config.backend)) + " against " + trajectory.file().string();
+  print_table(out, scenario, c.vehicle, false, what);
+  if (plots) plot(scenario.name, what, c.vehicle.samples.items(), out_dir / "deviation.png");
+  out << "wrote in " << out_dir.string() << ": deviation.csv," << (plots ? " deviation.png," : "") << " compare.json\n";
+  if (c.status.reason == StopReason::diverged) {
+    out << "diverged: " << c.status.detail << '\n';
+    return 3;
+  }
+  const double max_m = c.vehicle.rows.front().at_dt.max;  // position
+  if (tolerance_m && max_m > *tolerance_m) {
+    out << "the position deviation " << max_m << " m exceeds the tolerance " << *tolerance_m << " m\n";
+    return 1;
   }
   return 0;
 }

@@ -10,16 +10,17 @@
 #include <csignal>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <set>
 #include <thread>
 
 #include "apps/compare.hpp"
-#include "quadsim/scenario/input_export.hpp"
 #include "apps/flight_plots.hpp"
 #include "apps/paper.hpp"
 #include "apps/progress.hpp"
 #include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/input_export.hpp"
 #include "quadsim/scenario/names.hpp"
 #include "quadsim/scenario/run.hpp"
 #include "quadsim/scenario/suite.hpp"
@@ -95,7 +96,23 @@ struct CompareArgs {
   std::optional<fs::path> out_dir;
   ScenarioOptions options;
   bool no_plots = false;
+  std::optional<fs::path> against;          // a trajectory computed elsewhere
+  std::vector<std::string> columns;         // NAME=FILE_NAME renamings of its columns
+  std::optional<double> tolerance_m;        // on the position's maximum deviation
 };
+
+// --columns x=pos_x,y=pos_y: a telemetry column name to the trajectory file's.
+std::map<std::string, std::string> column_map(const std::vector<std::string>& pairs) {
+  std::map<std::string, std::string> out;
+  for (const std::string& pair : pairs) {
+    const std::size_t eq = pair.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == pair.size()) {
+      throw std::invalid_argument("--columns " + pair + ": expected NAME=COLUMN, e.g. x=pos_x");
+    }
+    out[pair.substr(0, eq)] = pair.substr(eq + 1);
+  }
+  return out;
+}
 
 struct PaperArgs {
   fs::path out_dir = "quadsim-out";
@@ -291,8 +308,10 @@ void add_check(CLI::App& app, CheckArgs& args) {
 
 int compare_subcommand(const CompareArgs& args) {
   const Scenario s = load_scenario(args.scenario, args.options.load_options());
-  return compare_command(s, args.out_dir.value_or(fs::path("quadsim-out") / (s.name + "-compare")), !args.no_plots,
-                         std::cout);
+  const fs::path out_dir = args.out_dir.value_or(fs::path("quadsim-out") / (s.name + "-compare"));
+  if (!args.against) return compare_command(s, out_dir, !args.no_plots, std::cout);
+  const Trajectory trajectory = Trajectory::load(*args.against, column_map(args.columns));
+  return compare_against_command(s, trajectory, out_dir, !args.no_plots, args.tolerance_m, std::cout);
 }
 
 void add_compare(CLI::App& app, CompareArgs& args) {
@@ -304,12 +323,25 @@ void add_compare(CLI::App& app, CompareArgs& args) {
       ->type_name("DIR");
   args.options.add_to(*compare);
   compare->add_flag("--no-plots", args.no_plots, "Skip DIR/deviation.png (gnuplot)");
+  compare->add_option("--against", args.against,
+                      "Compare the scenario, on its own backend, with this trajectory instead (CSV, telemetry.csv's "
+                      "column names; docs/compare.md)")
+      ->type_name("TRAJ.csv");
+  compare->add_option("--columns", args.columns, "With --against: the file's names for telemetry columns")
+      ->delimiter(',')
+      ->type_name("NAME=COLUMN,...");
+  compare->add_option("--tolerance", args.tolerance_m,
+                      "With --against: exit 1 if the maximum position deviation exceeds this [m]")
+      ->check(CLI::PositiveNumber)
+      ->type_name("M");
   compare->footer(
       "Runs the scenario on both backends at its physics rate and at twice it, prints the maximum and RMS "
       "deviation of position, velocity, attitude and body rates and the ratio for dt/2 (first order: 2), and "
       "writes DIR/deviation.csv, DIR/compare.json and DIR/deviation.png. Start in the air: the analytical "
       "backend has no ground.\n"
-      "Exit codes: 0 ok, 2 bad input, 3 a backend diverged.");
+      "With --against TRAJ.csv, the scenario flies on its own backend and is compared with the trajectory, "
+      "interpolated onto its logged ticks (linear, slerp for the attitude), at dt and dt/2.\n"
+      "Exit codes: 0 ok, 1 the --tolerance is exceeded, 2 bad input, 3 a backend diverged.");
 }
 
 int paper_command(const PaperArgs& args) {

@@ -102,7 +102,7 @@ void print_rate(const char* label, int frames, const Timing& timing) {
               1e3 * timing.cpu_s / frames);
 }
 
-void run(const std::string& video_file) {
+void run_benchmarks(const std::string& video_file) {
   Renderer renderer(bench_scene());
   const CameraSpec chase = load_camera_preset(asset_path("cameras/chase_720p.yaml"));
 
@@ -202,6 +202,6 @@ int main(int argc, char** argv) {
   std::string video_file = "/tmp/quadsim_bench_render.mp4";
   app.add_option("--out", video_file, "Where the benchmark video goes")->type_name("FILE.mp4");
   CLI11_PARSE(app, argc, argv);
-  quadsim::run(video_file);
+  quadsim::run_benchmarks(video_file);
   return 0;
 }

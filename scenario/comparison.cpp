@@ -2,8 +2,10 @@
 
 #include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "quadsim/scenario/json_output.hpp"
+#include "quadsim/scenario/run.hpp"
 #include "quadsim/scenario/names.hpp"
 #include "quadsim/scenario/telemetry.hpp"
 
@@ -66,11 +68,91 @@ void write_json(const Scenario& s, const ScenarioComparison& c, const fs::path& 
   write_json_file(j, file);
 }
 
+// The scenario at `rate_factor` times its physics rate, logging at the same instants.
+Scenario at_rate(const Scenario& s, int rate_factor) {
+  Scenario out = s;
+  SimConfig config = s.model->config;
+  config.physics_rate_hz *= rate_factor;
+  out.model = std::make_shared<const SimModel>(make_model(config));
+  out.telemetry_decimation *= rate_factor;
+  out.expectations.clear();
+  return out;
+}
+
+// The run's logged rows against the trajectory at their times; what the trajectory lacks
+// (velocity, body rate) counts as agreeing.
+class AgainstTrajectory final : public RowSink {
+ public:
+  AgainstTrajectory(const Trajectory& trajectory, std::function<void(const DeviationSample&)> also)
+      : trajectory_(trajectory), also_(std::move(also)) {}
+  void on_row(int, const LogRow& row) override {
+    RigidBodyState theirs = trajectory_.at(row.t_s);
+    if (!trajectory_.has_velocity()) theirs.v_W = row.state.v_W;
+    if (!trajectory_.has_body_rate()) theirs.w_B = row.state.w_B;
+    const DeviationSample d = deviation(row.t_s, 0, row.state, theirs);
+    accumulator.add(d);
+    if (also_) also_(d);
+  }
+  DeviationAccumulator accumulator;
+
+ private:
+  const Trajectory& trajectory_;
+  std::function<void(const DeviationSample&)> also_;
+};
+
+RunStatus fly_against(const Scenario& s, AgainstTrajectory& sink) {
+  RunRequest request;
+  request.row_sinks = {&sink};
+  return run_scenario(s, request).status;
+}
+
+void require_covered(const Scenario& s, const Trajectory& trajectory) {
+  const auto fail = [&](const std::string& what) { throw ScenarioError({trajectory.file().string(), 0, 0, "", what}); };
+  if (s.model->vehicle_count() != 1) fail("--against compares one vehicle; " + s.file.string() + " has several");
+  const double slack_s = 1e-9 * std::max(1.0, s.duration_s);
+  if (trajectory.begin_s() > slack_s || trajectory.end_s() < s.duration_s - slack_s) {
+    std::ostringstream why;
+    why << "the trajectory spans [" << trajectory.begin_s() << ", " << trajectory.end_s()
+        << "] s; it must cover the run, [0, " << s.duration_s << "] s";
+    fail(why.str());
+  }
+}
+
 bool diverged(const BackendComparison& c) {
   return c.bullet_status.reason == StopReason::diverged || c.analytical_status.reason == StopReason::diverged;
 }
 
 }  // namespace
+
+TrajectoryComparison compare_with_trajectory(const Scenario& s, const Trajectory& trajectory, const fs::path& out_dir) {
+  require_covered(s, trajectory);
+  create_output_directory(out_dir);
+  TrajectoryComparison c;
+  c.vehicle.name = s.model->config.vehicles.front().name;
+  CsvFile csv(out_dir / "deviation.csv", "t,position_m,velocity_m_s,attitude_rad,body_rate_rad_s");
+  AgainstTrajectory at_dt(trajectory, [&](const DeviationSample& d) {
+    csv.append_row({d.t_s, d.position_m, d.velocity_m_s, d.attitude_rad, d.body_rate_rad_s});
+    c.vehicle.samples.add(d);
+  });
+  c.status = fly_against(s, at_dt);
+  csv.finish();
+  AgainstTrajectory at_half_dt(trajectory, {});
+  fly_against(at_rate(s, 2), at_half_dt);
+  std::vector<ComparisonRow> all = rows(at_dt.accumulator.result(), at_half_dt.accumulator.result());
+  for (const ComparisonRow& r : all) {
+    const bool absent = (r.quantity == std::string("velocity") && !trajectory.has_velocity()) ||
+                        (r.quantity == std::string("body rate") && !trajectory.has_body_rate());
+    if (!absent) c.vehicle.rows.push_back(r);
+  }
+  write_json_file({{"name", s.name},
+                   {"backend", name_of(s.model->config.backend)},
+                   {"against", trajectory.file().string()},
+                   {"physics_rate_hz", s.model->config.physics_rate_hz},
+                   {"stop", c.status.detail},
+                   {"deviation", deviation(c.vehicle.rows)}},
+                  out_dir / "compare.json");
+  return c;
+}
 
 bool ScenarioComparison::diverged() const { return quadsim::diverged(at_dt) || quadsim::diverged(at_half_dt); }
 

@@ -12,6 +12,7 @@
 #include "quadsim/engine/compare.hpp"
 #include "quadsim/scenario/scenario.hpp"
 #include "quadsim/scenario/thinned.hpp"
+#include "quadsim/scenario/trajectory.hpp"
 
 namespace quadsim {
 
@@ -39,5 +40,20 @@ struct ScenarioComparison {
 // Runs both comparisons and writes out_dir/deviation.csv and out_dir/compare.json.
 // Throws OutputError for outputs that cannot be written.
 ScenarioComparison compare_scenario(const Scenario& scenario, const std::filesystem::path& out_dir);
+
+// A one-vehicle scenario on its own backend against a trajectory computed elsewhere
+// (`quadsim compare --against`), at its physics rate and at twice it, compared at its
+// logged ticks with the trajectory interpolated there. Rows: position, attitude, and
+// velocity and body rate when the trajectory has them.
+struct TrajectoryComparison {
+  VehicleComparison vehicle;
+  RunStatus status;  // the run at the scenario's rate
+};
+
+// Writes out_dir/deviation.csv and out_dir/compare.json. Throws ScenarioError naming the
+// trajectory's file if it does not cover [0, duration_s] or the scenario has several
+// vehicles, and OutputError for outputs that cannot be written.
+TrajectoryComparison compare_with_trajectory(const Scenario& scenario, const Trajectory& trajectory,
+                                             const std::filesystem::path& out_dir);
 
 }  // namespace quadsim

@@ -73,3 +73,4 @@ cli_test(video_interrupt ${CLI_TESTS}/video_interrupt.sh $<TARGET_FILE:quadsim> 
          ${CLI_DATA}/cli/long_hover.yaml ${CLI_DATA}/cli/chase_160x90.yaml)
 cli_test(compare ${CLI_TESTS}/compare.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/compare ${SCENARIOS}/paper/s2_x_pd.yaml)
 cli_test(compare.wind ${CLI_TESTS}/compare.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/compare_wind ${SCENARIOS}/wind/gap_gust.yaml)
+cli_test(compare_against ${CLI_TESTS}/compare_against.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/compare_against ${SCENARIOS}/paper/s2_x_pd.yaml)
