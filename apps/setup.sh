@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # quadsim set-up on Debian 12: installs what is missing, builds Release, then
 #   run          - runs the main job, the paper's study (quadsim paper --video), into quadsim-out/
-#   test         - builds and runs the whole test suite through CTest
+#   test         - builds and runs the whole test suite through CTest (with GNU Octave for
+#                  the round trip of docs/compare.md)
 #   fuzz [SECS]  - builds the scenario loader's libFuzzer target with clang (build-fuzz/) and
 #                  runs it for SECS seconds (default 60) on tests/data/bad and assets/scenarios
 # Usage: bash apps/setup.sh run|test|fuzz [SECS]      (as root, or with sudo available)
@@ -20,6 +21,7 @@ packages=(
   gnuplot-nox ffmpeg
 )
 [ "$mode" = fuzz ] && packages+=(clang libfuzzer-14-dev libclang-rt-14-dev)
+[ "$mode" = test ] && packages+=(octave)  # the round trip with examples/octave (docs/compare.md)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -51,7 +53,8 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release ${QUADSIM_CMAKE_ARGS:-}
 cmake --build "$build" -j "$(nproc)"
 
 if [ "$mode" = test ]; then
-  ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+  # QUADSIM_CTEST_ARGS: more ctest options (CI: -LE octave under the sanitizers).
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" ${QUADSIM_CTEST_ARGS:-}
 else
   "$build/apps/quadsim" paper --out quadsim-out --video
 fi

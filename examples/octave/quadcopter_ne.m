@@ -41,15 +41,6 @@ function p = airframe()
   p.A = [0.25; 0.25; 0.25];             % linear drag A_x, A_y, A_z [kg/s]
 end
 
-function R = rotation(eta)
-  % R = Rz(psi) Ry(theta) Rx(phi): body to inertial.
-  c = cos(eta); s = sin(eta);
-  Rx = [1 0 0; 0 c(1) -s(1); 0 s(1) c(1)];
-  Ry = [c(2) 0 s(2); 0 1 0; -s(2) 0 c(2)];
-  Rz = [c(3) -s(3) 0; s(3) c(3) 0; 0 0 1];
-  R = Rz * Ry * Rx;
-end
-
 function w = rotor_speeds(t_table, w_table, t)
   % Linear between the rows around t. ode45 asks for times close to the last ones, so
   % the row is found by walking from where the last search ended.
@@ -76,9 +67,9 @@ function dx = newton_euler(t, x, t_table, w_table, p)
   Inu = p.Ivec .* nu;
   gyro = [nu(2) * Inu(3) - nu(3) * Inu(2); nu(3) * Inu(1) - nu(1) * Inu(3); nu(1) * Inu(2) - nu(2) * Inu(1)];
   nu_dot = (tau - gyro) ./ p.Ivec;                              % Eq. (14), corrected: I nu_dot = tau - nu x I nu
-  R = rotation(eta);
-  xi_ddot = [0; 0; -p.g] + (R(:, 3) * T - p.A .* x(4:6)) / p.m;  % Eq. (11), E6
   c = cos(eta); s = sin(eta); t2 = s(2) / c(2);
+  z_B = [c(1) * s(2) * c(3) + s(1) * s(3); c(1) * s(2) * s(3) - s(1) * c(3); c(1) * c(2)];  % R e_z, R = Rz Ry Rx
+  xi_ddot = [0; 0; -p.g] + (z_B * T - p.A .* x(4:6)) / p.m;    % Eq. (11), E6
   eta_dot = [nu(1) + (s(1) * nu(2) + c(1) * nu(3)) * t2;        % W(eta)^-1 nu
              c(1) * nu(2) - s(1) * nu(3);
              (s(1) * nu(2) + c(1) * nu(3)) / c(2)];
@@ -98,7 +89,7 @@ x0 = [str2double(args{3}); str2double(args{4}); str2double(args{5}); zeros(8, 1)
 % Steps of exactly one row (the exported table's rows are one physics tick apart): no
 % step straddles a kink of the rotor speeds, and within a row the solution is smooth.
 h = min(diff(t));
-options = odeset('RelTol', 1e-10, 'AbsTol', 1e-12, 'InitialStep', h, 'MaxStep', h);
+options = odeset('RelTol', 1e-12, 'AbsTol', 1e-14, 'InitialStep', h, 'MaxStep', h);
 [~, x] = ode45(@(s, y) newton_euler(s, y, t, w, p), t, x0, options);
 omega_Gamma = w(:, 1) - w(:, 2) + w(:, 3) - w(:, 4);
 x(:, 12) = x(:, 12) - p.Im * omega_Gamma / p.Ivec(3);           % r from r~
