@@ -219,6 +219,13 @@ std::string Document::resolved_yaml() const {
     YAML::Node target = node_at(root, overrides_[i].key_path);
     target = YAML::Clone(override_nodes_[i]);
   }
+  for (const auto& [path, values] : filled_lists_) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    for (double x : values) list.push_back(x);
+    YAML::Node target = node_at(root, path);
+    target = list;
+  }
   for (const auto& [path, file] : files_) {
     YAML::Node target = node_at(root, path);
     target = fs::absolute(file).lexically_normal().string();
@@ -329,6 +336,9 @@ std::vector<double> Value::numbers(std::size_t count, Range range, const std::ve
     const Value e = element(i);
     v.push_back(e.present() ? e.number(range) : (*fallback)[i]);
   }
+  // Overrides of single elements of a list the file leaves out: the whole list, for
+  // resolved_yaml.
+  if (!present() && doc_->has_override_below(path_)) doc_->filled_lists_[path_] = v;
   return v;
 }
 

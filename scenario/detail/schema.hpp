@@ -87,7 +87,8 @@ class Document {
 
   // The document as read: the file with every override used applied at its key path and
   // every file named by a value read (Value::existing_file) made absolute, as YAML that
-  // reads the same from any folder. Comments are not kept.
+  // reads the same from any folder (a list the file leaves out, with single elements
+  // overridden, is written whole). Comments are not kept.
   std::string resolved_yaml() const;
 
  private:
@@ -113,6 +114,7 @@ class Document {
   mutable std::map<std::string, Origin> seen_;  // every value read, by path
   mutable std::map<std::string, Keys> maps_;    // every mapping opened, with its keys
   mutable std::map<std::string, std::filesystem::path> files_;  // every file read, by path, resolved
+  mutable std::map<std::string, std::vector<double>> filled_lists_;  // absent lists with elements overridden
 };
 
 // A value at a key path: from the file, from an override, or absent (neither).

@@ -65,6 +65,20 @@ TEST_P(Export, ReplayedInputsReproduceTheClosedLoopFlight) {
 
 INSTANTIATE_TEST_SUITE_P(Backends, Export, ::testing::Values("bullet", "analytical"));
 
+// The exported scenario is the one flown: its overrides applied, even of one element of
+// a list the file leaves out, and its files found from anywhere.
+TEST(Export, TheScenarioFileIsTheScenarioAsFlown) {
+  const fs::path dir = test::scratch_dir("export_resolved");
+  const Scenario s = load_scenario(asset_path("scenarios/collision/arch.yaml"),
+                                   {{{"initial.v_W_m_s[1]", "0.25", "test"}, {"duration_s", "1", "test"}}});
+  InputExporter yaml(s, dir / "arch.yaml");
+  const std::vector<LogRow> flight = flown(s, &yaml);
+  const Scenario replay = load_scenario(dir / "arch.yaml");
+  EXPECT_EQ(replay.model->config.vehicles[0].initial.state.v_W, Eigen::Vector3d(0.0, 0.25, 0.0));
+  EXPECT_LT(max_position_gap_m(flight, flown(replay)), 1e-9) << "m, with the arch's mesh found by its absolute path";
+  fs::remove_all(dir);
+}
+
 TEST(Export, RefusesAnUnknownFormat) {
   const Scenario s = load_scenario(asset_path("scenarios/hover.yaml"));
   try {
