@@ -77,4 +77,4 @@ cli_test(compare_against ${CLI_TESTS}/compare_against.sh $<TARGET_FILE:quadsim> 
 # S2's first 8 s (the step and its settling) through Octave's ode45: about 100 s of Octave.
 cli_test(octave_round_trip ${CLI_TESTS}/octave_round_trip.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/octave_round_trip
          ${SCENARIOS}/paper/s2_x_pd.yaml ${PROJECT_SOURCE_DIR}/examples/octave/quadcopter_ne.m 8)
-set_tests_properties(cli.octave_round_trip PROPERTIES LABELS octave)
+set_tests_properties(cli.octave_round_trip PROPERTIES LABELS octave COST 1000)  # first, beside the rest
