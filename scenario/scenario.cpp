@@ -176,19 +176,29 @@ WindShear read_shear(const Map& wind) {
   return s;
 }
 
+// A table written inline: a non-empty list of rows of `width` numbers in `range`, time
+// first and strictly increasing; `shape` names a row in messages.
+std::vector<std::vector<double>> timed_rows(const Value& v, std::size_t width, Range range, const char* shape) {
+  if (!v.is_sequence() || v.size() == 0) {
+    v.fail(in_quotes(v.path()) + " must be a list of " + shape + " rows or {file: CSV}");
+  }
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Value row = v.element(i);
+    std::vector<double> r = row.numbers(width, range);
+    if (!rows.empty() && !(r[0] > rows.back()[0])) row.fail(in_quotes(row.path()) + ": times must increase");
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
 // Inline rows [t_s, wx, wy, wz], or {file: a CSV table}.
 std::vector<WindRow> read_wind_table(const Map& wind) {
   const Value v = wind.at("table");
   if (!v.present()) return {};
   if (v.is_map()) return load_wind_table(Map(v, {"file"}).require("file").existing_file());
-  if (!v.is_sequence() || v.size() == 0) {
-    v.fail(in_quotes(v.path()) + " must be a list of [t_s, wx, wy, wz] rows or {file: CSV}");
-  }
   std::vector<WindRow> rows;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Value row = v.element(i);
-    const std::vector<double> r = row.numbers(4);
-    if (!rows.empty() && !(r[0] > rows.back().t_s)) row.fail(in_quotes(row.path()) + ": times must increase");
+  for (const std::vector<double>& r : timed_rows(v, 4, kAny, "[t_s, wx, wy, wz]")) {
     rows.push_back({r[0], Eigen::Vector3d(r[1], r[2], r[3])});
   }
   return rows;
@@ -337,14 +347,8 @@ Keys controller_keys(std::string_view kind) {
 
 RotorSpeedTable read_rotor_table(const Value& v) {
   if (v.is_map()) return load_rotor_speed_table(Map(v, {"file"}).require("file").existing_file());
-  if (!v.is_sequence() || v.size() == 0) {
-    v.fail(in_quotes(v.path()) + " must be a list of [t_s, w1, w2, w3, w4] rows or {file: CSV}");
-  }
   std::vector<RotorSpeedRow> rows;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Value row = v.element(i);
-    const std::vector<double> w = row.numbers(5, kNonNegative);
-    if (!rows.empty() && w[0] <= rows.back().t_s) row.fail(in_quotes(row.path()) + ": times must increase");
+  for (const std::vector<double>& w : timed_rows(v, 5, kNonNegative, "[t_s, w1, w2, w3, w4]")) {
     rows.push_back({w[0], RotorVector(w[1], w[2], w[3], w[4])});
   }
   return RotorSpeedTable(std::move(rows));
