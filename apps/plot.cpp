@@ -95,7 +95,8 @@ std::string script(const Figure& f, const std::filesystem::path& image) {
        << "plot ";
     for (std::size_t s = 0; s < panel.series.size(); ++s) {
       const PlotSeries& series = panel.series[s];
-      gp << (s ? ", " : "") << block_name(p, s) << " using 1:2 with lines lw 2" << (series.dashed ? " dt 2" : "")
+      gp << (s ? ", " : "") << block_name(p, s) << " using 1:2 with "
+         << (series.points ? "points pt 7 ps 0.5" : "lines lw 2") << (series.dashed ? " dt 2" : "")
          << " title " << quoted(series.title);
     }
     gp << "\n";

@@ -19,6 +19,7 @@ struct PlotSeries {
   std::string title;
   std::vector<double> x, y;  // same length
   bool dashed = false;       // references are dashed, responses solid
+  bool points = false;       // markers only, no line (a scatter plot)
 };
 
 // One stacked panel of a figure, sharing the figure's x axis.

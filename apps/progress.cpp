@@ -14,9 +14,10 @@ constexpr std::chrono::milliseconds kRedrawPeriod{100};
 
 }  // namespace
 
-ProgressBar::ProgressBar(std::string label, double total_s, bool enabled)
+ProgressBar::ProgressBar(std::string label, double total_s, bool enabled, std::string unit)
     : label_(std::move(label)),
       total_s_(total_s),
+      unit_(std::move(unit)),
       enabled_(enabled && isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_ - kRedrawPeriod) {}
@@ -31,9 +32,11 @@ void ProgressBar::update(double t_s) {
   // Constant speed so far: the rest takes elapsed (1 - f) / f.
   const double eta_s = fraction > 0.0 ? elapsed_s * (1.0 - fraction) / fraction : 0.0;
   const int filled = static_cast<int>(fraction * kBarWidth);
-  std::fprintf(stderr, "\r%s [%s%s] %3d%%  t %.2f/%.2f s  ETA %.0f s ", label_.c_str(),
+  const bool time = unit_.empty();
+  std::fprintf(stderr, "\r%s [%s%s] %3d%%  %s%.*f/%.*f %s  ETA %.0f s ", label_.c_str(),
                std::string(filled, '#').c_str(), std::string(kBarWidth - filled, '.').c_str(),
-               static_cast<int>(fraction * 100.0), t_s, total_s_, eta_s);
+               static_cast<int>(fraction * 100.0), time ? "t " : "", time ? 2 : 0, t_s, time ? 2 : 0, total_s_,
+               time ? "s" : unit_.c_str(), eta_s);
   std::fflush(stderr);
 }
 

@@ -1,13 +1,16 @@
 // quadsim: the command line. `run` flies one scenario and writes its telemetry and
-// summary; `check` runs scenario files and folders as a test suite; `compare` sets the
-// Bullet backend against the analytical model; `paper` is the paper's study. Everything
+// summary; `check` runs scenario files and folders as a test suite; `sweep` runs a
+// Monte Carlo sweep; `compare` sets the Bullet backend against the analytical model;
+// `paper` is the paper's study. Everything
 // but the console lives in the libraries below apps/.
 //
 // Exit codes: 0 ok, 1 failed expectations, 2 bad input, 3 diverged, 130 interrupted.
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <chrono>
 #include <csignal>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -19,11 +22,13 @@
 #include "apps/flight_plots.hpp"
 #include "apps/paper.hpp"
 #include "apps/progress.hpp"
+#include "apps/sweep_outputs.hpp"
 #include "quadsim/scenario/config_files.hpp"
 #include "quadsim/scenario/input_export.hpp"
 #include "quadsim/scenario/names.hpp"
 #include "quadsim/scenario/run.hpp"
 #include "quadsim/scenario/suite.hpp"
+#include "quadsim/scenario/sweep.hpp"
 #include "quadsim/scenario/video_recorder.hpp"
 
 namespace quadsim {
@@ -121,12 +126,28 @@ struct PaperArgs {
   bool no_plots = false;
 };
 
+struct SweepArgs {
+  SweepRunArgs run;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::optional<std::uint64_t> sample;
+  std::optional<fs::path> write_scenario;
+  std::optional<std::string> shard;  // I/N
+};
+
+struct MergeArgs {
+  std::vector<fs::path> dirs;
+  std::optional<fs::path> out_dir;
+  bool no_plots = false;
+  bool quiet = false;
+};
+
 struct CheckArgs {
   std::vector<fs::path> paths;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::optional<fs::path> junit, out_dir;
   ScenarioOptions options;
   bool quiet = false;
+  std::optional<std::string> shard;  // I/N
 };
 
 void print_report(const RunReport& r, const fs::path& out_dir, const RunArgs& args) {
@@ -245,11 +266,26 @@ void print_suite_table(std::ostream& out, const std::vector<SuiteEntry>& entries
   out << passed << " of " << entries.size() << " scenarios passed\n";
 }
 
+// The files shard I of N runs: the k-th file of the sorted list if k mod N = I.
+std::vector<fs::path> shard_files(const std::vector<fs::path>& files, const Shard& shard) {
+  std::vector<fs::path> mine;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    if (shard.owns(k)) mine.push_back(files[k]);
+  }
+  return mine;
+}
+
 int check_command(const CheckArgs& args) {
-  const std::vector<fs::path> files = collect_scenario_files(args.paths);
-  if (files.empty()) {
+  const std::vector<fs::path> all = collect_scenario_files(args.paths);
+  if (all.empty()) {
     std::cerr << "no scenario files (*.yaml, *.yml) found\n";
     return kBadInput;
+  }
+  const Shard shard = choose_shard(args.shard);
+  const std::vector<fs::path> files = shard_files(all, shard);
+  if (files.empty()) {
+    if (!args.quiet) std::cout << "shard " << shard.describe() << ": none of the " << all.size() << " scenarios\n";
+    return 0;
   }
   const auto scenarios = load_suite(files, args.options.load_options(), args.out_dir.has_value());
   if (!scenarios) return kBadInput;
@@ -262,6 +298,63 @@ int check_command(const CheckArgs& args) {
   }
   if (args.junit) write_junit(*args.junit, entries);
   return suite_exit_code(entries);
+}
+
+// --sample K --write-scenario FILE: sample K as a scenario file that `quadsim run` replays.
+int write_sample_scenario(const SweepSpec& spec, std::uint64_t k, const fs::path& file) {
+  if (k >= spec.sample_count()) {
+    throw std::invalid_argument("--sample " + std::to_string(k) + ": " + spec.file.string() + " has " +
+                                std::to_string(spec.sample_count()) + " samples, 0 to " +
+                                std::to_string(spec.sample_count() - 1));
+  }
+  write_text_file(file, "# Sample " + std::to_string(k) + " of the sweep " + spec.file.string() + "\n" +
+                            sample_scenario_yaml(spec, k));
+  std::cout << "sample " << k << " written to " << file.string() << '\n';
+  return 0;
+}
+
+int sweep_command(const SweepArgs& args) {
+  const Shard shard = choose_shard(args.shard);
+  const SweepRunArgs& run = args.run;
+  const SweepSpec spec = load_sweep(run.spec, {args.jobs, run.samples, true});
+  if (args.write_scenario) return write_sample_scenario(spec, *args.sample, *args.write_scenario);
+  const fs::path out_dir = run.out_dir_for(spec);
+  create_output_directory(out_dir);
+  SweepRunOptions options;
+  options.jobs = args.jobs;
+  options.stop_flag = &g_stop_requested;
+  options.shard = shard;
+  if (run.telemetry) options.telemetry_dir = out_dir / "samples";
+  const double mine = double(spec.sample_count() / shard.count + (shard.index < spec.sample_count() % shard.count));
+  ProgressBar bar(spec.name, mine, !run.quiet, "samples");
+  options.on_progress = [&](std::uint64_t done, std::uint64_t) { bar.update(double(done)); };
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<SampleResult> results = run_sweep(spec, options);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  bar.finish();
+  const int code = sweep_exit_code(spec, results, shard);
+  if (shard.count > 1) {
+    write_samples_csv(spec, results, out_dir / "samples.csv");
+    write_shard_manifest(spec, shard, results, out_dir / "shard.json");
+    if (!run.quiet) {
+      std::cout << spec.name << ": shard " << shard.describe() << ", " << mine << " samples in " << wall_s
+                << " s; outputs in " << out_dir.string() << " (samples.csv, shard.json): combine the shards with "
+                << "'quadsim merge DIR...'\n";
+    }
+  } else {
+    write_sweep_outputs(spec, results, out_dir, !run.no_plots);
+    if (!run.quiet) print_sweep(std::cout, spec, results, wall_s, out_dir, !run.no_plots);
+  }
+  if (code == 130) std::cerr << spec.name << ": interrupted; the outputs hold the samples run so far\n";
+  return code;
+}
+
+int merge_command(const MergeArgs& args) {
+  const MergedSweep m = merge_shards(args.dirs);
+  const fs::path out_dir = args.out_dir.value_or(fs::path("quadsim-out") / m.spec.name);
+  write_sweep_outputs(m.spec, m.results, out_dir, !args.no_plots);
+  if (!args.quiet) print_sweep(std::cout, m.spec, m.results, std::nan(""), out_dir, !args.no_plots);
+  return sweep_exit_code(m.spec, m.results);
 }
 
 void add_run(CLI::App& app, RunArgs& args) {
@@ -288,22 +381,68 @@ void add_run(CLI::App& app, RunArgs& args) {
       "written so far is complete).");
 }
 
+void add_jobs_option(CLI::App& app, int& jobs, const std::string& what) {
+  app.add_option("-j,--jobs", jobs, what + " [default: the number of cores]")->check(CLI::Range(1, 256))->type_name("N");
+}
+
+void add_shard_option(CLI::App& app, std::optional<std::string>& shard) {
+  app.add_option("--shard", shard,
+                 "Run shard I of N (0 <= I < N) [default: from SLURM_ARRAY_TASK_ID/_COUNT, or JOB_COMPLETION_INDEX "
+                 "and QUADSIM_SHARD_COUNT]")
+      ->type_name("I/N");
+}
+
 void add_check(CLI::App& app, CheckArgs& args) {
   CLI::App* check = app.add_subcommand("check", "Run scenario files and folders as a test suite, in parallel");
   check->add_option("paths", args.paths, "Scenario files, or folders searched recursively for *.yaml and *.yml")
       ->required()
       ->type_name("PATH");
-  check->add_option("-j,--jobs", args.jobs, "Scenarios run at once [default: the number of cores]")
-      ->check(CLI::Range(1, 256))
-      ->type_name("N");
+  add_jobs_option(*check, args.jobs, "Scenarios run at once");
   check->add_option("--junit", args.junit, "Write a JUnit XML report to this file")->type_name("FILE");
   check->add_option("-o,--out", args.out_dir, "Write each scenario's telemetry.csv and summary.json to DIR/NAME")
       ->type_name("DIR");
   args.options.add_to(*check);
+  add_shard_option(*check, args.shard);
   check->add_flag("-q,--quiet", args.quiet, "No table; errors still go to stderr");
   check->footer(
-      "Prints one line per scenario, sorted by path. Results do not depend on -j.\n"
+      "Prints one line per scenario, sorted by path. Results do not depend on -j. With --shard I/N (or a Slurm "
+      "array or Kubernetes Indexed Job's variables), runs the k-th file if k mod N = I.\n"
       "Exit codes: 0 all passed, 1 any failed or diverged, 2 any bad input (nothing runs), 130 interrupted.");
+}
+
+void add_sweep(CLI::App& app, SweepArgs& args) {
+  CLI::App* sweep = app.add_subcommand("sweep", "Monte Carlo sweep: a scenario's values varied, every sample run and judged");
+  args.run.add_to(*sweep);
+  add_jobs_option(*sweep, args.jobs, "Samples run at once");
+  CLI::Option* sample = sweep->add_option("--sample", args.sample, "With --write-scenario: the sample")->type_name("K");
+  sweep->add_option("--write-scenario", args.write_scenario,
+                    "Write sample K as a scenario file that 'quadsim run' flies exactly as the sweep did; run nothing")
+      ->needs(sample)
+      ->type_name("FILE");
+  sample->needs("--write-scenario");
+  add_shard_option(*sweep, args.shard);
+  sweep->footer(
+      "Validates every sample first, then writes DIR/samples.csv, DIR/summary.json, DIR/report.md, DIR/junit.xml and "
+      "DIR/plots/. The outputs do not depend on -j.\n"
+      "With --shard I/N (or a Slurm array or Kubernetes Indexed Job's variables), runs samples k with k mod N = I "
+      "and writes DIR/samples.csv and DIR/shard.json, for 'quadsim merge'.\n"
+      "Exit codes: 0 done (and min_pass_rate met), 1 the pass rate's 95 % lower bound is below min_pass_rate, 2 bad "
+      "input (nothing runs), 130 interrupted (the outputs hold the samples run).");
+}
+
+void add_merge(CLI::App& app, MergeArgs& args) {
+  CLI::App* merge = app.add_subcommand("merge", "Combine the shards of a sweep into the outputs of an unsharded run");
+  merge->add_option("dirs", args.dirs, "The shards' output directories, every shard once")
+      ->required()
+      ->type_name("DIR");
+  merge->add_option("-o,--out", args.out_dir, "Output directory [default: quadsim-out/NAME]")->type_name("DIR");
+  merge->add_flag("--no-plots", args.no_plots, "Skip DIR/plots/*.png (gnuplot)");
+  merge->add_flag("-q,--quiet", args.quiet, "No summary; errors still go to stderr");
+  merge->footer(
+      "Writes the bytes 'quadsim sweep' writes unsharded. Refuses shards of different specs or builds, a shard "
+      "missing, twice or incomplete.\n"
+      "Exit codes: 0 merged (and min_pass_rate met), 1 the pass rate's lower bound is below min_pass_rate, 2 the "
+      "shards do not make one sweep.");
 }
 
 int compare_subcommand(const CompareArgs& args) {
@@ -358,9 +497,7 @@ void add_paper(CLI::App& app, PaperArgs& args) {
   CLI::App* paper =
       app.add_subcommand("paper", "The paper's simulation study: S1-S6, PD against fuzzy, report and plots");
   paper->add_option("-o,--out", args.out_dir, "Output directory [default: quadsim-out]")->type_name("DIR");
-  paper->add_option("-j,--jobs", args.jobs, "Runs at once [default: the number of cores]")
-      ->check(CLI::Range(1, 256))
-      ->type_name("N");
+  add_jobs_option(*paper, args.jobs, "Runs at once");
   paper->add_flag("--video", args.video, "Also render DIR/s2_x_pd.mp4, a 720p video of S2 with PD");
   paper->add_flag("--no-plots", args.no_plots, "Skip the PNG figures (gnuplot)");
   paper->footer(
@@ -386,6 +523,10 @@ int run_cli(int argc, char** argv) {
   add_check(app, check_args);
   add_compare(app, compare_args);
   add_paper(app, paper_args);
+  SweepArgs sweep_args;
+  add_sweep(app, sweep_args);
+  MergeArgs merge_args;
+  add_merge(app, merge_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -398,6 +539,8 @@ int run_cli(int argc, char** argv) {
     if (app.got_subcommand("run")) return run_command(run_args);
     if (app.got_subcommand("paper")) return paper_command(paper_args);
     if (app.got_subcommand("compare")) return compare_subcommand(compare_args);
+    if (app.got_subcommand("sweep")) return sweep_command(sweep_args);
+    if (app.got_subcommand("merge")) return merge_command(merge_args);
     return check_command(check_args);
   } catch (const std::exception& e) {
     // ScenarioError, OutputError, AssetError, a bad camera preset: all bad input.

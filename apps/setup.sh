@@ -19,6 +19,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libpng-dev libfreetype-dev fonts-dejavu-core
   gnuplot-nox ffmpeg
+  libopenmpi-dev openmpi-bin
 )
 [ "$mode" = fuzz ] && packages+=(clang libfuzzer-14-dev libclang-rt-14-dev)
 [ "$mode" = test ] && packages+=(octave)  # the round trip with examples/octave (docs/compare.md)

@@ -18,3 +18,9 @@ target_link_libraries(bench_engine PRIVATE quadsim_scenario PkgConfig::BULLET be
 # swarm: the cost per vehicle-tick of 1, 10 and 100 vehicles, and the downwash's share.
 add_executable(bench_swarm bench_swarm.cpp)
 target_link_libraries(bench_swarm PRIVATE quadsim_scenario benchmark::benchmark)
+
+# sweep: 1000 hover samples with -j 1, -j 2 and mpirun -n 2 (the scaling), and 1000 S1
+# samples with PD (the aggregate real-time factor, with and without telemetry). It times
+# the quadsim and quadsim-mpi programs, as a user runs them.
+add_executable(bench_sweep bench_sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE quadsim_world CLI11::CLI11)

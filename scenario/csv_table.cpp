@@ -1,5 +1,6 @@
 #include "quadsim/scenario/detail/csv_table.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -9,18 +10,43 @@ namespace quadsim::csv {
 
 namespace {
 
+bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+// A field in double quotes (RFC 4180: "" is a quote, a comma is text), from row[i] = '"';
+// what follows it up to the next comma is ignored. Moves i past the field.
+std::string quoted_field(std::string_view row, std::size_t& i) {
+  std::string text;
+  for (++i; i < row.size(); ++i) {
+    if (row[i] != '"') {
+      text += row[i];
+    } else if (i + 1 < row.size() && row[i + 1] == '"') {
+      text += '"';
+      ++i;
+    } else {
+      break;
+    }
+  }
+  i = std::min(row.find(',', i), row.size());
+  return text;
+}
+
 std::vector<Field> split(std::string_view row) {
   std::vector<Field> fields;
-  std::size_t start = 0;
+  std::size_t i = 0;
   while (true) {
-    const std::size_t comma = row.find(',', start);
-    const std::string_view raw = row.substr(start, comma == std::string_view::npos ? row.npos : comma - start);
-    const std::size_t b = raw.find_first_not_of(" \t\r");
-    const std::string trimmed =
-        b == std::string_view::npos ? "" : std::string(raw.substr(b, raw.find_last_not_of(" \t\r") - b + 1));
-    fields.push_back({trimmed, static_cast<int>(start + (b == std::string_view::npos ? 0 : b)) + 1});
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
+    while (i < row.size() && blank(row[i])) ++i;
+    const int column = static_cast<int>(i) + 1;
+    if (i < row.size() && row[i] == '"') {
+      fields.push_back({quoted_field(row, i), column});
+    } else {
+      const std::size_t end = std::min(row.find(',', i), row.size());
+      std::size_t last = end;
+      while (last > i && blank(row[last - 1])) --last;
+      fields.push_back({std::string(row.substr(i, last - i)), column});
+      i = end;
+    }
+    if (i >= row.size()) return fields;
+    ++i;  // the comma
   }
 }
 

@@ -59,14 +59,8 @@ void InputExporter::finish() {
   std::vector<Override> open_loop{{"expectations", "[]", "quadsim run --export-inputs"}};
   for (std::size_t v = 0; v < tables_.size(); ++v) add_open_loop(open_loop, *scenario_.model, static_cast<int>(v), tables_[v]->path());
   const std::string yaml = resolved_scenario_yaml(scenario_, open_loop);
-  PendingFile out(file_);
-  std::ofstream stream(out.temp_path(), std::ios::binary);
-  stream << "# Exported by quadsim run --export-inputs from " << scenario_.file.string()
-         << ": the rotor speeds its motors reached, replayed open loop on ideal motors.\n"
-         << yaml;
-  stream.close();
-  if (!stream) throw OutputError("cannot write " + file_.string());
-  out.commit();
+  write_text_file(file_, "# Exported by quadsim run --export-inputs from " + scenario_.file.string() +
+                             ": the rotor speeds its motors reached, replayed open loop on ideal motors.\n" + yaml);
 }
 
 std::vector<fs::path> InputExporter::files() const {

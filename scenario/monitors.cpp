@@ -378,6 +378,29 @@ std::vector<SignalMetrics> FlightMetrics::results(int vehicle) const {
   return out;
 }
 
+std::vector<SignalMetrics> FlightMetrics::layout(int vehicle) const {
+  std::vector<SignalMetrics> out;
+  for (const Signal& s : vehicles_[static_cast<std::size_t>(vehicle)]) {
+    SignalMetrics m{s.signal, TrackingMetrics{}, std::nullopt};
+    if (s.step) m.step = StepMetrics{};
+    out.push_back(m);
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string_view, double>> metric_fields(const SignalMetrics& m) {
+  std::vector<std::pair<std::string_view, double>> out{{"rms_error", m.tracking.rms_error},
+                                                       {"max_error", m.tracking.max_error}};
+  if (!m.step) return out;
+  const StepMetrics& s = *m.step;
+  out.insert(out.end(), {{"t_step_s", s.t_step_s},
+                         {"rise_time_s", s.rise_time_s},
+                         {"settling_time_s", s.settling_time_s},
+                         {"overshoot_percent", s.overshoot_percent},
+                         {"steady_state_error", s.steady_state_error}});
+  return out;
+}
+
 // --- contacts and trace --------------------------------------------------------------------
 
 std::int64_t ContactLog::observe(const SimModel&, const SimData&) { return kNeverTick; }

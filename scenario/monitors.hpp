@@ -9,6 +9,8 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -55,6 +57,10 @@ struct SignalMetrics {
   std::optional<StepMetrics> step;
 };
 
+// One signal's metrics by name, in summary.json's order: rms_error, max_error, then, with
+// a step, t_step_s, rise_time_s, settling_time_s, overshoot_percent, steady_state_error.
+std::vector<std::pair<std::string_view, double>> metric_fields(const SignalMetrics& m);
+
 // The metrics of every signal of every vehicle (summary.json's "metrics").
 class FlightMetrics final : public RowSink {
  public:
@@ -62,6 +68,9 @@ class FlightMetrics final : public RowSink {
   void on_row(int vehicle, const LogRow& row) override;
   // Vehicle v's signals; none with fewer than two rows.
   std::vector<SignalMetrics> results(int vehicle) const;
+  // What results() gives after a whole run: every signal, with step metrics where its
+  // reference steps, the values zero. Names the metrics before a run.
+  std::vector<SignalMetrics> layout(int vehicle) const;
 
  private:
   struct Signal {

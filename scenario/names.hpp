@@ -65,6 +65,15 @@ struct EnumNames<Outcome> {
   static constexpr std::array<std::string_view, 4> names{"ok", "failed_expectations", "diverged", "interrupted"};
 };
 
+template <>
+struct EnumNames<Distribution> {
+  static constexpr std::array<std::string_view, 5> names{"normal", "uniform", "choice", "list", "grid"};
+};
+template <>
+struct EnumNames<VaryMode> {
+  static constexpr std::array<std::string_view, 3> names{"set", "scale", "offset"};
+};
+
 template <class Enum>
 constexpr std::string_view name_of(Enum e) {
   return EnumNames<Enum>::names[static_cast<std::size_t>(e)];
@@ -90,7 +99,8 @@ static_assert(name_of(Backend::analytical) == "analytical" && name_of(Controller
                   name_of(MeasurementSource::sensors) == "sensors" && name_of(TrackedSignal::psi) == "psi" &&
                   name_of(MetricKind::max_error) == "max_error" && name_of(TNorm::min) == "min" &&
                   name_of(ContactPhase::end) == "end" && name_of(StopReason::diverged) == "diverged" &&
-                  name_of(Outcome::interrupted) == "interrupted",
+                  name_of(Outcome::interrupted) == "interrupted" && name_of(Distribution::grid) == "grid" &&
+                  name_of(VaryMode::offset) == "offset",
               "each table lists its enum's enumerators in order");
 
 }  // namespace quadsim

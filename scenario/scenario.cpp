@@ -358,8 +358,8 @@ ControllerSpec read_controller(const Map& root, const AirframeParams& airframe, 
   ControllerSpec c;
   std::string kind = "pd";
   const Value v = root.at("controller");
-  const Map m =
-      v.present() ? tagged_map(v, "type", kControllerKinds, controller_keys, kind) : Map(v, controller_keys(kind));
+  const Map m = root.has("controller") ? tagged_map(v, "type", kControllerKinds, controller_keys, kind)
+                                       : Map(v, controller_keys(kind));
   c.kind = enum_named<ControllerKind>(kind);
   if (c.kind == ControllerKind::open_loop) {
     c.law = read_rotor_table(m.require("rotor_speeds_rad_s"));
@@ -396,7 +396,7 @@ struct Read {
 
 // One vehicle from `m`: the root of a one-vehicle file, or an entry of `vehicles:`.
 void read_vehicle_entry(const Map& m, const WorldDesc& world, ReadContext& ctx, VehicleConfig& v, Pilot& pilot) {
-  if (m.has("airframe")) v.airframe = read_airframe(m.at("airframe"));
+  v.airframe = read_airframe(m.at("airframe"));  // absent: the preset, its values still read (numbers_at)
   v.vehicle = read_vehicle(m, ctx);
   const double g_m_s2 = world.g_W_m_s2.norm();
   pilot.controller = read_controller(m, v.airframe, g_m_s2);
@@ -534,19 +534,31 @@ Scenario load_scenario(const fs::path& file, const LoadOptions& options) {
 }
 
 Scenario parse_scenario(const std::string& yaml, const fs::path& file, const LoadOptions& options) {
-  const Document doc(file, yaml, "scenario", options.overrides);
+  const Document doc(file, yaml, "scenario", options.overrides, options.root_key);
   Scenario s = read_scenario(doc);
   s.source_yaml = yaml;
   s.overrides = options.overrides;
+  s.root_key = options.root_key;
   return s;
 }
 
 std::string resolved_scenario_yaml(const Scenario& scenario, const std::vector<Override>& more) {
   std::vector<Override> overrides = scenario.overrides;
   overrides.insert(overrides.end(), more.begin(), more.end());
-  const Document doc(scenario.file, scenario.source_yaml, "scenario", overrides);
+  const Document doc(scenario.file, scenario.source_yaml, "scenario", overrides, scenario.root_key);
   read_scenario(doc);
   return doc.resolved_yaml();
+}
+
+std::vector<double> numbers_at(const Scenario& scenario, const std::string& key_path) {
+  const Document doc(scenario.file, scenario.source_yaml, "scenario", scenario.overrides, scenario.root_key);
+  read_scenario(doc);
+  if (const std::optional<double> v = doc.number_read(key_path)) return {*v};
+  std::vector<double> list;
+  while (const std::optional<double> v = doc.number_read(key_path + "[" + std::to_string(list.size()) + "]")) {
+    list.push_back(*v);
+  }
+  return list;
 }
 
 std::vector<InputSource> make_inputs(const Scenario& s) {

@@ -45,6 +45,7 @@ struct Scenario {
   std::filesystem::path file;
   std::string source_yaml;           // the file's text, as read
   std::vector<Override> overrides;   // applied to it as it was read
+  std::string root_key;              // "" or the key of source_yaml that holds the scenario (LoadOptions)
   std::string name;                       // default: the file's stem
   double duration_s = 10.0;               // [s]
   int telemetry_decimation = 1;           // log every n-th physics tick (and t = 0) [ticks]
@@ -57,12 +58,20 @@ struct LoadOptions {
   // Values replaced before they are read, e.g. from the command line: validated like the
   // file's own, and an error in one names its origin.
   std::vector<Override> overrides;
+  // Read the scenario from the value at this key of the text's top mapping (a sweep spec's
+  // inline scenario), its messages at the file's lines; "" reads the whole text.
+  std::string root_key = "";
 };
 
 // The scenario as it was read, as a YAML file that reads the same from any folder: its
 // overrides applied, then `more` (validated like the others), and every file path
 // absolute (schema::Document::resolved_yaml). Throws ScenarioError.
 std::string resolved_scenario_yaml(const Scenario& scenario, const std::vector<Override>& more = {});
+
+// The numbers the scenario read at a key path, defaults included: one for a number
+// ("airframe.mass_kg"), each element for a list of numbers ("airframe.inertia_kg_m2"),
+// none if the path names no number. Throws ScenarioError.
+std::vector<double> numbers_at(const Scenario& scenario, const std::string& key_path);
 
 // Reads and validates a scenario file. Throws ScenarioError.
 Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options = {});

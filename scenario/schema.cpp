@@ -82,13 +82,15 @@ std::string_view closest(std::string_view word, const Keys& candidates) {
 
 // --- Document ------------------------------------------------------------------------------
 
-Document::Document(fs::path file, const std::string& text, std::string_view noun, std::vector<Override> overrides)
+Document::Document(fs::path file, const std::string& text, std::string_view noun, std::vector<Override> overrides,
+                   const std::string& root_key)
     : file_(std::move(file)), noun_(noun), overrides_(std::move(overrides)), used_(overrides_.size(), false) {
   try {
     root_ = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     fail(Origin{e.mark, -1}, "", "YAML syntax error: " + e.msg);
   }
+  if (!root_key.empty()) root_ = YAML::Node(root_[root_key]);
   for (std::size_t i = 0; i < overrides_.size(); ++i) {
     const Override& o = overrides_[i];
     try {
@@ -115,6 +117,12 @@ std::string Document::read(const fs::path& file, std::string_view noun) {
 // How a mapping is named in messages: the root by the file's noun, the rest by path.
 std::string Document::describe_map(const std::string& path) const {
   return path.empty() ? "the " + noun_ : in_quotes(path);
+}
+
+std::optional<double> Document::number_read(const std::string& path) const {
+  const auto it = numbers_.find(path);
+  if (it == numbers_.end()) return std::nullopt;
+  return it->second;
 }
 
 Value Document::root() const { return Value(this, root_, "", Origin{root_.Mark(), -1}); }
@@ -282,6 +290,7 @@ double Value::number(Range range) const {
     fail(in_quotes(path_) + " must be a finite number, got " + in_quotes(s));
   }
   check_range(v, range);
+  doc_->remember_number(path_, v);
   return v;
 }
 
@@ -313,6 +322,21 @@ bool Value::boolean() const {
 
 std::string Value::text() const { return scalar("a string"); }
 
+std::string Value::yaml() const {
+  doc_->remember(path_, origin_);
+  if (!present()) fail(in_quotes(path_) + " has no value");
+  YAML::Emitter out;
+  out << YAML::Flow << node_;
+  return out.c_str();
+}
+
+std::string Value::position() const {
+  if (from_override()) return doc_->overrides_[static_cast<std::size_t>(origin_.override_index)].origin;
+  const YAML::Mark& m = origin_.mark;
+  if (m.is_null()) return doc_->file_.string();
+  return doc_->file_.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
 std::string Value::choice(const Keys& choices) const {
   const std::string s = text();
   if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
@@ -335,6 +359,7 @@ std::vector<double> Value::numbers(std::size_t count, Range range, const std::ve
   for (std::size_t i = 0; i < count; ++i) {
     const Value e = element(i);
     v.push_back(e.present() ? e.number(range) : (*fallback)[i]);
+    doc_->remember_number(e.path(), v.back());
   }
   // Overrides of single elements of a list the file leaves out: the whole list, for
   // resolved_yaml.
@@ -408,7 +433,9 @@ Value Map::require(std::string_view key) const {
 
 double Map::number(std::string_view key, double fallback, Range range) const {
   const Value v = at(key);
-  return v.present() ? v.number(range) : fallback;
+  if (v.present()) return v.number(range);
+  value_.document().remember_number(v.path(), fallback);
+  return fallback;
 }
 
 bool Map::boolean(std::string_view key, bool fallback) const {
@@ -422,7 +449,12 @@ std::string Map::choice(std::string_view key, std::string fallback, const Keys& 
 }
 
 Eigen::Vector3d Map::vector3(std::string_view key, const Eigen::Vector3d& fallback, Range range) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) {
+    for (Eigen::Index i = 0; i < 3; ++i) {
+      value_.document().remember_number(element_path(path(key), static_cast<std::size_t>(i)), fallback[i]);
+    }
+    return fallback;
+  }
   const std::vector<double> defaults{fallback.x(), fallback.y(), fallback.z()};
   const std::vector<double> v = at(key).numbers(3, range, &defaults);
   return {v[0], v[1], v[2]};
@@ -431,7 +463,8 @@ Eigen::Vector3d Map::vector3(std::string_view key, const Eigen::Vector3d& fallba
 Map tagged_map(const Value& value, std::string_view tag, const Keys& tags, Keys (*keys_of)(std::string_view),
                std::string& tag_value) {
   const Value t = value.child(tag);
-  if (!value.is_map() || !t.present()) {
+  // Absent with the tag overridden (--set controller.type=fuzzy): a mapping of overrides.
+  if ((value.present() && !value.is_map()) || !t.present()) {
     value.fail(value.document().describe_map(value.path()) + " must be a mapping with " + in_quotes(tag) + " (" +
                join(tags) + ")");
   }

@@ -4,7 +4,9 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <thread>
+
+#include "quadsim/scenario/detail/junit.hpp"
+#include "quadsim/scenario/detail/parallel.hpp"
 
 namespace quadsim {
 
@@ -29,44 +31,19 @@ SuiteEntry run_one(std::size_t index, const Scenario& s, const SuiteOptions& opt
   return entry;
 }
 
-std::string xml_escaped(std::string_view s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-void write_testcase(std::ostream& out, const SuiteEntry& e) {
-  const std::string name = e.report ? e.report->name : e.file.stem().string();
-  const double time_s = e.report ? e.report->wall_time_s : 0.0;
-  out << "    <testcase classname=\"quadsim." << xml_escaped(e.file.parent_path().filename().string()) << "\" name=\""
-      << xml_escaped(name) << "\" file=\"" << xml_escaped(e.file.string()) << "\" time=\"" << time_s << "\">\n";
+detail::JUnitCase junit_case(const SuiteEntry& e) {
+  detail::JUnitCase c{"quadsim." + e.file.parent_path().filename().string(),
+                      e.report ? e.report->name : e.file.stem().string(), e.file.string(),
+                      e.report ? e.report->wall_time_s : 0.0, {}, std::nullopt};
   const std::string word = result_word(e);
   if (word == "FAIL") {
     for (const ExpectationResult& x : e.report->expectations) {
-      if (x.passed) continue;
-      out << "      <failure message=\"" << xml_escaped(x.label) << "\">" << xml_escaped(x.detail) << "</failure>\n";
+      if (!x.passed) c.failures.emplace_back(x.label, x.detail);
     }
   } else if (word != "PASS") {
-    out << "      <error message=\"" << xml_escaped(word) << "\">" << xml_escaped(first_problem(e)) << "</error>\n";
+    c.error.emplace(word, first_problem(e));
   }
-  out << "    </testcase>\n";
+  return c;
 }
 
 }  // namespace
@@ -118,37 +95,15 @@ std::vector<fs::path> collect_scenario_files(const std::vector<fs::path>& paths)
 
 std::vector<SuiteEntry> run_suite(const std::vector<Scenario>& scenarios, const SuiteOptions& options) {
   std::vector<SuiteEntry> entries(scenarios.size());
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < scenarios.size(); i = next++) entries[i] = run_one(i, scenarios[i], options);
-  };
-  const auto threads = static_cast<std::size_t>(std::max(1, options.jobs));
-  std::vector<std::jthread> pool;
-  for (std::size_t t = 0; t < std::min(threads, scenarios.size()); ++t) pool.emplace_back(worker);
-  pool.clear();  // joins
+  detail::for_each_index(scenarios.size(), options.jobs,
+                         [&](std::uint64_t i) { entries[i] = run_one(i, scenarios[i], options); });
   return entries;
 }
 
 void write_junit(const fs::path& file, const std::vector<SuiteEntry>& entries) {
-  std::ostringstream body;
-  std::size_t failures = 0, errors = 0;
-  double time_s = 0.0;
-  for (const SuiteEntry& e : entries) {
-    const std::string word = result_word(e);
-    failures += word == "FAIL" ? 1 : 0;
-    errors += word != "FAIL" && word != "PASS" ? 1 : 0;
-    time_s += e.report ? e.report->wall_time_s : 0.0;
-    write_testcase(body, e);
-  }
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw OutputError("cannot write JUnit file " + file.string());
-  const std::string counts = "tests=\"" + std::to_string(entries.size()) + "\" failures=\"" + std::to_string(failures) +
-                             "\" errors=\"" + std::to_string(errors) + "\"";
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<testsuites name=\"quadsim check\" " << counts << " time=\"" << time_s << "\">\n"
-      << "  <testsuite name=\"quadsim check\" " << counts << " time=\"" << time_s << "\">\n"
-      << body.str() << "  </testsuite>\n</testsuites>\n";
-  if (!out.flush()) throw OutputError("cannot write JUnit file " + file.string());
+  std::vector<detail::JUnitCase> cases;
+  for (const SuiteEntry& e : entries) cases.push_back(junit_case(e));
+  detail::write_junit_file(file, "quadsim check", cases);
 }
 
 int suite_exit_code(const std::vector<SuiteEntry>& entries) {

@@ -46,13 +46,7 @@ Json metrics(const std::vector<SignalMetrics>& signals) {
   Json out = Json::object();
   for (const SignalMetrics& m : signals) {
     Json& j = out[std::string(name_of(m.signal))];
-    j = {{"rms_error", m.tracking.rms_error}, {"max_error", m.tracking.max_error}};
-    if (!m.step) continue;
-    j["t_step_s"] = m.step->t_step_s;
-    j["rise_time_s"] = m.step->rise_time_s;
-    j["settling_time_s"] = m.step->settling_time_s;
-    j["overshoot_percent"] = m.step->overshoot_percent;
-    j["steady_state_error"] = m.step->steady_state_error;
+    for (const auto& [name, value] : metric_fields(m)) j[std::string(name)] = value;
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <fstream>
 #include <string>
 #include <system_error>
 
@@ -59,6 +60,16 @@ void PendingFile::discard() noexcept {
   std::error_code ignored;
   std::filesystem::remove(temp_path_, ignored);
   done_ = true;
+}
+
+void write_text_file(const std::filesystem::path& file, const std::string& text) {
+  PendingFile pending(file);
+  {
+    std::ofstream out(pending.temp_path(), std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw OutputError("cannot write " + file.string());
+  }
+  pending.commit();
 }
 
 }  // namespace quadsim

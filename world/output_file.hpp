@@ -4,6 +4,7 @@
 // uncommitted PendingFile removes the temporary.
 
 #include <filesystem>
+#include <string>
 #include <stdexcept>
 
 namespace quadsim {
@@ -40,5 +41,9 @@ class PendingFile {
   std::filesystem::path temp_path_;
   bool done_ = false;
 };
+
+// Writes `text` to `file` under a temporary name and renames it into place, so that the
+// file is whole or absent. Throws OutputError naming the file.
+void write_text_file(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace quadsim

@@ -1,7 +1,8 @@
 #pragma once
 // Scenario-layer internal: the one reader of the CSV tables a scenario refers to (rule
-// tables, wind tables). Lines starting with '#' and blank lines are skipped; fields are
-// split at commas and trimmed; every error is a ScenarioError at the file's line and the
+// tables, wind tables, a sweep's samples.csv). Lines starting with '#' and blank lines are
+// skipped; fields are split at commas and trimmed, a field in double quotes may hold
+// commas ("" is a quote); every error is a ScenarioError at the file's line and the
 // field's column.
 
 #include <filesystem>

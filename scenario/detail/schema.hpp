@@ -60,8 +60,10 @@ class Document {
   // Parses `text`, the contents of `file` (a YAML syntax error is a ScenarioError at its
   // position). `overrides` replace values by key path as they are read.
   // `noun` names the file's root in messages ("unknown key 'x' in the scenario").
+  // `root_key`, if not empty, makes the value at that key of the file's top mapping the
+  // root (a sweep's inline scenario), its positions still the file's.
   Document(std::filesystem::path file, const std::string& text, std::string_view noun,
-           std::vector<Override> overrides = {});
+           std::vector<Override> overrides = {}, const std::string& root_key = "");
   Document(const Document&) = delete;
   Document& operator=(const Document&) = delete;
 
@@ -91,6 +93,10 @@ class Document {
   // overridden, is written whole). Comments are not kept.
   std::string resolved_yaml() const;
 
+  // The number read at a key path ("airframe.mass_kg", "initial.p_W_m[0]"): the file's,
+  // an override's, or the default the reader used for a key the file leaves out.
+  std::optional<double> number_read(const std::string& path) const;
+
  private:
   friend class Value;
   friend class Map;
@@ -104,6 +110,7 @@ class Document {
   bool has_override_below(const std::string& path) const;
   void remember(const std::string& path, const Origin& at) const { seen_.emplace(path, at); }
   void remember_map(const std::string& path, const Keys& keys) const { maps_.emplace(path, keys); }
+  void remember_number(const std::string& path, double v) const { numbers_[path] = v; }
 
   std::filesystem::path file_;
   std::string noun_;
@@ -115,6 +122,7 @@ class Document {
   mutable std::map<std::string, Keys> maps_;    // every mapping opened, with its keys
   mutable std::map<std::string, std::filesystem::path> files_;  // every file read, by path, resolved
   mutable std::map<std::string, std::vector<double>> filled_lists_;  // absent lists with elements overridden
+  mutable std::map<std::string, double> numbers_;                    // every number read or defaulted, by path
 };
 
 // A value at a key path: from the file, from an override, or absent (neither).
@@ -150,6 +158,10 @@ class Value {
   // A file named by this value (Document::resolve) that must exist.
   std::filesystem::path existing_file() const;
   Map map(Keys keys) const;
+  // The value as flow-style YAML text ("0.5", "[1, 2]", "{type: pd}"), as an override's.
+  std::string yaml() const;
+  // Where it is, for messages: "file:line:column", or the override's origin.
+  std::string position() const;
 
   [[noreturn]] void fail(const std::string& message) const;
 

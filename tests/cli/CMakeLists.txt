@@ -35,6 +35,24 @@ foreach(file ${BAD_INPUTS} ${CLI_DATA}/bad/nonexistent.yaml)
   cli_test(bad_input.${id} ${CLI_TESTS}/bad_input.sh $<TARGET_FILE:quadsim> ${CLI_DATA}/bad ${case})
 endforeach()
 
+# Sweeps: -j, shards and merge give the same bytes; replay; bad specs get their message.
+cli_test(sweep ${CLI_TESTS}/sweep.sh $<TARGET_FILE:quadsim> ${CLI_DATA} ${CLI_WORK}/sweep)
+file(GLOB BAD_SWEEPS CONFIGURE_DEPENDS ${CLI_DATA}/bad_sweeps/*.yaml)
+foreach(file ${BAD_SWEEPS})
+  get_filename_component(case ${file} NAME)
+  get_filename_component(id ${file} NAME_WE)
+  cli_test(bad_sweep.${id} ${CLI_TESTS}/bad_input.sh $<TARGET_FILE:quadsim> ${CLI_DATA}/bad_sweeps ${case} sweep)
+endforeach()
+
+# quadsim-mpi (where Open MPI is installed): the bytes of -j 1 with three ranks. Not under
+# the sanitizers (.ci/run): Open MPI's own allocations are not ours.
+find_program(MPIRUN mpirun)
+if(TARGET quadsim-mpi AND MPIRUN)
+  cli_test(mpi_sweep ${CLI_TESTS}/mpi_sweep.sh $<TARGET_FILE:quadsim> $<TARGET_FILE:quadsim-mpi> ${CLI_DATA}
+           ${CLI_WORK}/mpi_sweep)
+  set_tests_properties(cli.mpi_sweep PROPERTIES LABELS mpi)
+endif()
+
 # The swarm scenarios as a suite, the way a CI job would run them.
 add_test(NAME cli.check.swarm COMMAND quadsim check ${SCENARIOS}/swarm)
 add_test(NAME cli.check.wind COMMAND quadsim check ${SCENARIOS}/wind)

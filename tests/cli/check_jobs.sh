@@ -1,7 +1,7 @@
 #!/bin/bash
 # check_jobs.sh QUADSIM WORK_DIR PATH...
 # `quadsim check -j 1` and `-j 2` on the same scenarios: same exit code, same table, same
-# JUnit verdicts, byte-identical telemetry.
+# JUnit verdicts, byte-identical telemetry; and two shards run each scenario once.
 set -u
 source "$(dirname "$0")/common.sh"
 quadsim=$1 work=$2
@@ -24,4 +24,16 @@ done
 [ "$n" -gt 0 ] || fail "no telemetry written"
 grep -q "<testsuite " "$work/junit1.xml" || fail "no testsuite in the JUnit file"
 echo "ok: -j 1 and -j 2 agree on $n scenarios (exit $(cat "$work/rc1"))"
+
+# Two shards run every scenario once between them, with the verdicts of the whole.
+for i in 0 1; do
+  "$quadsim" check "$@" -j 2 --shard $i/2 --junit "$work/shard$i.xml" > "$work/shard$i.txt"
+  echo $? > "$work/shard_rc$i"
+done
+cases() { grep -o '<testcase [^>]*name="[^"]*"' "$@" | sed 's/.* name=//' | sort; }
+diff <(cases "$work/junit1.xml") <(cases "$work/shard0.xml" "$work/shard1.xml") ||
+  fail "the shards do not run each scenario once"
+shard_rc=$(( $(cat "$work/shard_rc0") > $(cat "$work/shard_rc1") ? $(cat "$work/shard_rc0") : $(cat "$work/shard_rc1") ))
+[ "$shard_rc" = "$(cat "$work/rc1")" ] || fail "the shards' worst exit code $shard_rc, the whole's $(cat "$work/rc1")"
+echo "ok: --shard 0/2 and 1/2 run every scenario once"
 cat "$work/table1.txt"

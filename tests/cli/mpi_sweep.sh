@@ -1,0 +1,27 @@
+#!/bin/bash
+# mpi_sweep.sh QUADSIM QUADSIM_MPI DATA_DIR WORK_DIR
+# `mpirun -n 3 quadsim-mpi sweep` (ranks oversubscribing the cores, as root in CI) writes
+# the bytes of `quadsim sweep -j 1`, its dispatch log names every sample once, and a bad
+# spec gets its one message and exit 2 from every rank.
+set -u
+source "$(dirname "$0")/common.sh"
+quadsim=$1 mpi=$2 data=$3 work=$4
+spec=$data/sweeps/hover_small.yaml
+rm -rf "$work" && mkdir -p "$work"
+mpirun=(mpirun --allow-run-as-root --oversubscribe -n 3)
+
+"$quadsim" sweep "$spec" -j 1 -o "$work/j1" -q --no-plots || fail "sweep -j 1 exit $?"
+"${mpirun[@]}" "$mpi" sweep "$spec" -o "$work/mpi" -q --no-plots || fail "mpirun -n 3 exit $?"
+for f in samples.csv summary.json report.md junit.xml; do
+  cmp "$work/j1/$f" "$work/mpi/$f" || fail "$f differs between -j 1 and mpirun -n 3"
+done
+[ "$(cut -d' ' -f2 "$work/mpi/dispatch.log" | sort -n | uniq | wc -l)" = 12 ] || fail "dispatch.log: not 12 samples"
+[ "$(wc -l < "$work/mpi/dispatch.log")" = 12 ] || fail "dispatch.log: a sample handed out twice"
+echo "ok: mpirun -n 3 gives the bytes of -j 1; ranks used: $(cut -d' ' -f5 "$work/mpi/dispatch.log" | sort -u | tr '\n' ' ')"
+
+stderr=$("${mpirun[@]}" "$mpi" sweep "$data/bad_sweeps/negative_std.yaml" -o "$work/bad" -q 2>&1 >/dev/null)
+rc=$?
+[ "$rc" = 2 ] || fail "bad spec: exit $rc, expected 2"
+case $stderr in *"negative_std.yaml:4:56: 'vary[0].normal.std' must be >= 0 (got -0.01)"*) ;; *) fail "bad spec: $stderr" ;; esac
+[ ! -e "$work/bad" ] || fail "a bad spec wrote outputs"
+echo "ok: a bad spec is refused under mpirun"

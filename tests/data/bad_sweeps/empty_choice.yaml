@@ -1,0 +1,4 @@
+scenario: scenarios/hover.yaml
+samples: 4
+vary:
+  - {key: controller.type, choice: []}

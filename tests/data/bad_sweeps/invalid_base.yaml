@@ -1,0 +1,3 @@
+scenario: {duration_s: -1}
+samples: 4
+vary: []

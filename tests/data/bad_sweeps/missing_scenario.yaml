@@ -1,0 +1,3 @@
+scenario: no_such_scenario.yaml
+samples: 4
+vary: []

@@ -1,0 +1,3 @@
+scenario: scenarios/hover.yaml
+sampels: 4
+vary: []
