@@ -22,6 +22,7 @@
 #include "apps/flight_plots.hpp"
 #include "apps/paper.hpp"
 #include "apps/progress.hpp"
+#include "apps/suite_outputs.hpp"
 #include "apps/sweep_outputs.hpp"
 #include "quadsim/scenario/config_files.hpp"
 #include "quadsim/scenario/input_export.hpp"
@@ -218,61 +219,6 @@ int run_command(const RunArgs& args) {
     std::cout << '\n';
   }
   return exit_code(r.outcome);
-}
-
-// Loads every file first: one bad file stops the suite before anything runs.
-std::optional<std::vector<Scenario>> load_suite(const std::vector<fs::path>& files, const LoadOptions& options,
-                                                bool unique_names) {
-  std::vector<Scenario> scenarios;
-  bool ok = true;
-  std::set<std::string> names;
-  for (const fs::path& file : files) {
-    try {
-      scenarios.push_back(load_scenario(file, options));
-      if (unique_names && !names.insert(scenarios.back().name).second) {
-        std::cerr << file.string() << ": another scenario is also named '" << scenarios.back().name
-                  << "'; with --out, names must be unique\n";
-        ok = false;
-      }
-    } catch (const ScenarioError& e) {
-      std::cerr << e.what() << '\n';
-      ok = false;
-    }
-  }
-  if (!ok) return std::nullopt;
-  return scenarios;
-}
-
-// One line per scenario: result, name, expectations passed, and the first problem.
-void print_suite_table(std::ostream& out, const std::vector<SuiteEntry>& entries) {
-  std::size_t name_width = 8;
-  for (const SuiteEntry& e : entries) name_width = std::max(name_width, e.file.string().size());
-  out << std::left << std::setw(12) << "RESULT" << std::setw(static_cast<int>(name_width) + 2) << "SCENARIO"
-      << std::setw(14) << "EXPECTATIONS"
-      << "DETAIL\n";
-  std::size_t passed = 0;
-  for (const SuiteEntry& e : entries) {
-    const std::string word = result_word(e);
-    passed += word == "PASS" ? 1 : 0;
-    std::string counts = "-";
-    if (e.report) {
-      const auto& x = e.report->expectations;
-      counts = std::to_string(std::count_if(x.begin(), x.end(), [](const auto& r) { return r.passed; })) + "/" +
-               std::to_string(x.size());
-    }
-    out << std::setw(12) << word << std::setw(static_cast<int>(name_width) + 2) << e.file.string() << std::setw(14)
-        << counts << first_problem(e) << '\n';
-  }
-  out << passed << " of " << entries.size() << " scenarios passed\n";
-}
-
-// The files shard I of N runs: the k-th file of the sorted list if k mod N = I.
-std::vector<fs::path> shard_files(const std::vector<fs::path>& files, const Shard& shard) {
-  std::vector<fs::path> mine;
-  for (std::size_t k = 0; k < files.size(); ++k) {
-    if (shard.owns(k)) mine.push_back(files[k]);
-  }
-  return mine;
 }
 
 int check_command(const CheckArgs& args) {

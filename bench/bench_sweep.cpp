@@ -4,7 +4,9 @@
 //      samples per second with -j 1, -j 2 and `mpirun -n 2 quadsim-mpi`, and the ratios
 //      -j 2 / -j 1 and mpirun -n 2 / -j 1;
 //   2. 1000 samples of S1 with PD, 15 s each (assets/sweeps/bench/s1_pd.yaml), with -j 2:
-//      the aggregate real-time factor, without and with per-sample telemetry.
+//      the aggregate real-time factor, without and with per-sample telemetry; and the
+//      PD half of assets/sweeps/s1_robustness.yaml (sensor noise on), whose samples with
+//      slow motors crash and rest on the ground, in contact, for the rest of the flight.
 // Usage: bench_sweep [--quadsim PATH] [--mpi PATH] [--samples N] [--work DIR]
 // (--samples replaces the specs' 1000, for a quick look; the figures are per sample.)
 
@@ -41,7 +43,7 @@ double timed(const std::string& command) {
 }
 
 std::string sweep(const Options& o, const std::string& spec, const std::string& how, const std::string& out) {
-  std::string c = o.quadsim.string() + " sweep " + asset_path("sweeps/bench/" + spec).string() + " --no-plots -q -o " +
+  std::string c = o.quadsim.string() + " sweep " + asset_path("sweeps/" + spec).string() + " --no-plots -q -o " +
                   (o.work / out).string() + " " + how;
   if (o.samples) c += " --samples " + std::to_string(*o.samples);
   return c;
@@ -49,14 +51,14 @@ std::string sweep(const Options& o, const std::string& spec, const std::string& 
 
 std::string mpi_sweep(const Options& o, const std::string& spec, int ranks, const std::string& out) {
   std::string c = "mpirun --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " " + o.mpi.string() +
-                  " sweep " + asset_path("sweeps/bench/" + spec).string() + " --no-plots -q -o " + (o.work / out).string();
+                  " sweep " + asset_path("sweeps/" + spec).string() + " --no-plots -q -o " + (o.work / out).string();
   if (o.samples) c += " --samples " + std::to_string(*o.samples);
   return c;
 }
 
 void hover(const Options& o, double n) {
-  const double j1 = timed(sweep(o, "hover.yaml", "-j 1", "hover_j1"));
-  const double j2 = timed(sweep(o, "hover.yaml", "-j 2", "hover_j2"));
+  const double j1 = timed(sweep(o, "bench/hover.yaml", "-j 1", "hover_j1"));
+  const double j2 = timed(sweep(o, "bench/hover.yaml", "-j 2", "hover_j2"));
   std::printf("1. %.0f samples of a 10 s hover\n", n);
   std::printf("   -j 1              %7.2f s  %7.1f samples/s\n", j1, n / j1);
   std::printf("   -j 2              %7.2f s  %7.1f samples/s   -j 2 / -j 1 = %.2f (target >= 1.8)\n", j2, n / j2,
@@ -65,20 +67,26 @@ void hover(const Options& o, double n) {
     std::printf("   mpirun -n 2       not built (no Open MPI)\n");
     return;
   }
-  const double m2 = timed(mpi_sweep(o, "hover.yaml", 2, "hover_mpi2"));
+  const double m2 = timed(mpi_sweep(o, "bench/hover.yaml", 2, "hover_mpi2"));
   std::printf("   mpirun -n 2       %7.2f s  %7.1f samples/s   mpirun -n 2 / -j 1 = %.2f (target >= 1.7)\n", m2, n / m2,
               j1 / m2);
 }
 
 void s1(const Options& o, double n) {
   const double flight_s = 15.0 * n;
-  const double off = timed(sweep(o, "s1_pd.yaml", "-j 2", "s1_pd"));
-  const double on = timed(sweep(o, "s1_pd.yaml", "-j 2 --telemetry", "s1_pd_telemetry"));
+  const double off = timed(sweep(o, "bench/s1_pd.yaml", "-j 2", "s1_pd"));
+  const double on = timed(sweep(o, "bench/s1_pd.yaml", "-j 2 --telemetry", "s1_pd_telemetry"));
+  // s1_robustness.yaml's bases are S1 with PD and with fuzzy: --samples n gives n of each.
+  Options each = o;
+  each.samples = static_cast<unsigned>(n);
+  const double noisy = timed(sweep(each, "s1_robustness.yaml", "-j 2", "s1_noise"));
   std::printf("2. %.0f samples of S1 with PD (15 s each), -j 2\n", n);
   std::printf("   no telemetry      %7.2f s  %7.0fx real time (target >= 1000x: %.0f samples in 15 s)\n", off,
               flight_s / off, n);
   std::printf("   --telemetry       %7.2f s  %7.0fx real time   telemetry / none = %.2f\n", on, flight_s / on,
               on / off);
+  std::printf("   s1_robustness.yaml, %.0f PD + %.0f fuzzy samples, noise on: %7.2f s  %7.0fx real time\n", n, n, noisy,
+              2.0 * flight_s / noisy);
 }
 
 }  // namespace

@@ -44,13 +44,14 @@ foreach(file ${BAD_SWEEPS})
   cli_test(bad_sweep.${id} ${CLI_TESTS}/bad_input.sh $<TARGET_FILE:quadsim> ${CLI_DATA}/bad_sweeps ${case} sweep)
 endforeach()
 
-# quadsim-mpi (where Open MPI is installed): the bytes of -j 1 with three ranks. Not under
+# quadsim-mpi (where Open MPI is installed): the bytes of -j 1 with three ranks, and check's
+# table. Not under
 # the sanitizers (.ci/run): Open MPI's own allocations are not ours.
 find_program(MPIRUN mpirun)
 if(TARGET quadsim-mpi AND MPIRUN)
-  cli_test(mpi_sweep ${CLI_TESTS}/mpi_sweep.sh $<TARGET_FILE:quadsim> $<TARGET_FILE:quadsim-mpi> ${CLI_DATA}
-           ${CLI_WORK}/mpi_sweep)
-  set_tests_properties(cli.mpi_sweep PROPERTIES LABELS mpi)
+  cli_test(mpi ${CLI_TESTS}/mpi.sh $<TARGET_FILE:quadsim> $<TARGET_FILE:quadsim-mpi> ${CLI_DATA}
+           ${SCENARIOS}/collision ${CLI_WORK}/mpi)
+  set_tests_properties(cli.mpi PROPERTIES LABELS mpi)
 endif()
 
 # The swarm scenarios as a suite, the way a CI job would run them.

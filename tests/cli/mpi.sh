@@ -1,11 +1,12 @@
 #!/bin/bash
-# mpi_sweep.sh QUADSIM QUADSIM_MPI DATA_DIR WORK_DIR
+# mpi.sh QUADSIM QUADSIM_MPI DATA_DIR SCENARIOS WORK_DIR
 # `mpirun -n 3 quadsim-mpi sweep` (ranks oversubscribing the cores, as root in CI) writes
 # the bytes of `quadsim sweep -j 1`, its dispatch log names every sample once, and a bad
-# spec gets its one message and exit 2 from every rank.
+# spec gets its one message and exit 2 from every rank; `quadsim-mpi check` prints the
+# table of `quadsim check`, with the same JUnit verdicts and exit code.
 set -u
 source "$(dirname "$0")/common.sh"
-quadsim=$1 mpi=$2 data=$3 work=$4
+quadsim=$1 mpi=$2 data=$3 scenarios=$4 work=$5
 spec=$data/sweeps/hover_small.yaml
 rm -rf "$work" && mkdir -p "$work"
 mpirun=(mpirun --allow-run-as-root --oversubscribe -n 3)
@@ -25,3 +26,13 @@ rc=$?
 case $stderr in *"negative_std.yaml:4:56: 'vary[0].normal.std' must be >= 0 (got -0.01)"*) ;; *) fail "bad spec: $stderr" ;; esac
 [ ! -e "$work/bad" ] || fail "a bad spec wrote outputs"
 echo "ok: a bad spec is refused under mpirun"
+
+"$quadsim" check "$scenarios" -j 2 --junit "$work/check.xml" > "$work/check.txt"
+check_rc=$?
+"${mpirun[@]}" "$mpi" check "$scenarios" --junit "$work/mpi_check.xml" > "$work/mpi_check.txt"
+rc=$?
+[ "$rc" = "$check_rc" ] || fail "quadsim-mpi check exit $rc, quadsim check $check_rc"
+diff "$work/check.txt" "$work/mpi_check.txt" || fail "the tables differ"
+verdicts() { sed 's/ time="[^"]*"//g' "$1"; }
+diff <(verdicts "$work/check.xml") <(verdicts "$work/mpi_check.xml") || fail "the JUnit verdicts differ"
+echo "ok: quadsim-mpi check prints quadsim check's table ($(tail -n 1 "$work/check.txt"))"
