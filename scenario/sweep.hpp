@@ -52,7 +52,7 @@ struct SweepColumns {
 SweepColumns sweep_columns(const std::vector<SweepBase>& bases);
 
 struct SweepSpec {
-  std::filesystem::path file;
+  std::filesystem::path file;        // absolute
   std::string name;                   // default: the file's stem
   std::vector<SweepBase> bases;       // `scenario:` or `scenarios:`
   std::vector<Variable> vary;

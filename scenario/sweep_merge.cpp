@@ -28,7 +28,7 @@ void write_shard_manifest(const SweepSpec& spec, const Shard& shard, const std::
   std::uint64_t ran = 0;
   for (const SampleResult& r : results) ran += r.ran ? 1 : 0;
   write_json_file({{"sweep", spec.name},
-                   {"spec", fs::absolute(spec.file).lexically_normal().string()},
+                   {"spec", spec.file.string()},
                    {"fingerprint", spec.fingerprint},
                    {"samples_per_point", spec.samples},
                    {"build", build_id()},

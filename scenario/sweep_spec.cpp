@@ -190,7 +190,7 @@ SweepSpec load_sweep(const std::filesystem::path& file, const SweepLoadOptions& 
   const Document doc(file, text, "sweep spec");
   const Map m = doc.root().map(kSpecKeys);
   SweepSpec spec;
-  spec.file = file;
+  spec.file = std::filesystem::absolute(file).lexically_normal();  // the same however it was named, for merges
   spec.name = m.has("name") ? m.text("name") : file.stem().string();
   spec.samples = static_cast<std::uint64_t>(m.require("samples").integer(Range{1.0, double(kMaxSweepSamples)}));
   if (options.samples) spec.samples = *options.samples;

@@ -7,7 +7,9 @@
 set -u
 source "$(dirname "$0")/common.sh"
 quadsim=$1 data=$2 work=$3
-spec=$data/sweeps/hover_small.yaml
+here=$(cd "$(dirname "$0")" && pwd)
+cd "$data" || fail "no $data"
+spec=sweeps/hover_small.yaml  # relative: the shards' manifests name it absolute, and the bytes agree
 rm -rf "$work" && mkdir -p "$work"
 outputs="samples.csv summary.json report.md junit.xml"
 
@@ -37,6 +39,9 @@ expect_merge_error "shard 0/3 is given twice" "$work/shard0" "$work/shard0" "$wo
 sed 's/^seed: 11/seed: 12/' "$spec" > "$work/other.yaml"
 "$quadsim" sweep "$work/other.yaml" --shard 1/3 -o "$work/other1" -q || fail "other shard exit $?"
 expect_merge_error "is of another sweep" "$work/shard0" "$work/other1" "$work/shard2"
+cp -r "$work/shard1" "$work/rebuilt1"
+sed -i 's/"build": "[^"]*"/"build": "quadsim 0.1.0 0123456789ab GNU 12.2.0 Release"/' "$work/rebuilt1/shard.json"
+expect_merge_error "was run by another build" "$work/shard0" "$work/rebuilt1" "$work/shard2"
 
 # Replay: sample 7's scenario file flies its row.
 "$quadsim" sweep "$spec" --sample 7 --write-scenario "$work/sample7.yaml" > /dev/null || fail "write-scenario exit $?"
@@ -66,7 +71,22 @@ rc=$?
 grep -q '"requirement_met": false' "$work/strict/summary.json" || fail "summary.json does not say requirement_met false"
 echo "ok: min_pass_rate unmet exits 1"
 
-for shipped in "$(dirname "$0")"/../../assets/sweeps/*.yaml; do
+# Ctrl-C: the samples done are written, marked incomplete, and the exit code is 130.
+"$quadsim" sweep "$spec" --samples 400 -j 2 -o "$work/interrupted" -q --no-plots &
+pid=$!
+sleep 1.5
+kill -INT $pid
+wait $pid
+rc=$?
+[ "$rc" = 130 ] || fail "interrupted sweep: exit $rc, expected 130"
+grep -q '"complete": false' "$work/interrupted/summary.json" || fail "interrupted sweep: summary.json not marked incomplete"
+rows=$(($(wc -l < "$work/interrupted/samples.csv") - 1))
+[ "$rows" -gt 0 ] && [ "$rows" -lt 4800 ] || fail "interrupted sweep: $rows rows"
+fields=$(head -n 1 "$work/interrupted/samples.csv" | awk -F, '{ print NF }')
+awk -F, -v n="$fields" 'NR > 1 && NF < n - 2 { exit 1 }' "$work/interrupted/samples.csv" || fail "a row is cut short"
+echo "ok: interrupted after $rows of 4800 samples: exit 130, outputs of the samples done"
+
+for shipped in "$here"/../../assets/sweeps/*.yaml; do
   name=$(basename "$shipped" .yaml)
   "$quadsim" sweep "$shipped" --samples 2 -o "$work/shipped/$name" -q --no-plots
   rc=$?
