@@ -15,6 +15,7 @@ option(QUADSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(QUADSIM_BENCH "Build the benchmarks in bench/" ON)
 option(QUADSIM_TESTS "Build the tests in tests/" ON)
 option(QUADSIM_APPS "Build the command line in apps/" ON)
+option(QUADSIM_PYTHON "Build the Python module in python/ (where pybind11 is installed)" ON)
 option(QUADSIM_FUZZ "Build the libFuzzer target tests/fuzz (clang; instruments every library)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -82,6 +83,9 @@ install(TARGETS quadsim_all EXPORT quadsimTargets)
 
 if(QUADSIM_APPS)
   add_subdirectory(apps)
+endif()
+if(QUADSIM_PYTHON AND NOT QUADSIM_FUZZ)
+  add_subdirectory(python)
 endif()
 if(QUADSIM_BENCH)
   add_subdirectory(bench)

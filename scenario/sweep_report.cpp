@@ -60,6 +60,12 @@ Json rate_json(const Rate& r) {
   return {{"samples", r.n}, {"passed", r.passed}, {"pass_rate", r.rate()}, {"interval_95", {i.low, i.high}}};
 }
 
+// An expectation's failure rate and interval: for no_collision, the collision probability.
+Json failure_json(const Rate& r) {
+  const Interval i = r.interval();
+  return {{"fail_rate", 1.0 - r.rate()}, {"fail_interval_95", {1.0 - i.high, 1.0 - i.low}}};
+}
+
 // The pass rate per value of each discrete variable (and per base, with several).
 struct Group {
   std::string by, value;
@@ -174,7 +180,9 @@ Json summary_json(const SweepSpec& spec, const std::vector<SampleResult>& result
   j["groups"] = group_list;
   Json expectations = Json::array();
   for (std::size_t e = 0; e < spec.columns.expectations.size(); ++e) {
-    Json r = rate_json(expectation_rate(results, e));
+    const Rate rate = expectation_rate(results, e);
+    Json r = rate_json(rate);
+    r.update(failure_json(rate));
     r["label"] = spec.columns.expectations[e];
     expectations.push_back(std::move(r));
   }
@@ -224,9 +232,14 @@ void write_report_body(std::ostream& out, const SweepSpec& spec, const std::vect
     out << "\nRequired: the interval's lower bound >= " << fixed(100.0 * *spec.min_pass_rate, 4) << " %: "
         << (sweep_exit_code(spec, results) == 0 ? "met" : "NOT met") << ".\n";
   }
-  out << "\n## Expectations\n\n| expectation | passed | rate | 95 % interval |\n|---|---|---|---|\n";
+  out << "\n## Expectations\n\nA failure rate is the probability that the expectation fails: for `no_collision`, "
+         "the collision probability.\n\n"
+      << "| expectation | passed | rate | 95 % interval | failure rate | 95 % interval |\n|---|---|---|---|---|---|\n";
   for (std::size_t e = 0; e < spec.columns.expectations.size(); ++e) {
-    out << "| " << spec.columns.expectations[e] << " | " << rate_text(expectation_rate(results, e)) << " |\n";
+    const Rate r = expectation_rate(results, e);
+    const Interval i = r.interval();
+    out << "| " << spec.columns.expectations[e] << " | " << rate_text(r) << " | " << fixed(100.0 * (1.0 - r.rate()), 4)
+        << " % | [" << fixed(100.0 * (1.0 - i.high), 4) << ", " << fixed(100.0 * (1.0 - i.low), 4) << "] % |\n";
   }
   out << "\n## Metrics\n\n| metric | samples | mean | min | p5 | p50 | p95 | max | worst samples |\n"
       << "|---|---|---|---|---|---|---|---|---|\n";

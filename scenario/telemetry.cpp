@@ -34,13 +34,12 @@ void append_number(std::string& out, double v) {
   out.append(buffer.data(), result.ptr);
 }
 
-void append_telemetry_row(std::string& line, const LogRow& row) {
-  const auto put = [&](double v) {
-    append_number(line, v);
-    line += ',';
-  };
+TelemetryValues telemetry_values(const LogRow& row) {
+  TelemetryValues out{};
+  std::size_t i = 0;
+  const auto put = [&](double v) { out[i++] = v; };
   const auto put_all = [&](const auto& v) {
-    for (Eigen::Index i = 0; i < v.size(); ++i) put(v[i]);
+    for (Eigen::Index k = 0; k < v.size(); ++k) put(v[k]);
   };
   put(row.t_s);
   put_all(row.state.p_W);
@@ -54,7 +53,17 @@ void append_telemetry_row(std::string& line, const LogRow& row) {
   put(row.reference.eta_d.x());
   put(row.reference.eta_d.y());
   put(psi_reference_rad(row.reference));
-  line += row.in_contact ? "1\n" : "0\n";
+  put(row.in_contact ? 1.0 : 0.0);
+  return out;
+}
+
+void append_telemetry_row(std::string& line, const LogRow& row) {
+  const TelemetryValues values = telemetry_values(row);
+  for (std::size_t i = 0; i + 1 < values.size(); ++i) {
+    append_number(line, values[i]);
+    line += ',';
+  }
+  line += values.back() != 0.0 ? "1\n" : "0\n";  // contact, as 0 or 1
 }
 
 CsvFile::CsvFile(std::filesystem::path file, const std::string& header) : file_(std::move(file)) {

@@ -4,6 +4,7 @@
 // rows. Numbers are printed shortest-round-trip (std::to_chars), so the same run gives the
 // same bytes on every machine with the same libstdc++. Columns: docs/scenarios.md.
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -23,6 +24,12 @@ std::string telemetry_file_name(const SimModel& model, int vehicle);
 
 // The header line's column names, comma-separated.
 const char* telemetry_columns();
+
+// The number of telemetry columns, and a row's values in telemetry_columns() order
+// (contact as 0 or 1).
+inline constexpr std::size_t kTelemetryColumns = 32;
+using TelemetryValues = std::array<double, kTelemetryColumns>;
+TelemetryValues telemetry_values(const LogRow& row);
 
 // The row's values in telemetry_columns() order, appended to `line` with a newline.
 void append_telemetry_row(std::string& line, const LogRow& row);

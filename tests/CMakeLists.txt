@@ -21,3 +21,10 @@ add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(scenario)
 add_subdirectory(cli)
+
+# The Python module's tests (pytest from Debian), where it is built.
+if(QUADSIM_PYTHON_DIR)
+  add_test(NAME python.tests COMMAND ${QUADSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.tests PROPERTIES LABELS python TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${QUADSIM_PYTHON_DIR};QUADSIM_CLI=$<TARGET_FILE:quadsim>;QUADSIM_SOURCE=${PROJECT_SOURCE_DIR}")
+endif()

@@ -23,6 +23,7 @@ check world 'world/'
 check engine 'models/|world/|engine/|controllers/interface\.hpp'
 check render 'models/|world/|render/'
 check scenario 'models/|controllers/|world/|engine/|render/|scenario/'
+check python 'models/|controllers/|world/|engine/|render/|scenario/'
 only_in() {  # PATTERN ALLOWED_FILES_REGEX: the pattern is included only by those files
   local pattern=$1 allowed=$2
   while IFS= read -r file; do

@@ -1,0 +1,268 @@
+// quadsim's Python module (docs/python.md): scenarios loaded and validated as the command
+// line loads them, and a Sim that steps the same tick (scenario/session.hpp), with state,
+// sensors and telemetry as NumPy arrays. Errors keep their messages: a bad scenario raises
+// quadsim.ScenarioError with the command line's "file:line:column: message"; a wrong
+// action raises ValueError naming the shape expected.
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "quadsim/models/config_error.hpp"
+#include "quadsim/scenario/names.hpp"
+#include "quadsim/scenario/session.hpp"
+#include "quadsim/world/assets.hpp"
+
+namespace py = pybind11;
+
+namespace quadsim {
+namespace {
+
+using Array = py::array_t<double>;
+
+Array vector(const Eigen::VectorXd& v) {
+  Array out(static_cast<py::ssize_t>(v.size()));
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.mutable_at(i) = v[i];
+  return out;
+}
+
+// The quaternion as [w, x, y, z].
+Array quaternion(const Eigen::Quaterniond& q) { return vector(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z())); }
+
+// An action as a finite vector of `n`, else ValueError naming the shape expected.
+Eigen::VectorXd action(const py::handle& value, py::ssize_t n, const char* name) {
+  const Array a = py::cast<Array>(py::module_::import("numpy").attr("asarray")(value, "float64"));
+  if (a.ndim() != 1 || a.shape(0) != n) {
+    std::ostringstream shape;
+    shape << "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) shape << (i ? ", " : "") << a.shape(i) << (a.ndim() == 1 ? "," : "");
+    shape << ")";
+    throw py::value_error(std::string(name) + " must have shape (" + std::to_string(n) + ",), got " + shape.str());
+  }
+  Eigen::VectorXd v(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    v[i] = a.at(i);
+    if (!std::isfinite(v[i])) throw py::value_error(std::string(name) + " must be finite, got " + py::repr(value).cast<std::string>());
+  }
+  return v;
+}
+
+std::vector<Override> overrides_of(const std::map<std::string, std::string>& set) {
+  std::vector<Override> out;
+  for (const auto& [key, yaml] : set) out.push_back({key, yaml, "overrides[" + key + "]"});
+  return out;
+}
+
+// A state mapping {p_W_m, v_W_m_s, q_WB (w, x, y, z), w_B_rad_s, w_rad_s}, each optional,
+// over the vehicle's initial condition.
+InitialCondition initial_from(const py::dict& state, InitialCondition ic) {
+  for (const auto& [key, value] : state) {
+    const std::string k = py::cast<std::string>(key);
+    if (k == "p_W_m") ic.state.p_W = action(value, 3, "state['p_W_m']");
+    else if (k == "v_W_m_s") ic.state.v_W = action(value, 3, "state['v_W_m_s']");
+    else if (k == "w_B_rad_s") ic.state.w_B = action(value, 3, "state['w_B_rad_s']");
+    else if (k == "w_rad_s") ic.w_rad_s = action(value, 4, "state['w_rad_s']");
+    else if (k == "q_WB") {
+      const Eigen::VectorXd q = action(value, 4, "state['q_WB']");
+      ic.state.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+    } else {
+      throw py::value_error("unknown state key '" + k + "'; expected p_W_m, v_W_m_s, q_WB, w_B_rad_s, w_rad_s");
+    }
+  }
+  return ic;
+}
+
+class Sim {
+ public:
+  Sim(const Scenario& scenario, bool record) : session_(scenario, record) {}
+
+  void reset(std::optional<std::uint64_t> seed, std::optional<py::dict> state) {
+    std::vector<InitialCondition> initial;
+    if (state) {
+      for (const VehicleConfig& v : session_.model().config.vehicles) initial.push_back(v.initial);
+      initial[0] = initial_from(*state, initial[0]);
+    }
+    try {
+      session_.reset(seed, std::move(initial));
+    } catch (const ConfigError& e) {
+      throw py::value_error(e.what());
+    }
+  }
+
+  void step(std::optional<py::object> w_cmd, std::optional<py::object> U, int vehicle) {
+    check_vehicle(vehicle);
+    if (w_cmd && U) throw py::value_error("give w_cmd or U, not both");
+    const std::optional<Eigen::VectorXd> w = w_cmd ? std::optional(action(*w_cmd, 4, "w_cmd")) : std::nullopt;
+    const std::optional<Eigen::VectorXd> u = U ? std::optional(action(*U, 4, "U")) : std::nullopt;
+    const py::gil_scoped_release unlocked;  // the tick touches no Python object
+    if (w) {
+      session_.step_rotor_speeds(vehicle, *w);
+    } else if (u) {
+      session_.step_control(vehicle, *u);
+    } else {
+      session_.step();
+    }
+  }
+
+  void run(double duration_s) {
+    if (!(duration_s >= 0.0) || !std::isfinite(duration_s)) throw py::value_error("duration must be finite and >= 0");
+    const py::gil_scoped_release unlocked;
+    session_.run(duration_s);
+  }
+
+  py::dict state(int vehicle) const {
+    check_vehicle(vehicle);
+    const auto v = static_cast<std::size_t>(vehicle);
+    const SimData& d = session_.data();
+    py::dict out;
+    out["p_W_m"] = vector(d.state[v].p_W);
+    out["v_W_m_s"] = vector(d.state[v].v_W);
+    out["q_WB"] = quaternion(d.state[v].q_WB);
+    out["w_B_rad_s"] = vector(d.state[v].w_B);
+    out["w_rad_s"] = vector(d.w_rad_s[v]);
+    out["w_cmd_rad_s"] = vector(d.w_cmd_rad_s[v]);
+    out["U"] = vector(d.U[v]);
+    return out;
+  }
+
+  py::dict sensors(int vehicle) const {
+    check_vehicle(vehicle);
+    const SensorReadings& s = session_.data().sensors[static_cast<std::size_t>(vehicle)];
+    py::dict imu, pose, range;
+    imu["t_s"] = s.imu.t_s;
+    imu["gyro_B_rad_s"] = vector(s.imu.gyro_B_rad_s);
+    imu["accel_B_m_s2"] = vector(s.imu.accel_B_m_s2);
+    pose["t_s"] = s.pose.t_s;
+    pose["p_W_m"] = vector(s.pose.p_W_m);
+    pose["v_W_m_s"] = vector(s.pose.v_W_m_s);
+    pose["q_WB"] = quaternion(s.pose.q_WB);
+    pose["eta_rad"] = vector(s.pose.eta);
+    range["t_s"] = s.range.t_s;
+    range["valid"] = s.range.valid;
+    range["range_m"] = s.range.range_m;
+    py::dict out;
+    out["imu"] = imu;
+    out["pose"] = pose;
+    out["range"] = range;
+    return out;
+  }
+
+  py::list contacts() const {
+    py::list out;
+    const py::object record = py::module_::import("quadsim._records").attr("Contact");
+    for (const ContactEvent& c : session_.data().contacts) {
+      out.append(record(c.t_s, std::string(name_of(c.phase)), c.vehicle, c.other, c.part, c.other_part,
+                        vector(c.p_W_m), vector(c.n_W), c.normal_impulse_N_s, c.relative_speed_m_s));
+    }
+    return out;
+  }
+
+  // The rows since the reset as columns named as in telemetry.csv.
+  py::dict telemetry(int vehicle) const {
+    check_vehicle(vehicle);
+    const std::vector<TelemetryValues>& rows = session_.rows(vehicle);
+    std::istringstream names(telemetry_columns());
+    py::dict out;
+    std::string name;
+    for (std::size_t c = 0; std::getline(names, name, ','); ++c) {
+      Array column(static_cast<py::ssize_t>(rows.size()));
+      double* p = column.mutable_data();
+      for (std::size_t r = 0; r < rows.size(); ++r) p[r] = rows[r][c];
+      out[py::str(name)] = column;
+    }
+    return out;
+  }
+
+  double t_s() const { return session_.data().t_s; }
+  std::int64_t tick() const { return session_.data().tick; }
+  std::string status() const { return std::string(name_of(session_.data().status.reason)); }
+  const Session& session() const { return session_; }
+
+ private:
+  void check_vehicle(int v) const {
+    if (v < 0 || v >= session_.model().vehicle_count()) {
+      throw py::index_error("vehicle " + std::to_string(v) + " is not in [0, " +
+                            std::to_string(session_.model().vehicle_count()) + ")");
+    }
+  }
+  Session session_;
+};
+
+}  // namespace
+}  // namespace quadsim
+
+PYBIND11_MODULE(_quadsim, m) {
+  using namespace quadsim;
+  m.doc() = "quadsim: quadcopter flight simulation (Bullet and the analytical model); see docs/python.md";
+  py::register_exception<ScenarioError>(m, "ScenarioError", PyExc_ValueError)
+      .attr("__doc__") = "A bad scenario: str(e) is the command line's 'file:line:column: message'.";
+
+  m.def("set_asset_root", [](const std::filesystem::path& dir) { set_asset_root(dir); }, py::arg("path"),
+        "Where meshes, rule tables and the shipped scenarios are found (the package sets it on import).");
+
+  py::class_<Scenario>(m, "Scenario", "A validated scenario file (docs/scenarios.md): load_scenario or from_yaml.")
+      .def_static(
+          "from_yaml",
+          [](const std::string& text, const std::string& name, const std::map<std::string, std::string>& overrides) {
+            return parse_scenario(text, name, {overrides_of(overrides)});
+          },
+          py::arg("text"), py::arg("name") = "<yaml>.yaml", py::arg("overrides") = std::map<std::string, std::string>{},
+          "Reads a scenario from YAML text; `name` names it in messages and anchors relative paths. "
+          "`overrides` maps key paths to YAML values, like --set. Raises ScenarioError.")
+      .def_readonly("name", &Scenario::name, "The scenario's name (default: the file's stem).")
+      .def_readonly("duration_s", &Scenario::duration_s, "How long it flies [s].")
+      .def_property_readonly("file", [](const Scenario& s) { return s.file.string(); }, "The file it was read from.")
+      .def_property_readonly("dt_s", [](const Scenario& s) { return s.model->dt_s; }, "The physics step [s].")
+      .def_property_readonly(
+          "vehicles", [](const Scenario& s) {
+            std::vector<std::string> names;
+            for (const VehicleConfig& v : s.model->config.vehicles) names.push_back(v.name);
+            return names;
+          },
+          "The vehicles' names, in index order.")
+      .def("__repr__", [](const Scenario& s) { return "<quadsim.Scenario '" + s.name + "' from " + s.file.string() + ">"; });
+
+  m.def(
+      "load_scenario",
+      [](const std::filesystem::path& path, const std::map<std::string, std::string>& overrides) {
+        return load_scenario(path, {overrides_of(overrides)});
+      },
+      py::arg("path"), py::arg("overrides") = std::map<std::string, std::string>{},
+      "Reads and validates a scenario file, as `quadsim run` does; `overrides` maps key paths to YAML values "
+      "(like --set). Raises ScenarioError.");
+
+  py::class_<Sim>(m, "Sim",
+                  "A scenario flown tick by tick. step() with no action is the tick `quadsim run` takes (the "
+                  "scenario's pilots), so stepping to the duration logs telemetry.csv's rows bit for bit.")
+      .def(py::init<const Scenario&, bool>(), py::arg("scenario"), py::arg("record") = true,
+           "record=False keeps no telemetry (long learning runs).")
+      .def("reset", &Sim::reset, py::arg("seed") = py::none(), py::arg("state") = py::none(),
+           "Back to t = 0 without rebuilding the world. seed: the sensor-noise and turbulence seed (default: the "
+           "scenario's). state: vehicle 0's start, a dict of p_W_m (3,) [m], v_W_m_s (3,) [m/s], q_WB (4,) "
+           "(w, x, y, z), w_B_rad_s (3,) [rad/s], w_rad_s (4,) [rad/s], each optional.")
+      .def("step", &Sim::step, py::arg("w_cmd") = py::none(), py::arg("U") = py::none(), py::arg("vehicle") = 0,
+           "One physics tick. w_cmd: rotor speed commands (4,) [rad/s]; U: [T N, tau_phi N m, tau_theta N m, "
+           "tau_psi N m] (4,), mixed into rotor speeds; neither: the scenario's pilot flies. Raises ValueError "
+           "for a wrong shape or a non-finite value.")
+      .def("run", &Sim::run, py::arg("duration_s"), "Closed-loop ticks for duration_s of sim time [s].")
+      .def_property_readonly("t_s", &Sim::t_s, "Sim time [s].")
+      .def_property_readonly("tick", &Sim::tick, "Physics ticks since the reset.")
+      .def_property_readonly("status", &Sim::status, "'duration' while flying, else why it stopped ('diverged', ...).")
+      .def("state", &Sim::state, py::arg("vehicle") = 0,
+           "The vehicle's state: p_W_m (3,) [m] and v_W_m_s (3,) [m/s] in the world frame (z up), q_WB (4,) (w, x, "
+           "y, z) body to world, w_B_rad_s (3,) body rates [rad/s], w_rad_s (4,) rotor speeds [rad/s], "
+           "w_cmd_rad_s (4,) their commands, U (4,) the control vector [N, N m, N m, N m].")
+      .def("sensors", &Sim::sensors, py::arg("vehicle") = 0,
+           "The latest readings: imu {t_s, gyro_B_rad_s (3,), accel_B_m_s2 (3,)}, pose {t_s, p_W_m, v_W_m_s, q_WB, "
+           "eta_rad (3,) ZYX}, range {t_s, valid, range_m}.")
+      .def("contacts", &Sim::contacts, "The last tick's contact events, as quadsim.Contact records.")
+      .def("telemetry", &Sim::telemetry, py::arg("vehicle") = 0,
+           "The rows logged since the reset, as {column: array}, telemetry.csv's columns (docs/scenarios.md).")
+      .def_property_readonly("scenario", [](const Sim& s) { return s.session().scenario(); }, "The scenario flown.");
+}

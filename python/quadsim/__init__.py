@@ -1,0 +1,23 @@
+"""quadsim: quadcopter flight simulation, from Python (docs/python.md).
+
+    import quadsim
+    scenario = quadsim.load_scenario("assets/scenarios/hover.yaml")
+    sim = quadsim.Sim(scenario)
+    sim.run(scenario.duration_s)             # the scenario's own pilot
+    columns = sim.telemetry()                # telemetry.csv's columns as NumPy arrays
+
+    sim.reset(seed=3)
+    for _ in range(1000):
+        sim.step(w_cmd=[620.6] * 4)          # your own rotor speed commands [rad/s]
+
+Scenarios are validated as the command line validates them: a bad one raises
+quadsim.ScenarioError with the same "file:line:column: message".
+"""
+
+from ._paths import ASSET_ROOT as _ASSET_ROOT
+from ._quadsim import ScenarioError, Scenario, Sim, load_scenario, set_asset_root
+from ._records import Contact
+
+set_asset_root(_ASSET_ROOT)
+
+__all__ = ["Contact", "Scenario", "ScenarioError", "Sim", "load_scenario", "set_asset_root"]
