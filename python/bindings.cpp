@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "quadsim/models/config_error.hpp"
+#include "quadsim/scenario/env.hpp"
 #include "quadsim/scenario/names.hpp"
 #include "quadsim/scenario/session.hpp"
 #include "quadsim/world/assets.hpp"
@@ -194,6 +195,35 @@ class Sim {
   Session session_;
 };
 
+Action env_action(const py::handle& value) {
+  const Eigen::VectorXd a = action(value, kActionSize, "action");
+  return {a[0], a[1], a[2], a[3]};
+}
+
+Array observation_array(const Observation& o) {
+  Array out(static_cast<py::ssize_t>(o.size()));
+  std::copy(o.begin(), o.end(), out.mutable_data());
+  return out;
+}
+
+EnvOptions env_options(const std::string& action_mode, int ticks_per_step, double start_dispersion_m, double arena_m) {
+  const std::optional<ActionMode> mode = parse_name<ActionMode>(action_mode);
+  if (!mode) throw py::value_error("action must be 'rotor_speeds', 'thrust_rates' or 'control', got '" + action_mode + "'");
+  EnvOptions o;
+  o.action = *mode;
+  o.ticks_per_step = ticks_per_step;
+  o.start_dispersion_m = start_dispersion_m;
+  o.arena_m = arena_m;
+  return o;
+}
+
+// A NumPy view of a buffer the VecEnv owns (no copy): valid while the VecEnv lives, which
+// the view keeps alive.
+template <class T>
+py::array view(std::vector<T>& buffer, std::vector<py::ssize_t> shape, const py::object& owner) {
+  return py::array_t<T>(shape, buffer.data(), owner);
+}
+
 }  // namespace
 }  // namespace quadsim
 
@@ -253,7 +283,7 @@ PYBIND11_MODULE(_quadsim, m) {
       .def("run", &Sim::run, py::arg("duration_s"), "Closed-loop ticks for duration_s of sim time [s].")
       .def_property_readonly("t_s", &Sim::t_s, "Sim time [s].")
       .def_property_readonly("tick", &Sim::tick, "Physics ticks since the reset.")
-      .def_property_readonly("status", &Sim::status, "'duration' while flying, else why it stopped ('diverged', ...).")
+      .def_property_readonly("status", &Sim::status, "Why the last run() or the flight stopped: 'none' (flying), 'duration', 'contact', 'diverged'.")
       .def("state", &Sim::state, py::arg("vehicle") = 0,
            "The vehicle's state: p_W_m (3,) [m] and v_W_m_s (3,) [m/s] in the world frame (z up), q_WB (4,) (w, x, "
            "y, z) body to world, w_B_rad_s (3,) body rates [rad/s], w_rad_s (4,) rotor speeds [rad/s], "
@@ -265,4 +295,60 @@ PYBIND11_MODULE(_quadsim, m) {
       .def("telemetry", &Sim::telemetry, py::arg("vehicle") = 0,
            "The rows logged since the reset, as {column: array}, telemetry.csv's columns (docs/scenarios.md).")
       .def_property_readonly("scenario", [](const Sim& s) { return s.session().scenario(); }, "The scenario flown.");
+
+  py::class_<Env>(m, "Env", "The C++ core of quadsim.envs.ScenarioEnv (use that).")
+      .def(py::init([](const Scenario& s, const std::string& action, int ticks, double dispersion, double arena) {
+             return std::make_unique<Env>(s, env_options(action, ticks, dispersion, arena));
+           }),
+           py::arg("scenario"), py::arg("action"), py::arg("ticks_per_step"), py::arg("start_dispersion_m"),
+           py::arg("arena_m"))
+      .def("action_bounds", [](const Env& e) {
+        const ActionBounds b = action_bounds(e.session().model(), e.options());
+        return py::make_tuple(vector(Eigen::Vector4d(b.low[0], b.low[1], b.low[2], b.low[3])),
+                              vector(Eigen::Vector4d(b.high[0], b.high[1], b.high[2], b.high[3])));
+      })
+      .def("reset", [](Env& e, std::optional<std::uint64_t> seed) { return observation_array(e.reset(seed)); },
+           py::arg("seed") = py::none())
+      .def("step", [](Env& e, const py::handle& a) {
+        const Action action = env_action(a);
+        Observation o;
+        StepResult r;
+        {
+          const py::gil_scoped_release unlocked;
+          r = e.step(action, o);
+        }
+        return py::make_tuple(observation_array(o), r.reward, r.terminated, r.truncated);
+      })
+      .def_property_readonly("episode_seed", &Env::episode_seed)
+      .def_property_readonly("t_s", [](const Env& e) { return e.session().data().t_s; });
+
+  py::class_<VecEnv>(m, "VecEnvCore", "The C++ core of quadsim.VecEnv (use that).")
+      .def(py::init([](const Scenario& s, std::size_t n, int threads, const std::string& action, int ticks,
+                       double dispersion, double arena) {
+             return std::make_unique<VecEnv>(s, env_options(action, ticks, dispersion, arena), n, threads);
+           }),
+           py::arg("scenario"), py::arg("n"), py::arg("threads"), py::arg("action"), py::arg("ticks_per_step"),
+           py::arg("start_dispersion_m"), py::arg("arena_m"))
+      .def("reset", [](VecEnv& v, std::uint64_t seed) {
+        const py::gil_scoped_release unlocked;
+        v.reset(seed);
+      })
+      .def("step", [](VecEnv& v) {
+        const py::gil_scoped_release unlocked;  // std::invalid_argument reaches Python as ValueError
+        v.step();
+      })
+      .def_property_readonly("size", &VecEnv::size)
+      .def("buffers", [](py::object self) {
+        VecEnv& v = self.cast<VecEnv&>();
+        const auto n = static_cast<py::ssize_t>(v.size());
+        const auto obs = static_cast<py::ssize_t>(kObservationSize);
+        py::dict out;
+        out["actions"] = view(v.actions(), {n, static_cast<py::ssize_t>(kActionSize)}, self);
+        out["observations"] = view(v.observations(), {n, obs}, self);
+        out["final_observations"] = view(v.final_observations(), {n, obs}, self);
+        out["rewards"] = view(v.rewards(), {n}, self);
+        out["terminated"] = view(v.terminated(), {n}, self);
+        out["truncated"] = view(v.truncated(), {n}, self);
+        return out;
+      });
 }

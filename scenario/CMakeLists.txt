@@ -7,7 +7,7 @@
 quadsim_add_library(scenario
   error.cpp schema.cpp scenario.cpp expectation_reader.cpp reference_reader.cpp controller_config.cpp
   csv_table.cpp rule_table.cpp table_files.cpp camera_preset.cpp monitors.cpp telemetry.cpp json_output.cpp summary.cpp run.cpp suite.cpp
-  comparison.cpp trajectory.cpp video_recorder.cpp input_export.cpp junit.cpp session.cpp shard.cpp sweep.cpp sweep_spec.cpp sweep_report.cpp sweep_merge.cpp)
+  comparison.cpp trajectory.cpp video_recorder.cpp input_export.cpp env.cpp junit.cpp session.cpp shard.cpp sweep.cpp sweep_spec.cpp sweep_report.cpp sweep_merge.cpp)
 target_link_libraries(quadsim_scenario
   PUBLIC quadsim_engine quadsim_controllers quadsim_render nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)

@@ -1,6 +1,6 @@
 #pragma once
 // The kinds a scenario names: who flies a vehicle, which signal and metric an expectation
-// judges, how a run ended, and how a sweep varies a value. Their names (scenario/names.hpp) are the files' words.
+// judges, how a run ended, how a sweep varies a value, and what an environment's action holds. Their names (scenario/names.hpp) are the files' words.
 
 namespace quadsim {
 
@@ -16,5 +16,9 @@ enum class Outcome { ok, failed_expectations, diverged, interrupted };
 // value times it, or plus it (scenario/sweep.hpp).
 enum class Distribution { normal, uniform, choice, list, grid };
 enum class VaryMode { set, scale, offset };
+
+// What a learning environment's action holds (scenario/env.hpp): rotor speed commands
+// [rad/s]; collective thrust [N] and body rates [rad/s]; or the control vector U.
+enum class ActionMode { rotor_speeds, thrust_rates, control };
 
 }  // namespace quadsim

@@ -74,6 +74,11 @@ struct EnumNames<VaryMode> {
   static constexpr std::array<std::string_view, 3> names{"set", "scale", "offset"};
 };
 
+template <>
+struct EnumNames<ActionMode> {
+  static constexpr std::array<std::string_view, 3> names{"rotor_speeds", "thrust_rates", "control"};
+};
+
 template <class Enum>
 constexpr std::string_view name_of(Enum e) {
   return EnumNames<Enum>::names[static_cast<std::size_t>(e)];

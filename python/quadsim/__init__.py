@@ -20,4 +20,7 @@ from ._records import Contact
 
 set_asset_root(_ASSET_ROOT)
 
-__all__ = ["Contact", "Scenario", "ScenarioError", "Sim", "load_scenario", "set_asset_root"]
+from . import envs  # noqa: E402  (after the asset root: it loads the shipped scenarios)
+from .envs import VecEnv  # noqa: E402
+
+__all__ = ["Contact", "Scenario", "ScenarioError", "Sim", "VecEnv", "envs", "load_scenario", "set_asset_root"]

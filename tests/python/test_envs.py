@@ -1,0 +1,121 @@
+"""quadsim.envs and quadsim.VecEnv: the Gymnasium calling convention and spaces, episodes
+that end as documented, reset(seed) replaying an episode, a VecEnv equal to sequential
+environments for any thread count, and actions of the wrong shape refused by name."""
+
+import numpy as np
+import pytest
+
+import quadsim
+from quadsim import envs
+
+HOVER_RAD_S = 620.6  # the default airframe's hover speed, about
+
+
+def rollout(env, seed, actions):
+    obs, info = env.reset(seed=seed)
+    out = [obs]
+    for a in actions:
+        obs, reward, terminated, truncated, info = env.step(a)
+        out.append(np.concatenate([obs, [reward, terminated, truncated]]))
+        if terminated or truncated:
+            break
+    return np.array(out[1:]), info
+
+
+def test_the_gymnasium_api_and_spaces():
+    env = envs.HoverEnv()
+    assert env.observation_space.shape == (17,) and env.action_space.shape == (4,)
+    obs, info = env.reset(seed=3)
+    assert obs.shape == (17,) and info["episode_seed"] == 3
+    assert env.observation_space.contains(obs)
+    assert np.all(env.action_space.low == 0) and np.all(env.action_space.high > HOVER_RAD_S)
+    result = env.step(env.action_space.sample())
+    assert len(result) == 5 and result[0].shape == (17,)
+    for name in envs.ACTIONS:
+        assert envs.ScenarioEnv("scenarios/envs/hover.yaml", action=name).action_space.shape == (4,)
+    with pytest.raises(ValueError, match="action must be 'rotor_speeds', 'thrust_rates' or 'control', got 'rpm'"):
+        envs.ScenarioEnv("scenarios/envs/hover.yaml", action="rpm")
+
+
+def test_hovering_truncates_at_the_duration_and_the_reward_is_the_documented_one():
+    env = envs.HoverEnv(start_dispersion_m=0.0)
+    env.reset(seed=1)
+    for k in range(500):
+        obs, reward, terminated, truncated, info = env.step(np.full(4, HOVER_RAD_S))
+        assert not terminated
+        assert truncated == (k == 499), k
+    assert info["t_s"] == pytest.approx(5.0)
+    # At the set point, still: the reward is minus dt times the small residual errors.
+    assert -0.01 * 0.1 < reward <= 0.0
+
+
+def test_a_crash_terminates_with_the_penalty_and_so_does_leaving_the_arena():
+    env = envs.HoverEnv(start_dispersion_m=0.0)
+    env.reset(seed=1)
+    for _ in range(300):  # rotors stopped from 1 m: the ground within half a second
+        obs, reward, terminated, truncated, info = env.step(np.zeros(4))
+        if terminated:
+            break
+    assert terminated and not truncated and reward < -10.0 and info["t_s"] < 1.0
+    env.reset(seed=1)
+    for _ in range(300):  # full thrust: 3 m above the set point within a second
+        obs, reward, terminated, truncated, info = env.step(env.action_space.high)
+        if terminated:
+            break
+    assert terminated and np.linalg.norm(obs[:3]) > 3.0 and reward < -10.0
+
+
+def test_reset_with_a_seed_replays_the_episode():
+    env = envs.WaypointEnv()
+    actions = np.random.default_rng(0).uniform(0.9, 1.1, size=(300, 4)) * HOVER_RAD_S
+    a, _ = rollout(env, 11, actions)
+    b, _ = rollout(env, 11, actions)
+    c, _ = rollout(env, 12, actions)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a[:, :3], c[:, :3])  # another start
+
+
+@pytest.mark.parametrize("threads", [1, 2, 3])
+def test_a_vecenv_equals_sequential_environments(threads):
+    n, steps, seed = 5, 700, 40
+    rng = np.random.default_rng(5)
+    actions = rng.uniform(0.85, 1.15, size=(steps, n, 4)) * HOVER_RAD_S
+    vec = quadsim.VecEnv(n, threads=threads)
+    obs = [vec.reset(seed).copy()]
+    rewards, dones, finals = [], [], {}
+    for t in range(steps):
+        o, r, d, infos = vec.step(actions[t])
+        obs.append(o.copy())
+        rewards.append(r.copy())
+        dones.append(d.copy())
+        for i in np.flatnonzero(d):
+            finals[(t, i)] = infos[i]["terminal_observation"].copy()
+    assert any(np.any(d) for d in dones)  # episodes ended, and were reset
+    for i in range(n):
+        env = envs.HoverEnv()
+        o, _ = env.reset(seed=seed + i)
+        assert np.array_equal(o, obs[0][i])
+        for t in range(steps):
+            o, r, terminated, truncated, _ = env.step(actions[t, i])
+            assert r == rewards[t][i] and (terminated or truncated) == dones[t][i], (i, t)
+            if terminated or truncated:
+                assert np.array_equal(o, finals[(t, i)])
+                o, _ = env.reset()
+            assert np.array_equal(o, obs[t + 1][i]), (i, t)
+
+
+def test_wrong_actions_are_refused_naming_the_shape():
+    env = envs.HoverEnv()
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"^action must have shape \(4,\), got \(2,\)$"):
+        env.step([1.0, 2.0])
+    with pytest.raises(ValueError, match="must be finite"):
+        env.step([np.inf, 0, 0, 0])
+    vec = quadsim.VecEnv(3, threads=2)
+    vec.reset(0)
+    with pytest.raises(ValueError, match=r"^actions must have shape \(3, 4\), got \(4, 3\)$"):
+        vec.step(np.zeros((4, 3)))
+    bad = np.zeros((3, 4))
+    bad[1, 2] = np.nan
+    with pytest.raises(ValueError, match="the actions must be finite"):
+        vec.step(bad)
