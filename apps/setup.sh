@@ -20,7 +20,7 @@ packages=(
   libpng-dev libfreetype-dev fonts-dejavu-core
   gnuplot-nox ffmpeg
   libopenmpi-dev openmpi-bin
-  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )
 [ "$mode" = fuzz ] && packages+=(clang libfuzzer-14-dev libclang-rt-14-dev)
 [ "$mode" = test ] && packages+=(octave)  # the round trip with examples/octave (docs/compare.md)

@@ -24,3 +24,7 @@ target_link_libraries(bench_swarm PRIVATE quadsim_scenario benchmark::benchmark)
 # the quadsim and quadsim-mpi programs, as a user runs them.
 add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE quadsim_world CLI11::CLI11)
+
+# env: the C++ side of bench/bench_python.py (HoverEnv's loop without Python).
+add_executable(bench_env bench_env.cpp)
+target_link_libraries(bench_env PRIVATE quadsim_scenario CLI11::CLI11)

@@ -15,7 +15,9 @@
 #include <sstream>
 
 #include "quadsim/models/config_error.hpp"
+#include "quadsim/scenario/config_files.hpp"
 #include "quadsim/scenario/env.hpp"
+#include "quadsim/scenario/video_recorder.hpp"
 #include "quadsim/scenario/names.hpp"
 #include "quadsim/scenario/session.hpp"
 #include "quadsim/world/assets.hpp"
@@ -38,7 +40,9 @@ Array quaternion(const Eigen::Quaterniond& q) { return vector(Eigen::Vector4d(q.
 
 // An action as a finite vector of `n`, else ValueError naming the shape expected.
 Eigen::VectorXd action(const py::handle& value, py::ssize_t n, const char* name) {
-  const Array a = py::cast<Array>(py::module_::import("numpy").attr("asarray")(value, "float64"));
+  // Any sequence of numbers; a float64 array passes without a copy.
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+  if (!a) throw py::value_error(std::string(name) + " must be an array of numbers");
   if (a.ndim() != 1 || a.shape(0) != n) {
     std::ostringstream shape;
     shape << "(";
@@ -180,6 +184,28 @@ class Sim {
     return out;
   }
 
+  // The world through a camera preset (docs/render.md): (H, W, 3) uint8, and with depth
+  // the range along each pixel's ray (H, W) float32 [m].
+  py::object render(const std::string& camera, bool depth, int vehicle) {
+    check_vehicle(vehicle);
+    if (!renderer_) renderer_ = std::make_unique<Renderer>(scene_from_model(session_.model()));
+    if (camera != camera_file_ || !director_) {
+      director_ = std::make_unique<CameraDirector>(load_camera_preset(resolved_asset(camera)));
+      camera_file_ = camera;
+    }
+    const SceneSnapshot snapshot = world_snapshot(session_.model(), session_.data(), vehicle);
+    const VehicleSnapshot& seen = snapshot.focused();
+    renderer_->draw(snapshot, director_->spec().intrinsics, director_->next(seen.p_W, seen.q_WB, snapshot.t_s));
+    const RgbImage rgb = renderer_->read_rgb();
+    py::array_t<std::uint8_t> image({rgb.height_px, rgb.width_px, 3});
+    std::copy(rgb.rgb.begin(), rgb.rgb.end(), image.mutable_data());
+    if (!depth) return image;
+    const DepthImage d = renderer_->read_depth();
+    py::array_t<float> range({d.height_px, d.width_px});
+    std::copy(d.range_m.begin(), d.range_m.end(), range.mutable_data());
+    return py::make_tuple(image, range);
+  }
+
   double t_s() const { return session_.data().t_s; }
   std::int64_t tick() const { return session_.data().tick; }
   std::string status() const { return std::string(name_of(session_.data().status.reason)); }
@@ -192,7 +218,14 @@ class Sim {
                             std::to_string(session_.model().vehicle_count()) + ")");
     }
   }
+  static std::filesystem::path resolved_asset(const std::string& file) {
+    return std::filesystem::exists(file) ? std::filesystem::path(file) : asset_path(file);
+  }
+
   Session session_;
+  std::unique_ptr<Renderer> renderer_;  // made on the first render()
+  std::unique_ptr<CameraDirector> director_;
+  std::string camera_file_;
 };
 
 Action env_action(const py::handle& value) {
@@ -294,6 +327,11 @@ PYBIND11_MODULE(_quadsim, m) {
       .def("contacts", &Sim::contacts, "The last tick's contact events, as quadsim.Contact records.")
       .def("telemetry", &Sim::telemetry, py::arg("vehicle") = 0,
            "The rows logged since the reset, as {column: array}, telemetry.csv's columns (docs/scenarios.md).")
+      .def("render", &Sim::render, py::arg("camera") = "cameras/chase_720p.yaml", py::arg("depth") = false,
+           py::arg("vehicle") = 0,
+           "The world now through a camera preset (a YAML file, docs/render.md; relative: under the assets), "
+           "following `vehicle`: an (H, W, 3) uint8 RGB array, and with depth=True also the (H, W) float32 range "
+           "along each pixel's ray [m]. OSMesa, off-screen; the first call builds the renderer.")
       .def_property_readonly("scenario", [](const Sim& s) { return s.session().scenario(); }, "The scenario flown.");
 
   py::class_<Env>(m, "Env", "The C++ core of quadsim.envs.ScenarioEnv (use that).")
@@ -317,7 +355,7 @@ PYBIND11_MODULE(_quadsim, m) {
           const py::gil_scoped_release unlocked;
           r = e.step(action, o);
         }
-        return py::make_tuple(observation_array(o), r.reward, r.terminated, r.truncated);
+        return py::make_tuple(observation_array(o), r.reward, r.terminated, r.truncated, py::dict());
       })
       .def_property_readonly("episode_seed", &Env::episode_seed)
       .def_property_readonly("t_s", [](const Env& e) { return e.session().data().t_s; });

@@ -37,25 +37,32 @@ VideoRecorder::VideoRecorder(const SimModel& model, const std::filesystem::path&
   }
 }
 
-SceneSnapshot VideoRecorder::snapshot(const SimModel& model, const SimData& data) {
-  const double frame_dt_s = 1.0 / clock_.fps();
+SceneSnapshot world_snapshot(const SimModel& model, const SimData& data, int focus) {
   SceneSnapshot s;
   s.t_s = data.t_s;
   s.vehicles.resize(data.state.size());
-  s.focus = options_.follow;
+  s.focus = focus;
+  for (std::size_t v = 0; v < data.state.size(); ++v) {
+    VehicleSnapshot& vehicle = s.vehicles[v];
+    vehicle.p_W = data.state[v].p_W;
+    vehicle.q_WB = data.state[v].q_WB;
+    if (has_wind(model)) vehicle.wind_W_m_s = data.wind_W_m_s[v];
+  }
+  s.markers_W.push_back(data.reference[static_cast<std::size_t>(focus)].p_W);
+  return s;
+}
+
+SceneSnapshot VideoRecorder::snapshot(const SimModel& model, const SimData& data) {
+  const double frame_dt_s = 1.0 / clock_.fps();
+  SceneSnapshot s = world_snapshot(model, data, options_.follow);
   for (std::size_t v = 0; v < data.state.size(); ++v) {
     rotor_angle_rad_[v] = advance_rotor_angles(rotor_angle_rad_[v], data.w_rad_s[v], frame_dt_s);
     std::deque<Eigen::Vector3d>& trail_W = trail_W_[v];
     trail_W.push_back(data.state[v].p_W);
     while (static_cast<double>(trail_W.size()) > options_.trail_s * clock_.fps()) trail_W.pop_front();
-    VehicleSnapshot& vehicle = s.vehicles[v];
-    vehicle.p_W = data.state[v].p_W;
-    vehicle.q_WB = data.state[v].q_WB;
-    vehicle.rotor_angle_rad = rotor_angle_rad_[v];
-    vehicle.trail_W.assign(trail_W.begin(), trail_W.end());
-    if (has_wind(model)) vehicle.wind_W_m_s = data.wind_W_m_s[v];
+    s.vehicles[v].rotor_angle_rad = rotor_angle_rad_[v];
+    s.vehicles[v].trail_W.assign(trail_W.begin(), trail_W.end());
   }
-  s.markers_W.push_back(data.reference[static_cast<std::size_t>(options_.follow)].p_W);
   s.contact_flash = flash_;
   flash_ = false;
   s.hud.scenario = options_.scenario_name;

@@ -34,6 +34,10 @@ struct VideoOptions {
 // every obstacle, primitives in a neutral stone colour.
 SceneDescription scene_from_model(const SimModel& model);
 
+// The world now as the renderer's snapshot: every vehicle's pose (and the air at it, in
+// moving air), the set point of `focus` as a marker; no trails, spin or HUD text.
+SceneSnapshot world_snapshot(const SimModel& model, const SimData& data, int focus);
+
 class VideoRecorder final : public Observer {
  public:
   // Opens the renderer and the MP4 (temporary name until close()). Throws RenderError,

@@ -101,9 +101,8 @@ class ScenarioEnv(_EnvBase):
         return observation, {"episode_seed": self._env.episode_seed}
 
     def step(self, action):
-        """(observation, reward, terminated, truncated, info)."""
-        observation, reward, terminated, truncated = self._env.step(action)
-        return observation, reward, terminated, truncated, {"t_s": self._env.t_s}
+        """(observation, reward, terminated, truncated, info); info is empty."""
+        return self._env.step(action)
 
     def close(self):
         pass

@@ -44,7 +44,7 @@ def test_hovering_truncates_at_the_duration_and_the_reward_is_the_documented_one
         obs, reward, terminated, truncated, info = env.step(np.full(4, HOVER_RAD_S))
         assert not terminated
         assert truncated == (k == 499), k
-    assert info["t_s"] == pytest.approx(5.0)
+    assert env._env.t_s == pytest.approx(5.0)
     # At the set point, still: the reward is minus dt times the small residual errors.
     assert -0.01 * 0.1 < reward <= 0.0
 
@@ -56,7 +56,7 @@ def test_a_crash_terminates_with_the_penalty_and_so_does_leaving_the_arena():
         obs, reward, terminated, truncated, info = env.step(np.zeros(4))
         if terminated:
             break
-    assert terminated and not truncated and reward < -10.0 and info["t_s"] < 1.0
+    assert terminated and not truncated and reward < -10.0 and env._env.t_s < 1.0
     env.reset(seed=1)
     for _ in range(300):  # full thrust: 3 m above the set point within a second
         obs, reward, terminated, truncated, info = env.step(env.action_space.high)

@@ -118,3 +118,22 @@ def test_ten_thousand_resets_keep_peak_memory_flat():
     after_1000 = episodes(1000)
     after_10000 = episodes(9000)
     assert after_10000 - after_1000 < 2048, (after_1000, after_10000)
+
+
+def test_render_puts_the_vehicle_where_the_pinhole_camera_projects_it(tmp_path):
+    camera = tmp_path / "side.yaml"
+    camera.write_text("rig: look_at\nwidth_px: 320\nheight_px: 240\nfov_y_deg: 60\neye_W: [3, 0, 1]\ntarget_W: [0, 0, 1]\n")
+    sim = quadsim.Sim(quadsim.Scenario.from_yaml("initial: {p_W_m: [0, 0, 1]}\n", "side.yaml"))
+    sim.reset(state={"p_W_m": [0.0, 0.4, 1.0]})
+    seen, range_m = sim.render(str(camera), depth=True)
+    sim.reset(state={"p_W_m": [0.0, -40.0, 1.0]})  # out of the picture
+    empty = sim.render(str(camera))
+    assert seen.shape == (240, 320, 3) and seen.dtype == np.uint8 and range_m.shape == (240, 320)
+    # Camera x (right) is world +y seen from +x: u = cx + f y / d, v = cy, f = (H / 2) / tan(fov / 2).
+    f_px = 120.0 / np.tan(np.radians(30.0))
+    u, v = 160.0 + f_px * 0.4 / 3.0, 120.0
+    changed = np.abs(seen.astype(int) - empty.astype(int)).sum(axis=2) > 30
+    assert changed[int(v), int(u)]
+    columns = np.flatnonzero(changed[int(v)])
+    assert abs(0.5 * (columns.min() + columns.max() + 1) - u) < 3.0  # the hub's row is centred on u
+    assert 2.7 < range_m[int(v), int(u)] < 3.0  # the airframe's near side, under 0.3 m before the centre
