@@ -16,6 +16,7 @@ option(QUADSIM_BENCH "Build the benchmarks in bench/" ON)
 option(QUADSIM_TESTS "Build the tests in tests/" ON)
 option(QUADSIM_APPS "Build the command line in apps/" ON)
 option(QUADSIM_PYTHON "Build the Python module in python/ (where pybind11 is installed)" ON)
+option(QUADSIM_MPI "Build quadsim-mpi (where Open MPI is installed)" ON)
 option(QUADSIM_FUZZ "Build the libFuzzer target tests/fuzz (clang; instruments every library)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)

@@ -11,8 +11,10 @@ install(TARGETS quadsim quadsim-models RUNTIME DESTINATION ${CMAKE_INSTALL_BINDI
 
 # quadsim-mpi: sweeps across the ranks of an MPI job, where Open MPI is installed
 # (libopenmpi-dev; apps/setup.sh installs it).
-find_package(MPI COMPONENTS CXX)
-if(MPI_CXX_FOUND)
+if(QUADSIM_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(QUADSIM_MPI AND MPI_CXX_FOUND)
   add_executable(quadsim-mpi quadsim_mpi.cpp sweep_outputs.cpp suite_outputs.cpp plot.cpp progress.cpp mpi_lsan_suppressions.cpp)
   target_include_directories(quadsim-mpi PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(quadsim-mpi PRIVATE quadsim::quadsim CLI11::CLI11 MPI::MPI_CXX)

@@ -25,15 +25,19 @@ done
 grep -q "<testsuite " "$work/junit1.xml" || fail "no testsuite in the JUnit file"
 echo "ok: -j 1 and -j 2 agree on $n scenarios (exit $(cat "$work/rc1"))"
 
-# Two shards run every scenario once between them, with the verdicts of the whole.
+# Two shards run every scenario once between them, with the verdicts of the whole (on six
+# of the files, to keep the test short under the sanitizers).
+mapfile -t some < <(find "$@" -name '*.yaml' | sort | head -n 6)
+"$quadsim" check "${some[@]}" -j 2 --junit "$work/some.xml" > /dev/null
+some_rc=$?
 for i in 0 1; do
-  "$quadsim" check "$@" -j 2 --shard $i/2 --junit "$work/shard$i.xml" > "$work/shard$i.txt"
+  "$quadsim" check "${some[@]}" -j 2 --shard $i/2 --junit "$work/shard$i.xml" > "$work/shard$i.txt"
   echo $? > "$work/shard_rc$i"
 done
 cases() { grep -o '<testcase [^>]*name="[^"]*"' "$@" | sed 's/.* name=//' | sort; }
-diff <(cases "$work/junit1.xml") <(cases "$work/shard0.xml" "$work/shard1.xml") ||
+diff <(cases "$work/some.xml") <(cases "$work/shard0.xml" "$work/shard1.xml") ||
   fail "the shards do not run each scenario once"
+[ "$(cases "$work/shard0.xml" | wc -l)" = 3 ] || fail "shard 0/2 does not run 3 of the 6"
 shard_rc=$(( $(cat "$work/shard_rc0") > $(cat "$work/shard_rc1") ? $(cat "$work/shard_rc0") : $(cat "$work/shard_rc1") ))
-[ "$shard_rc" = "$(cat "$work/rc1")" ] || fail "the shards' worst exit code $shard_rc, the whole's $(cat "$work/rc1")"
-echo "ok: --shard 0/2 and 1/2 run every scenario once"
-cat "$work/table1.txt"
+[ "$shard_rc" = "$some_rc" ] || fail "the shards' worst exit code $shard_rc, the whole's $some_rc"
+echo "ok: --shard 0/2 and 1/2 run each of 6 scenarios once"

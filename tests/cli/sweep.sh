@@ -72,9 +72,14 @@ grep -q '"requirement_met": false' "$work/strict/summary.json" || fail "summary.
 echo "ok: min_pass_rate unmet exits 1"
 
 # Ctrl-C: the samples done are written, marked incomplete, and the exit code is 130.
-"$quadsim" sweep "$spec" --samples 400 -j 2 -o "$work/interrupted" -q --no-plots &
+# (--telemetry: a sample's folder appears as it starts, so the signal comes while samples
+# run, however long the validation takes, e.g. under the sanitizers.)
+"$quadsim" sweep "$spec" --samples 400 -j 2 -o "$work/interrupted" -q --no-plots --telemetry &
 pid=$!
-sleep 1.5
+for _ in $(seq 1200); do
+  [ "$(ls "$work/interrupted/samples" 2>/dev/null | wc -l)" -ge 4 ] && break
+  sleep 0.05
+done
 kill -INT $pid
 wait $pid
 rc=$?
