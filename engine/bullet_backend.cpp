@@ -34,6 +34,18 @@ namespace {
 // only rounds their edges (by this radius); the default 0.04 m would round a 5 cm box.
 constexpr double kStaticMargin_m = 1e-3;
 
+// Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms, about
+// 8 MB written when a world is built: for worlds of a few bodies that was most of the
+// cost of building one (a VecEnv of 256 environments, a sweep's samples). Past its pools
+// Bullet allocates from the heap (the dispatcher's default), so a crowded world still
+// works; the pools only save allocations.
+btDefaultCollisionConstructionInfo collision_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 256;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  return info;
+}
+
 std::unique_ptr<btCollisionShape> primitive_shape(const ObstacleShape& shape) {
   return std::visit(
       [](const auto& s) -> std::unique_ptr<btCollisionShape> {
@@ -133,7 +145,7 @@ class BulletBackend final : public PhysicsBackend {
   btVector3 point_velocity_W(int body_id, const btVector3& p_W) const;
 
   std::shared_ptr<const CollisionAssets> assets_;  // shapes outlive the bodies that use them
-  btDefaultCollisionConfiguration collision_config_;
+  btDefaultCollisionConfiguration collision_config_{collision_pools()};
   btCollisionDispatcher dispatcher_{&collision_config_};
   btDbvtBroadphase broadphase_;
   btSequentialImpulseConstraintSolver solver_;
@@ -450,7 +462,7 @@ std::shared_ptr<const CollisionAssets> make_collision_assets(const SimModel& mod
 
 std::optional<std::pair<int, int>> first_overlapping_vehicles(const SimModel& model) {
   const std::shared_ptr<const CollisionAssets> assets = model.collision ? model.collision : make_collision_assets(model);
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config(collision_pools());
   btCollisionDispatcher dispatcher(&config);
   btDbvtBroadphase broadphase;
   btCollisionWorld world(&dispatcher, &broadphase, &config);
