@@ -239,14 +239,14 @@ Array observation_array(const Observation& o) {
   return out;
 }
 
-EnvOptions env_options(const std::string& action_mode, int ticks_per_step, double start_dispersion_m, double arena_m) {
-  const std::optional<ActionMode> mode = parse_name<ActionMode>(action_mode);
-  if (!mode) throw py::value_error("action must be 'rotor_speeds', 'thrust_rates' or 'control', got '" + action_mode + "'");
+EnvOptions env_options(const std::string& action_mode, int ticks_per_step, double start_dispersion_m, double arena_m,
+                       double crash_speed_m_s) {
   EnvOptions o;
-  o.action = *mode;
+  o.action = action_mode_named(action_mode);
   o.ticks_per_step = ticks_per_step;
   o.start_dispersion_m = start_dispersion_m;
   o.arena_m = arena_m;
+  o.crash_speed_m_s = crash_speed_m_s;
   return o;
 }
 
@@ -334,12 +334,12 @@ PYBIND11_MODULE(_quadsim, m) {
            "along each pixel's ray [m]. OSMesa, off-screen; the first call builds the renderer.")
       .def_property_readonly("scenario", [](const Sim& s) { return s.session().scenario(); }, "The scenario flown.");
 
+  py::class_<EnvOptions>(m, "EnvOptions", "The options of quadsim.envs' environments (docs/python.md).")
+      .def(py::init(&env_options), py::arg("action") = "rotor_speeds", py::arg("ticks_per_step") = 10,
+           py::arg("start_dispersion_m") = 0.0, py::arg("arena_m") = 5.0, py::arg("crash_speed_m_s") = 0.0);
+
   py::class_<Env>(m, "Env", "The C++ core of quadsim.envs.ScenarioEnv (use that).")
-      .def(py::init([](const Scenario& s, const std::string& action, int ticks, double dispersion, double arena) {
-             return std::make_unique<Env>(s, env_options(action, ticks, dispersion, arena));
-           }),
-           py::arg("scenario"), py::arg("action"), py::arg("ticks_per_step"), py::arg("start_dispersion_m"),
-           py::arg("arena_m"))
+      .def(py::init<Scenario, EnvOptions>(), py::arg("scenario"), py::arg("options"))
       .def("action_bounds", [](const Env& e) {
         const ActionBounds b = action_bounds(e.session().model(), e.options());
         return py::make_tuple(vector(Eigen::Vector4d(b.low[0], b.low[1], b.low[2], b.low[3])),
@@ -361,12 +361,11 @@ PYBIND11_MODULE(_quadsim, m) {
       .def_property_readonly("t_s", [](const Env& e) { return e.session().data().t_s; });
 
   py::class_<VecEnv>(m, "VecEnvCore", "The C++ core of quadsim.VecEnv (use that).")
-      .def(py::init([](const Scenario& s, std::size_t n, int threads, const std::string& action, int ticks,
-                       double dispersion, double arena) {
-             return std::make_unique<VecEnv>(s, env_options(action, ticks, dispersion, arena), n, threads);
+      .def(py::init([](const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads) {
+             const py::gil_scoped_release unlocked;  // the envs' worlds are built on the workers
+             return std::make_unique<VecEnv>(scenarios, options, threads);
            }),
-           py::arg("scenario"), py::arg("n"), py::arg("threads"), py::arg("action"), py::arg("ticks_per_step"),
-           py::arg("start_dispersion_m"), py::arg("arena_m"))
+           py::arg("scenarios"), py::arg("options"), py::arg("threads"))
       .def("reset", [](VecEnv& v, std::uint64_t seed) {
         const py::gil_scoped_release unlocked;
         v.reset(seed);

@@ -8,7 +8,10 @@
 #include "quadsim/engine/random.hpp"
 #include "quadsim/models/airframe.hpp"
 #include "quadsim/models/rigid_body.hpp"
+#include "quadsim/scenario/detail/parallel.hpp"
+#include "quadsim/scenario/detail/schema.hpp"
 #include "quadsim/scenario/monitors.hpp"
+#include "quadsim/scenario/names.hpp"
 
 namespace quadsim {
 
@@ -32,6 +35,7 @@ void check(const EnvOptions& o) {
   if (o.ticks_per_step < 1) throw std::invalid_argument("ticks_per_step must be >= 1");
   if (!(o.start_dispersion_m >= 0.0)) throw std::invalid_argument("start_dispersion_m must be >= 0");
   if (!(o.arena_m > 0.0)) throw std::invalid_argument("arena_m must be > 0");
+  if (!(o.crash_speed_m_s >= 0.0)) throw std::invalid_argument("crash_speed_m_s must be >= 0");
   if (!(o.rate_time_constant_s > 0.0)) throw std::invalid_argument("rate_time_constant_s must be > 0");
   if (!(o.max_rate_rad_s > 0.0)) throw std::invalid_argument("max_rate_rad_s must be > 0");
 }
@@ -39,6 +43,13 @@ void check(const EnvOptions& o) {
 double wrapped(double angle_rad) { return std::remainder(angle_rad, 2.0 * std::numbers::pi); }
 
 }  // namespace
+
+ActionMode action_mode_named(std::string_view name) {
+  if (const std::optional<ActionMode> mode = parse_name<ActionMode>(name)) return *mode;
+  const auto& names = EnumNames<ActionMode>::names;
+  throw std::invalid_argument("action must be one of " + schema::join({names.begin(), names.end()}) + ", got '" +
+                              std::string(name) + "'");
+}
 
 ActionBounds action_bounds(const SimModel& model, const EnvOptions& options) {
   const AirframeParams& a = airframe(model);
@@ -57,6 +68,8 @@ ActionBounds action_bounds(const SimModel& model, const EnvOptions& options) {
       const double tau = a.arm_length_m * f_max, tau_psi = 2.0 * a.drag_torque_coeff_Nm_s2 * w_max * w_max;
       return {{0, -tau, -tau, -tau_psi}, {4.0 * f_max, tau, tau, tau_psi}};
     }
+    case ActionMode::pilot:
+      return {};  // nothing to command: every action clips to zeros
   }
   return {};
 }
@@ -102,6 +115,9 @@ void Env::tick(const Action& a) {
       session_.step_control(0, ControlInput(a[0], tau.x(), tau.y(), tau.z()));
       return;
     }
+    case ActionMode::pilot:
+      session_.step();
+      return;
   }
 }
 
@@ -124,7 +140,7 @@ StepResult Env::step(const Action& action, Observation& observation) {
   bool crashed = false;
   for (int k = 0; k < options_.ticks_per_step && !session_.stopped(); ++k) {
     tick(a);
-    crashed = crashed || !session_.data().contacts.empty();
+    for (const ContactEvent& c : session_.data().contacts) crashed = crashed || c.relative_speed_m_s >= options_.crash_speed_m_s;
   }
   const SimData& d = session_.data();
   const RigidBodyState& x = d.state.front();
@@ -145,15 +161,21 @@ StepResult Env::step(const Action& action, Observation& observation) {
 // --- VecEnv --------------------------------------------------------------------------------
 
 VecEnv::VecEnv(const Scenario& scenario, const EnvOptions& options, std::size_t n, int threads)
-    : actions_(n * kActionSize, 0.0),
-      observations_(n * kObservationSize, 0.0),
-      final_observations_(n * kObservationSize, 0.0),
-      rewards_(n, 0.0),
-      terminated_(n, 0),
-      truncated_(n, 0),
-      threads_(std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(n, 1)))) {
-  if (n == 0) throw std::invalid_argument("a VecEnv needs n >= 1 environments");
-  for (std::size_t i = 0; i < n; ++i) envs_.push_back(std::make_unique<Env>(scenario, options));
+    : VecEnv(std::vector<Scenario>(n, scenario), options, threads) {}
+
+VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads)
+    : envs_(scenarios.size()),
+      actions_(scenarios.size() * kActionSize, 0.0),
+      observations_(scenarios.size() * kObservationSize, 0.0),
+      final_observations_(scenarios.size() * kObservationSize, 0.0),
+      rewards_(scenarios.size(), 0.0),
+      terminated_(scenarios.size(), 0),
+      truncated_(scenarios.size(), 0),
+      threads_(std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(scenarios.size(), 1)))) {
+  if (scenarios.empty()) throw std::invalid_argument("a VecEnv needs n >= 1 environments");
+  // Building an env (its world) takes milliseconds: on the workers too.
+  detail::for_each_index(envs_.size(), threads_,
+                         [&](std::uint64_t i) { envs_[i] = std::make_unique<Env>(scenarios[i], options); });
   for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 

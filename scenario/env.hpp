@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct EnvOptions {
   int ticks_per_step = 10;              // physics ticks per environment step (1 kHz physics, 100 Hz control)
   double start_dispersion_m = 0.0;      // std of the start position about the scenario's, per axis [m]
   double arena_m = 5.0;                 // the episode ends beyond this distance from the set point [m]
+  // A contact ends the episode as a crash when its relative speed is at least this [m/s]:
+  // 0, any contact; above 0, a vehicle may rest on the ground (a start on the ground).
+  double crash_speed_m_s = 0.0;
   double rate_time_constant_s = 0.05;   // thrust_rates: the body-rate loop's time constant [s]
   double max_rate_rad_s = 6.0;          // thrust_rates: the body rates an action may ask for [rad/s]
 };
@@ -35,6 +39,9 @@ inline constexpr std::size_t kActionSize = 4;
 using Observation = std::array<double, kObservationSize>;
 using Action = std::array<double, kActionSize>;
 
+// The mode called `name`; throws std::invalid_argument naming the modes for another.
+ActionMode action_mode_named(std::string_view name);
+
 struct ActionBounds {
   Action low, high;
 };
@@ -43,7 +50,7 @@ ActionBounds action_bounds(const SimModel& model, const EnvOptions& options);
 
 struct StepResult {
   double reward = 0.0;
-  bool terminated = false;  // crashed (a contact), left the arena, or diverged
+  bool terminated = false;  // crashed (a contact at crash_speed_m_s or more), left the arena, or diverged
   bool truncated = false;   // reached the scenario's duration
 };
 
@@ -75,13 +82,16 @@ class Env {
   std::uint64_t seed_ = 1;
 };
 
-// n environments of one scenario stepped together on `threads` workers (the caller's
-// thread among them); env i gets the actions' row i and writes row i of the outputs.
-// Results do not depend on the thread count: each env is stepped by one thread, and
-// env i's episodes are those of an Env reset with seed + i, then without a seed.
+// n environments stepped together on `threads` workers (the caller's thread among them):
+// n of one scenario, or one per scenario given (a gain or a plant per env). Env i gets
+// the actions' row i and writes row i of the outputs. Results do not depend on the thread
+// count: each env is stepped by one thread, and env i's episodes are those of an Env
+// reset with seed + i, then without a seed.
 class VecEnv {
  public:
   VecEnv(const Scenario& scenario, const EnvOptions& options, std::size_t n, int threads);
+  // Throws std::invalid_argument for no scenarios.
+  VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads);
   ~VecEnv();
   VecEnv(const VecEnv&) = delete;
   VecEnv& operator=(const VecEnv&) = delete;

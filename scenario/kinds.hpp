@@ -18,7 +18,8 @@ enum class Distribution { normal, uniform, choice, list, grid };
 enum class VaryMode { set, scale, offset };
 
 // What a learning environment's action holds (scenario/env.hpp): rotor speed commands
-// [rad/s]; collective thrust [N] and body rates [rad/s]; or the control vector U.
-enum class ActionMode { rotor_speeds, thrust_rates, control };
+// [rad/s]; collective thrust [N] and body rates [rad/s]; the control vector U; or nothing,
+// the scenario's own controller flying (to evaluate a scenario's controller, or its gains).
+enum class ActionMode { rotor_speeds, thrust_rates, control, pilot };
 
 }  // namespace quadsim

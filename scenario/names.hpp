@@ -76,7 +76,7 @@ struct EnumNames<VaryMode> {
 
 template <>
 struct EnumNames<ActionMode> {
-  static constexpr std::array<std::string_view, 3> names{"rotor_speeds", "thrust_rates", "control"};
+  static constexpr std::array<std::string_view, 4> names{"rotor_speeds", "thrust_rates", "control", "pilot"};
 };
 
 template <class Enum>
@@ -105,7 +105,7 @@ static_assert(name_of(Backend::analytical) == "analytical" && name_of(Controller
                   name_of(MetricKind::max_error) == "max_error" && name_of(TNorm::min) == "min" &&
                   name_of(ContactPhase::end) == "end" && name_of(StopReason::diverged) == "diverged" &&
                   name_of(Outcome::interrupted) == "interrupted" && name_of(Distribution::grid) == "grid" &&
-                  name_of(VaryMode::offset) == "offset",
+                  name_of(VaryMode::offset) == "offset" && name_of(ActionMode::pilot) == "pilot",
               "each table lists its enum's enumerators in order");
 
 }  // namespace quadsim

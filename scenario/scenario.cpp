@@ -365,15 +365,22 @@ ControllerSpec read_controller(const Map& root, const AirframeParams& airframe, 
     c.law = read_rotor_table(m.require("rotor_speeds_rad_s"));
     return c;
   }
-  c.config_file = m.has("config") ? m.at("config").existing_file()
-                                  : asset_path(c.kind == ControllerKind::pd ? "rules/pd.yaml" : "rules/fuzzy.yaml");
   c.mass_error = m.number("mass_error", 0.0, Range{-1.0, kInf, true});
   AirframeParams believed = airframe;
   believed.mass_kg *= 1.0 + c.mass_error;
+  // `config`: a file, or the design itself inline (a mapping, read at the scenario's lines).
+  const Value config = m.at("config");
+  const bool inline_config = config.is_map();
+  if (!inline_config) {
+    c.config_file = config.present() ? config.existing_file()
+                                     : asset_path(c.kind == ControllerKind::pd ? "rules/pd.yaml" : "rules/fuzzy.yaml");
+  }
   if (c.kind == ControllerKind::pd) {
-    c.law = std::make_shared<const PdConfig>(pd_config_from_design(load_pd_design(c.config_file), believed, g_m_s2));
+    const PdDesign design = inline_config ? read_pd_design(config) : load_pd_design(c.config_file);
+    c.law = std::make_shared<const PdConfig>(pd_config_from_design(design, believed, g_m_s2));
   } else {
-    c.law = std::make_shared<const FuzzyConfig>(load_fuzzy_config(c.config_file, believed, g_m_s2));
+    c.law = std::make_shared<const FuzzyConfig>(inline_config ? read_fuzzy_config(config, believed, g_m_s2)
+                                                              : load_fuzzy_config(c.config_file, believed, g_m_s2));
   }
   return c;
 }

@@ -26,7 +26,7 @@ namespace quadsim {
 // The controller of one vehicle, its config loaded and validated.
 struct ControllerSpec {
   ControllerKind kind = ControllerKind::pd;
-  std::filesystem::path config_file;  // the PD design or fuzzy config read (pd, fuzzy)
+  std::filesystem::path config_file;  // the PD design or fuzzy config file read (pd, fuzzy); empty if inline
   // The controller's model mass is m (1 + mass_error) while the airframe keeps m: the
   // robustness runs' model error [-].
   double mass_error = 0.0;

@@ -14,13 +14,13 @@ Scenarios are validated as the command line validates them: a bad one raises
 quadsim.ScenarioError with the same "file:line:column: message".
 """
 
-from ._paths import ASSET_ROOT as _ASSET_ROOT
+from ._paths import ASSET_ROOT  # the shipped assets: meshes, rules, scenarios
 from ._quadsim import ScenarioError, Scenario, Sim, load_scenario, set_asset_root
 from ._records import Contact
 
-set_asset_root(_ASSET_ROOT)
+set_asset_root(ASSET_ROOT)
 
 from . import envs  # noqa: E402  (after the asset root: it loads the shipped scenarios)
 from .envs import VecEnv  # noqa: E402
 
-__all__ = ["Contact", "Scenario", "ScenarioError", "Sim", "VecEnv", "envs", "load_scenario", "set_asset_root"]
+__all__ = ["ASSET_ROOT", "Contact", "Scenario", "ScenarioError", "Sim", "VecEnv", "envs", "load_scenario", "set_asset_root"]

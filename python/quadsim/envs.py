@@ -10,7 +10,8 @@ Observation (17,): position error to the set point (3) [m], velocity (3) [m/s], 
 (w, x, y, z) (4), body rates (3) [rad/s], rotor speeds over the hover speed (4).
 Reward per step: -dt (|e_p| + 0.1 |v| + 0.05 |w_B| + 0.3 |e_psi|), dt the control period,
 and -10 more on the step that ends the episode by a crash.
-Terminated: a contact, the set point more than `arena_m` away, or a divergence.
+Terminated: a contact at `crash_speed_m_s` or faster (0: any contact), the set point
+more than `arena_m` away, or a divergence.
 Truncated: the scenario's duration reached.
 """
 
@@ -57,7 +58,7 @@ except ImportError:
             return f"Box({self.low}, {self.high}, {self.shape}, {self.dtype})"
 
 
-ACTIONS = ("rotor_speeds", "thrust_rates", "control")
+ACTIONS = ("rotor_speeds", "thrust_rates", "control", "pilot")
 OBSERVATION_SIZE = 17
 
 
@@ -79,17 +80,20 @@ class ScenarioEnv(_EnvBase):
     """Any scenario as an environment.
 
     action: 'rotor_speeds' (4,) [rad/s] in [0, w_max]; 'thrust_rates' (4,) collective
-    thrust [N] and body rates p, q, r [rad/s] (a first-order body-rate loop, 0.05 s); or
-    'control' (4,) U = [T N, tau_phi, tau_theta, tau_psi N m]. Actions are clipped to
-    action_space; a wrong shape or a non-finite value raises ValueError."""
+    thrust [N] and body rates p, q, r [rad/s] (a first-order body-rate loop, 0.05 s);
+    'control' (4,) U = [T N, tau_phi, tau_theta, tau_psi N m]; or 'pilot', the scenario's
+    own controller flying (the action space is [0, 0]^4). Actions are clipped to
+    action_space; a wrong shape or a non-finite value raises ValueError.
+    crash_speed_m_s: a contact this fast or faster [m/s] ends the episode as a crash (0:
+    any contact; above 0 a vehicle may rest on the ground, as S1 starts)."""
 
     metadata = {"render_modes": []}
 
-    def __init__(self, scenario, action="rotor_speeds", ticks_per_step=10, start_dispersion_m=0.0, arena_m=5.0):
+    def __init__(self, scenario, action="rotor_speeds", ticks_per_step=10, start_dispersion_m=0.0, arena_m=5.0,
+                 crash_speed_m_s=0.0):
         self.scenario = _scenario(scenario)
-        self.options = dict(action=action, ticks_per_step=ticks_per_step, start_dispersion_m=start_dispersion_m,
-                            arena_m=arena_m)
-        self._env = _quadsim.Env(self.scenario, **self.options)
+        self.options = _quadsim.EnvOptions(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s)
+        self._env = _quadsim.Env(self.scenario, self.options)
         self.action_space, self.observation_space = _spaces(self._env)
 
     def reset(self, seed=None, options=None):
@@ -125,7 +129,8 @@ class WaypointEnv(ScenarioEnv):
 
 
 class VecEnv:
-    """n environments of one scenario stepped in C++ worker threads, the GIL released, in
+    """n environments of one scenario, or one per scenario of a list (n its length, or
+    None), stepped in C++ worker threads, the GIL released, in
     the Stable-Baselines3 VecEnv convention: step(actions) -> (observations, rewards,
     dones, infos); a finished env is reset at once, its last observation in
     infos[i]['terminal_observation'] and infos[i]['TimeLimit.truncated'] saying whether
@@ -138,10 +143,18 @@ class VecEnv:
     the thread count."""
 
     def __init__(self, n, scenario="scenarios/envs/hover.yaml", threads=None, action="rotor_speeds",
-                 ticks_per_step=10, start_dispersion_m=0.3, arena_m=3.0):
-        self.scenario = _scenario(scenario)
+                 ticks_per_step=10, start_dispersion_m=0.3, arena_m=3.0, crash_speed_m_s=0.0):
+        if isinstance(scenario, (list, tuple)):
+            if n is not None and n != len(scenario):
+                raise ValueError(f"n is {n} but {len(scenario)} scenarios were given")
+            self.scenarios = [_scenario(s) for s in scenario]
+        else:
+            self.scenarios = [_scenario(scenario)] * n
+        n = len(self.scenarios)
+        self.scenario = self.scenarios[0]
         threads = threads if threads is not None else (os.cpu_count() or 1)
-        self._core = _quadsim.VecEnvCore(self.scenario, n, threads, action, ticks_per_step, start_dispersion_m, arena_m)
+        options = _quadsim.EnvOptions(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s)
+        self._core = _quadsim.VecEnvCore(self.scenarios, options, threads)
         buffers = self._core.buffers()
         self.actions = buffers["actions"]
         self.observations = buffers["observations"]
@@ -152,8 +165,7 @@ class VecEnv:
         self.dones = np.zeros(n, dtype=bool)
         self.infos = [{} for _ in range(n)]
         self.num_envs = n
-        self.action_space, self.observation_space = _spaces(_quadsim.Env(self.scenario, action, ticks_per_step,
-                                                                          start_dispersion_m, arena_m))
+        self.action_space, self.observation_space = _spaces(_quadsim.Env(self.scenario, options))
 
     def reset(self, seed=0):
         """Every env; the observations (n, 17)."""

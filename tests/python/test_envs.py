@@ -33,7 +33,7 @@ def test_the_gymnasium_api_and_spaces():
     assert len(result) == 5 and result[0].shape == (17,)
     for name in envs.ACTIONS:
         assert envs.ScenarioEnv("scenarios/envs/hover.yaml", action=name).action_space.shape == (4,)
-    with pytest.raises(ValueError, match="action must be 'rotor_speeds', 'thrust_rates' or 'control', got 'rpm'"):
+    with pytest.raises(ValueError, match="^action must be one of 'rotor_speeds', 'thrust_rates', 'control', 'pilot', got 'rpm'$"):
         envs.ScenarioEnv("scenarios/envs/hover.yaml", action="rpm")
 
 
@@ -102,6 +102,45 @@ def test_a_vecenv_equals_sequential_environments(threads):
                 assert np.array_equal(o, finals[(t, i)])
                 o, _ = env.reset()
             assert np.array_equal(o, obs[t + 1][i]), (i, t)
+
+
+S1 = "scenarios/paper/s1_altitude_pd.yaml"
+
+
+def test_the_pilot_flies_the_scenarios_flight_and_resting_on_the_ground_is_no_crash():
+    scenario = quadsim.load_scenario(quadsim.ASSET_ROOT + "/" + S1)
+    sim = quadsim.Sim(scenario)
+    sim.run(scenario.duration_s)
+    z = sim.telemetry()["z"]
+    env = envs.ScenarioEnv(S1, action="pilot", arena_m=10.0, crash_speed_m_s=0.5)
+    assert np.all(env.action_space.low == 0) and np.all(env.action_space.high == 0)
+    env.reset(seed=0)
+    for k in range(1500):  # 15 s at 100 Hz, the step to 5 m at 1 s
+        obs, reward, terminated, truncated, _ = env.step(np.full(4, 123.0))  # ignored: clipped to zeros
+        assert not terminated, k
+        assert obs[2] == z[10 * k + 10] - (0.081 if k < 99 else 5.0), k  # the run's rows, at 1 kHz
+    assert truncated
+    strict = envs.ScenarioEnv(S1, action="pilot", arena_m=10.0)  # any contact: the rest on the ground
+    strict.reset(seed=0)
+    assert strict.step(np.zeros(4))[2]
+    with pytest.raises(ValueError, match="^crash_speed_m_s must be >= 0$"):
+        envs.ScenarioEnv(S1, crash_speed_m_s=-1.0)
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_a_vecenv_of_scenarios_flies_scenario_i_in_env_i(threads):
+    scenarios = ["scenarios/envs/hover.yaml", "scenarios/envs/waypoints.yaml", "scenarios/envs/hover.yaml"]
+    vec = quadsim.VecEnv(None, scenarios, threads=threads, start_dispersion_m=0.1)
+    vec.reset(7)
+    actions = np.full((3, 4), HOVER_RAD_S)
+    steps = [vec.step(actions)[0].copy() for _ in range(50)]
+    for i, name in enumerate(scenarios):
+        env = envs.ScenarioEnv(name, start_dispersion_m=0.1, arena_m=3.0)
+        env.reset(seed=7 + i)
+        for t in range(50):
+            assert np.array_equal(env.step(actions[i])[0], steps[t][i]), (i, t)
+    with pytest.raises(ValueError, match="^n is 2 but 3 scenarios were given$"):
+        quadsim.VecEnv(2, scenarios)
 
 
 def test_wrong_actions_are_refused_naming_the_shape():

@@ -1,4 +1,5 @@
-"""examples/python runs: fly.py flies hover twice and writes its plot."""
+"""examples/python runs: fly.py flies hover twice and writes its plot; tune_pd.py beats the
+shipped PD design on its cost in two generations."""
 
 import os
 import subprocess
@@ -14,3 +15,12 @@ def test_fly_writes_its_plot(tmp_path):
                             check=True, capture_output=True, text=True)
     assert "final z 1.000 m (pilot)" in result.stdout
     assert out.stat().st_size > 10000 and out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_tune_pd_beats_the_shipped_gains():
+    result = subprocess.run([sys.executable, os.path.join(SOURCE, "examples", "python", "tune_pd.py"), "--generations", "2"],
+                            check=True, capture_output=True, text=True)
+    costs = {line.split(":")[0]: float(line.split("cost ")[1].split()[0]) for line in result.stdout.splitlines()
+             if line.startswith(("shipped gains:", "best found:"))}
+    assert set(costs) == {"shipped gains", "best found"}, result.stdout
+    assert costs["best found"] < 0.95 * costs["shipped gains"], result.stdout

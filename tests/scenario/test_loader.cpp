@@ -62,5 +62,28 @@ TEST(Loader, FinalReferenceIsTheSetPointOfTheLastLoggedRow) {
   EXPECT_EQ(initial_reference(s, 0).p_W.z(), 0.0);
 }
 
+// A PD design inline gives the gains of the same design in a file; its own numbers count.
+TEST(Loader, InlinePdDesignIsTheFilesDesign) {
+  const std::string loops =
+      "controller:\n  type: pd\n  config:\n    loops:\n"
+      "      x: {poles_rad_s: [1.2, 3.0], derivative_filter_rad_s: 30.0}\n"
+      "      y: {poles_rad_s: [1.2, 3.0], derivative_filter_rad_s: 30.0}\n"
+      "      phi: {poles_rad_s: [8.0, 25.0], derivative_filter_rad_s: 100.0}\n"
+      "      theta: {poles_rad_s: [8.0, 25.0], derivative_filter_rad_s: 100.0}\n"
+      "      psi: {poles_rad_s: [4.0, 15.0], derivative_filter_rad_s: 100.0}\n";
+  const auto gains = [](const Scenario& s) { return std::get<std::shared_ptr<const PdConfig>>(s.pilots[0].controller.law); };
+  const Scenario file = parse_scenario("controller: {type: pd}\n", "file.yaml");
+  const Scenario shipped = parse_scenario(loops + "      z: {poles_rad_s: [2.5, 25.0], derivative_filter_rad_s: 30.0}\n", "inline.yaml");
+  const Scenario faster = parse_scenario(loops + "      z: {poles_rad_s: [5.0, 25.0], derivative_filter_rad_s: 30.0}\n", "inline.yaml");
+  EXPECT_TRUE(shipped.pilots[0].controller.config_file.empty());
+  for (auto [a, b] : {std::pair{gains(file)->z, gains(shipped)->z}, std::pair{gains(file)->phi, gains(shipped)->phi},
+                      std::pair{gains(file)->x, gains(shipped)->x}}) {
+    EXPECT_EQ(a.kp, b.kp);
+    EXPECT_EQ(a.kd, b.kd);
+  }
+  // Altitude m s^2 + (D_z + kd) s + kp with poles -2.5, -25 and -5, -25: kp = m p1 p2 doubles.
+  EXPECT_NEAR(gains(faster)->z.kp, 2.0 * gains(shipped)->z.kp, 1e-9 * gains(shipped)->z.kp);
+}
+
 }  // namespace
 }  // namespace quadsim
