@@ -5,7 +5,13 @@
      (bench_env), and the Python overhead (target <= 15 %);
   2. VecEnv(64): environment steps per second with 1 and 2 worker threads, and the
      scaling (targets: >= 100,000 steps/s, >= 1.8x).
-Usage: PYTHONPATH=build/python python3 bench/bench_python.py [--bench-env build/bench/bench_env] [--seconds S]
+Each pair of figures is timed in alternating rounds (the machines here are shared and
+their speed drifts): the best of each, and the median of the rounds' ratios. The two
+cores of a shared virtual machine can differ in speed by a third (another tenant on
+one): part 1 runs on one core, and part 2 also times one thread on each core alone,
+whose sum over the faster is the most two threads could scale there and then.
+Usage: PYTHONPATH=build/python python3 bench/bench_python.py [--bench-env build/bench/bench_env]
+       [--seconds S] [--rounds N]
 """
 
 import argparse
@@ -21,9 +27,7 @@ from quadsim import envs
 HOVER = np.full(4, 620.6)
 
 
-def python_env_steps_per_s(seconds):
-    env = envs.HoverEnv()
-    env.reset(seed=0)
+def python_env_steps_per_s(env, seconds):
     steps, start = 0, time.perf_counter()
     while time.perf_counter() - start < seconds:
         for _ in range(1000):
@@ -34,36 +38,63 @@ def python_env_steps_per_s(seconds):
     return steps / (time.perf_counter() - start)
 
 
-def vec_env_steps_per_s(threads, seconds, n=64):
-    vec = quadsim.VecEnv(n, threads=threads)
-    vec.reset(0)
-    actions = np.tile(HOVER, (n, 1))
+def cpp_env_steps_per_s(bench_env, steps):
+    return float(subprocess.run([bench_env, "--steps", str(steps)], check=True, capture_output=True, text=True).stdout)
+
+
+def vec_env_steps_per_s(vec, seconds):
+    actions = np.tile(HOVER, (vec.num_envs, 1))
     steps, start = 0, time.perf_counter()
     while time.perf_counter() - start < seconds:
         for _ in range(20):
             vec.step(actions)
-        steps += 20 * n
+        steps += 20 * vec.num_envs
     return steps / (time.perf_counter() - start)
+
+
+def interleaved(rounds, a, b):
+    """a() and b() in turn, `rounds` times: each one's best, and the median of b / a over
+    the rounds. This machine is shared: its speed drifts by tens of percent over seconds,
+    so the two sides of a ratio are timed in alternation, each round a pair close in time."""
+    pairs = [(a(), b()) for _ in range(rounds)]
+    return max(p[0] for p in pairs), max(p[1] for p in pairs), float(np.median([p[1] / p[0] for p in pairs]))
 
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--bench-env", default=os.path.join(here, "..", "build", "bench", "bench_env"))
-    parser.add_argument("--seconds", type=float, default=3.0, help="time per figure [s]")
+    parser.add_argument("--seconds", type=float, default=0.5, help="time per figure per round [s]")
+    parser.add_argument("--rounds", type=int, default=8)
     args = parser.parse_args()
-    py = python_env_steps_per_s(args.seconds)
-    cpp = float(subprocess.run([args.bench_env, "--steps", str(int(py * args.seconds))], check=True,
-                               capture_output=True, text=True).stdout)
-    py_again = python_env_steps_per_s(args.seconds)  # either side of the C++ run, for the noise
-    print("1. one environment (HoverEnv, 100 Hz control, rotor speeds from Python)")
-    print(f"   Python  {py:10.0f} and {py_again:10.0f} steps/s")
-    print(f"   C++     {cpp:10.0f} steps/s   Python overhead {100 * (cpp / max(py, py_again) - 1):.1f} % (target <= 15 %)")
-    one = vec_env_steps_per_s(1, args.seconds)
-    two = vec_env_steps_per_s(2, args.seconds)
-    print("2. VecEnv(64)")
-    print(f"   1 thread  {one:10.0f} steps/s")
-    print(f"   2 threads {two:10.0f} steps/s (target >= 100,000)   scaling {two / one:.2f}x (target >= 1.8x)")
+    cores = sorted(os.sched_getaffinity(0))
+    os.sched_setaffinity(0, cores[:1])  # Python and C++ on one core (bench_env inherits it): cores differ
+    env = envs.HoverEnv()
+    env.reset(seed=0)
+    steps = int(python_env_steps_per_s(env, args.seconds) * args.seconds)
+    py, cpp, ratio = interleaved(args.rounds, lambda: python_env_steps_per_s(env, args.seconds),
+                                 lambda: cpp_env_steps_per_s(args.bench_env, steps))
+    print(f"1. one environment (HoverEnv, 100 Hz control, rotor speeds from Python), best of {args.rounds} rounds")
+    print(f"   Python  {py:10.0f} steps/s")
+    print(f"   C++     {cpp:10.0f} steps/s   Python overhead {100 * (cpp / py - 1):.1f} % of the bests, "
+          f"{100 * (ratio - 1):.1f} % the median round (target <= 15 %)")
+    os.sched_setaffinity(0, cores)  # before the workers start: they inherit it
+    one, two = quadsim.VecEnv(64, threads=1), quadsim.VecEnv(64, threads=2)
+    one.reset(0)
+    two.reset(0)
+    per_core = []  # one thread on each core alone: what two threads could reach on this machine now
+    for core in cores[:2]:
+        os.sched_setaffinity(0, [core])
+        per_core.append(max(vec_env_steps_per_s(one, args.seconds) for _ in range(2)))
+    os.sched_setaffinity(0, cores)
+    one_rate, two_rate, scaling = interleaved(args.rounds, lambda: vec_env_steps_per_s(one, args.seconds),
+                                              lambda: vec_env_steps_per_s(two, args.seconds))
+    print(f"2. VecEnv(64), best of {args.rounds} rounds")
+    print(f"   1 thread  {one_rate:10.0f} steps/s   (on each core alone: "
+          + ", ".join(f"{r:.0f}" for r in per_core) + " steps/s)")
+    print(f"   2 threads {two_rate:10.0f} steps/s (target >= 100,000)   scaling {two_rate / one_rate:.2f}x of the bests, "
+          f"{scaling:.2f}x the median round (target >= 1.8x); the cores' speeds allow "
+          f"{sum(per_core) / max(per_core):.2f}x")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 #include "quadsim/scenario/env.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -176,13 +177,13 @@ VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options
   // Building an env (its world) takes milliseconds: on the workers too.
   detail::for_each_index(envs_.size(), threads_,
                          [&](std::uint64_t i) { envs_[i] = std::make_unique<Env>(scenarios[i], options); });
-  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
+  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this] { work(); });
 }
 
 VecEnv::~VecEnv() {
   {
     const std::lock_guard lock(mutex_);
-    quit_ = true;
+    quit_.store(true);
   }
   start_.notify_all();
   for (std::thread& t : workers_) t.join();
@@ -211,35 +212,58 @@ void VecEnv::step_env(std::size_t i) {
   std::copy(o.begin(), o.end(), row(observations_));
 }
 
-// Worker t steps envs t, t + threads, ...: a fixed share, so that each env's steps are
-// one thread's.
-void VecEnv::work(int worker) {
+// Waits until ready(): spinning first, then asleep on `signal`. A step of 64 envs takes
+// about half a millisecond on two threads, and waking a thread through the kernel costs
+// tens of microseconds on a virtual machine, a tenth of the step: steps come back to back
+// in training, so the spin catches the next one; a caller busy for longer between steps
+// (a policy's inference) costs the workers a spin of kSpin, then they sleep.
+template <class Ready>
+void VecEnv::await(std::condition_variable& signal, Ready ready) {
+  constexpr auto kSpin = std::chrono::microseconds(200);
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() > until) {
+      std::unique_lock lock(mutex_);
+      signal.wait(lock, ready);
+      return;
+    }
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();  // a spinning core's hint, leaving the pipeline to its sibling
+#endif
+  }
+}
+
+// The envs are taken one at a time by whichever thread is free: the cores of a shared
+// machine differ in speed, and a fixed share would wait for the slower. An env's step
+// depends on its own state alone, not on the thread that takes it.
+void VecEnv::step_share() {
+  for (std::size_t i = next_.fetch_add(1); i < envs_.size(); i = next_.fetch_add(1)) step_env(i);
+}
+
+void VecEnv::work() {
   std::uint64_t seen = 0;
   while (true) {
-    {
-      std::unique_lock lock(mutex_);
-      start_.wait(lock, [&] { return quit_ || generation_ != seen; });
-      if (quit_) return;
-      seen = generation_;
+    await(start_, [&] { return quit_.load() || generation_.load() != seen; });
+    if (quit_.load()) return;
+    seen = generation_.load();
+    step_share();
+    if (busy_.fetch_sub(1) == 1) {
+      const std::lock_guard lock(mutex_);  // the caller is waiting, or will see busy_ == 0
+      finished_.notify_one();
     }
-    for (std::size_t i = static_cast<std::size_t>(worker); i < envs_.size(); i += static_cast<std::size_t>(threads_)) {
-      step_env(i);
-    }
-    const std::lock_guard lock(mutex_);
-    if (--busy_ == 0) finished_.notify_one();
   }
 }
 
 void VecEnv::run_all() {
+  next_.store(0);
+  busy_.store(threads_ - 1);
   {
     const std::lock_guard lock(mutex_);
-    busy_ = threads_ - 1;
-    ++generation_;
+    generation_.fetch_add(1);
   }
   start_.notify_all();
-  for (std::size_t i = 0; i < envs_.size(); i += static_cast<std::size_t>(threads_)) step_env(i);
-  std::unique_lock lock(mutex_);
-  finished_.wait(lock, [&] { return busy_ == 0; });
+  step_share();
+  await(finished_, [&] { return busy_.load() == 0; });
 }
 
 void VecEnv::step() {

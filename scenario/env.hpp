@@ -7,6 +7,7 @@
 // released.
 
 #include <array>
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -85,8 +86,8 @@ class Env {
 // n environments stepped together on `threads` workers (the caller's thread among them):
 // n of one scenario, or one per scenario given (a gain or a plant per env). Env i gets
 // the actions' row i and writes row i of the outputs. Results do not depend on the thread
-// count: each env is stepped by one thread, and env i's episodes are those of an Env
-// reset with seed + i, then without a seed.
+// count: an env's step depends on its own state alone, whichever thread takes it, and env
+// i's episodes are those of an Env reset with seed + i, then without a seed.
 class VecEnv {
  public:
   VecEnv(const Scenario& scenario, const EnvOptions& options, std::size_t n, int threads);
@@ -114,19 +115,23 @@ class VecEnv {
 
  private:
   void step_env(std::size_t i);
-  void work(int worker);
+  void step_share();  // envs taken in turn until none is left
+  void work();
   void run_all();  // every worker's share, once
+  template <class Ready>
+  void await(std::condition_variable& signal, Ready ready);
 
   std::vector<std::unique_ptr<Env>> envs_;
   std::vector<double> actions_, observations_, final_observations_, rewards_;
   std::vector<std::uint8_t> terminated_, truncated_;
   int threads_;
   std::vector<std::thread> workers_;
-  std::mutex mutex_;
+  std::mutex mutex_;  // with the two signals, for a wait past the spin
   std::condition_variable start_, finished_;
-  std::uint64_t generation_ = 0;
-  int busy_ = 0;
-  bool quit_ = false;
+  std::atomic<std::uint64_t> generation_{0};  // steps started; changed under the mutex
+  std::atomic<int> busy_{0};                  // workers still stepping this generation
+  std::atomic<std::size_t> next_{0};          // the next env to take this generation
+  std::atomic<bool> quit_{false};             // changed under the mutex
 };
 
 }  // namespace quadsim
