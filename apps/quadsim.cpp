@@ -271,7 +271,7 @@ int sweep_command(const SweepArgs& args) {
   options.stop_flag = &g_stop_requested;
   options.shard = shard;
   if (run.telemetry) options.telemetry_dir = out_dir / "samples";
-  const double mine = double(spec.sample_count() / shard.count + (shard.index < spec.sample_count() % shard.count));
+  const double mine = double(shard.owned_of(spec.sample_count()));
   ProgressBar bar(spec.name, mine, !run.quiet, "samples");
   options.on_progress = [&](std::uint64_t done, std::uint64_t) { bar.update(double(done)); };
   const auto start = std::chrono::steady_clock::now();

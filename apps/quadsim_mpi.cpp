@@ -231,30 +231,6 @@ World world() {
 
 // --- sweep ---------------------------------------------------------------------------------
 
-Bytes pack(const SampleResult& r) {
-  Writer w;
-  w.put(static_cast<std::int32_t>(r.ran)).put(static_cast<std::int32_t>(r.outcome));
-  w.put(static_cast<std::uint64_t>(r.metrics.size()));
-  for (double m : r.metrics) w.put(m);
-  w.put(static_cast<std::uint64_t>(r.expectations.size()));
-  for (signed char e : r.expectations) w.put(e);
-  w.put(r.problem);
-  return w.take();
-}
-
-SampleResult unpack_sample(const Bytes& in) {
-  Reader r(in);
-  SampleResult s;
-  s.ran = r.get<std::int32_t>() != 0;
-  s.outcome = static_cast<Outcome>(r.get<std::int32_t>());
-  s.metrics.resize(r.get<std::uint64_t>());
-  for (double& v : s.metrics) v = r.get<double>();
-  s.expectations.resize(r.get<std::uint64_t>());
-  for (signed char& e : s.expectations) e = r.get<signed char>();
-  s.problem = r.text();
-  return s;
-}
-
 struct RootSweep {
   std::optional<SweepSpec> spec;
   fs::path out_dir;
@@ -297,7 +273,11 @@ int sweep(const SweepRunArgs& args) {
   const SweepSpec spec = w.rank == kRoot ? std::move(*root.spec) : load_on_worker(args, w.rank, agreed);
   SweepRunOptions options;
   if (args.telemetry) options.telemetry_dir = args.out_dir_for(spec) / "samples";
-  const RunItem run = [&](std::uint64_t k) { return pack(run_sample(spec, k, options)); };
+  // A result travels as its samples.csv row, the form merge reads too.
+  const RunItem run = [&](std::uint64_t k) {
+    const std::string row = sample_row(spec, k, run_sample(spec, k, options));
+    return Bytes(row.begin(), row.end());
+  };
   if (w.rank != kRoot) {
     serve(run);
     return 0;
@@ -306,7 +286,9 @@ int sweep(const SweepRunArgs& args) {
   Dispatch dispatch(spec.sample_count(), run, &root.log, "sample");
   const auto start = std::chrono::steady_clock::now();
   std::vector<SampleResult> results;
-  for (const Bytes& b : dispatch.run(w.ranks, bar)) results.push_back(unpack_sample(b));
+  for (const Bytes& b : dispatch.run(w.ranks, bar)) {
+    results.push_back(read_sample_row(spec, std::string_view(b.data(), b.size())).second);
+  }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   bar.finish();
   write_sweep_outputs(spec, results, root.out_dir, !args.no_plots);

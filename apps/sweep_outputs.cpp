@@ -45,13 +45,13 @@ std::string file_stem(std::string name) {
 }
 
 // The two best-separating numeric variables (one, if only one varies a number).
-std::vector<std::size_t> separating_pair(const SweepSpec& spec, const std::vector<SampleResult>& results) {
-  const std::vector<double> scores = separation_scores(spec, results);
+std::vector<std::size_t> separating_pair(const SweepSpec& spec, const std::vector<SampleResult>& results,
+                                         const VariableNumbers& numbers) {
+  const std::vector<double> scores = separation_scores(results, numbers);
   std::vector<std::size_t> numeric;
   for (std::size_t j = 0; j < spec.vary.size(); ++j) {
-    const std::vector<double> x = variable_numbers(spec, results, j);
     bool all = spec.vary[j].numeric();
-    for (std::uint64_t k = 0; k < results.size(); ++k) all = all && (!results[k].ran || !std::isnan(x[k]));
+    for (std::uint64_t k = 0; k < results.size(); ++k) all = all && (!results[k].ran || !std::isnan(numbers[j][k]));
     if (all) numeric.push_back(j);
   }
   const auto score = [&](std::size_t j) { return std::isnan(scores[j]) ? -1.0 : scores[j]; };
@@ -60,10 +60,11 @@ std::vector<std::size_t> separating_pair(const SweepSpec& spec, const std::vecto
 }
 
 void plot_pass_fail(const SweepSpec& spec, const std::vector<SampleResult>& results, const std::filesystem::path& dir) {
-  const std::vector<std::size_t> pair = separating_pair(spec, results);
+  const VariableNumbers numbers = variable_numbers(spec, results);
+  const std::vector<std::size_t> pair = separating_pair(spec, results, numbers);
   if (pair.empty()) return;
-  const std::vector<double> x = variable_numbers(spec, results, pair[0]);
-  const std::vector<double> y = pair.size() > 1 ? variable_numbers(spec, results, pair[1]) : std::vector<double>{};
+  const std::vector<double>& x = numbers[pair[0]];
+  const std::vector<double>& y = numbers[pair.size() > 1 ? pair[1] : pair[0]];
   PlotSeries pass{"pass", {}, {}, false, true}, fail{"fail", {}, {}, false, true};
   for (std::uint64_t k = 0; k < results.size(); ++k) {
     if (!results[k].ran) continue;

@@ -30,7 +30,9 @@ std::string quoted_field(std::string_view row, std::size_t& i) {
   return text;
 }
 
-std::vector<Field> split(std::string_view row) {
+}  // namespace
+
+std::vector<Field> split_row(std::string_view row) {
   std::vector<Field> fields;
   std::size_t i = 0;
   while (true) {
@@ -50,15 +52,13 @@ std::vector<Field> split(std::string_view row) {
   }
 }
 
-}  // namespace
-
 Table::Table(std::filesystem::path file, std::string noun) : file_(std::move(file)) {
   const std::string text = schema::Document::read(file_, noun);
   std::size_t begin = 0;
   for (int n = 1; begin < text.size(); ++n) {
     std::size_t end = text.find('\n', begin);
     if (end == std::string::npos) end = text.size();
-    Line line{n, split(std::string_view(text).substr(begin, end - begin))};
+    Line line{n, split_row(std::string_view(text).substr(begin, end - begin))};
     begin = end + 1;
     const bool blank = line.fields.size() == 1 && line.fields[0].text.empty();
     if (!blank && line.fields[0].text.rfind('#', 0) != 0) lines_.push_back(std::move(line));

@@ -16,6 +16,8 @@ struct Shard {
   std::uint64_t index = 0;  // 0 .. count - 1
   std::uint64_t count = 1;
   bool owns(std::uint64_t item) const { return item % count == index; }
+  // How many of items 0 .. total - 1 this shard owns.
+  std::uint64_t owned_of(std::uint64_t total) const { return total / count + (index < total % count ? 1 : 0); }
   std::string describe() const;  // "I/N"
 };
 

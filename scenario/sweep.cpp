@@ -31,13 +31,6 @@ std::string number_text(double v) {
   return s;
 }
 
-// The grid's points: every combination of the grid variables' values, the last fastest.
-std::uint64_t grid_points(const SweepSpec& spec) {
-  std::uint64_t points = 1;
-  for (const Variable& v : spec.vary) points *= v.distribution == Distribution::grid ? v.values.size() : 1;
-  return points;
-}
-
 double draw_number(const Variable& var, std::uint64_t stream_seed) {
   if (var.distribution == Distribution::uniform) {
     Xoshiro256pp g(stream_seed);
@@ -76,7 +69,7 @@ std::size_t choose(const Variable& var, std::uint64_t stream_seed) {
 }  // namespace
 
 SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k) {
-  const std::uint64_t points = grid_points(spec);
+  const std::uint64_t points = spec.grid_points();
   SampleDraw d;
   d.index = k;
   d.base = static_cast<std::size_t>(k / (points * spec.samples));
@@ -216,7 +209,7 @@ SampleResult run_sample(const SweepSpec& spec, std::uint64_t k, const SweepRunOp
 std::vector<SampleResult> run_sweep(const SweepSpec& spec, const SweepRunOptions& options) {
   const std::uint64_t count = spec.sample_count();
   const Shard& shard = options.shard;
-  const std::uint64_t mine = count / shard.count + (shard.index < count % shard.count ? 1 : 0);
+  const std::uint64_t mine = shard.owned_of(count);
   std::vector<SampleResult> results(count);
   std::mutex progress;
   std::uint64_t done = 0;

@@ -64,6 +64,9 @@ struct SweepSpec {
   // text and overrides: shards of one sweep have the same one.
   std::string fingerprint;
 
+  // The grid's points: every combination of the grid variables' values (the last fastest
+  // in the sample index); 1 without grids.
+  std::uint64_t grid_points() const;
   // bases x grid points x samples: the number of runs.
   std::uint64_t sample_count() const;
 };
@@ -137,14 +140,24 @@ Interval wilson_interval(std::uint64_t passed, std::uint64_t n, double z = 1.959
 // statistics (NumPy's default); NaN for none.
 double quantile(const std::vector<double>& sorted, double p);
 
-// Variable j's number in each sample that ran, by index: the number drawn (normal,
-// uniform: before scale or offset), else the value if it is a number; NaN otherwise.
-std::vector<double> variable_numbers(const SweepSpec& spec, const std::vector<SampleResult>& results, std::size_t j);
+// Each variable's number in each sample that ran, [variable j][sample index]: the number
+// drawn (normal, uniform: before scale or offset), else the value if it is a number; NaN
+// otherwise. Each sample is drawn once.
+using VariableNumbers = std::vector<std::vector<double>>;
+VariableNumbers variable_numbers(const SweepSpec& spec, const std::vector<SampleResult>& results);
 
 // How well each variable's values separate the passed samples from the failed:
 // |mean(pass) - mean(fail)| / sqrt((var(pass) + var(fail)) / 2), Cohen's d; NaN for a
 // variable that is not a number, or without both passes and failures.
-std::vector<double> separation_scores(const SweepSpec& spec, const std::vector<SampleResult>& results);
+std::vector<double> separation_scores(const std::vector<SampleResult>& results, const VariableNumbers& numbers);
+
+// A sample's row of samples.csv (no newline): the one form of a result outside memory,
+// which shards write, merge reads and quadsim-mpi's ranks send to the root.
+std::string sample_row(const SweepSpec& spec, std::uint64_t k, const SampleResult& r);
+// A row read back, as its fields or its text: (index, result). Throws
+// std::invalid_argument saying what is wrong with it.
+std::pair<std::uint64_t, SampleResult> read_sample_row(const SweepSpec& spec, const std::vector<std::string>& fields);
+std::pair<std::uint64_t, SampleResult> read_sample_row(const SweepSpec& spec, std::string_view row);
 
 // The outputs, every one the same bytes for any thread count (no wall times in them).
 // Each throws OutputError naming its file.

@@ -101,56 +101,30 @@ std::vector<Manifest> checked_shards(const std::vector<fs::path>& dirs) {
   return ordered;
 }
 
-double metric_cell(const std::string& text) {
-  if (text.empty()) return std::nan("");
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size()) throw std::invalid_argument("not a number: " + text);
-  return v;
-}
-
-signed char expectation_value(const std::string& text) {
-  if (text.empty()) return -1;
-  if (text == "pass" || text == "fail") return text == "pass" ? 1 : 0;
-  throw std::invalid_argument("not pass, fail or empty: " + text);
-}
-
 // One shard's samples.csv into results, every row one of its samples, every one of its
 // samples a row.
 void read_shard_rows(const SweepSpec& spec, const Manifest& m, std::vector<SampleResult>& results) {
   const fs::path file = m.dir / "samples.csv";
   const csv::Table table(file, "samples file");
-  const std::size_t variables = spec.bases.size() > 1 ? 1 + spec.vary.size() : spec.vary.size();
-  const std::size_t first_metric = 4 + variables;
-  const std::size_t fields = first_metric + spec.columns.metrics.size() + spec.columns.expectations.size() + 1;
-  table.require_fields(fields);
   std::uint64_t rows = 0;
   for (std::size_t l = 1; l < table.lines().size(); ++l) {
     const csv::Line& line = table.lines()[l];
-    const auto& f = line.fields;
-    std::uint64_t k = 0;
-    const auto [end, ec] = std::from_chars(f[0].text.data(), f[0].text.data() + f[0].text.size(), k);
-    if (ec != std::errc() || k >= results.size() || !m.shard.owns(k) || results[k].ran) {
-      table.fail(line.number, 1, "sample '" + f[0].text + "' is not one of shard " + m.shard.describe() + "'s, or repeats");
-    }
-    SampleResult& r = results[k];
+    std::vector<std::string> fields;
+    for (const csv::Field& f : line.fields) fields.push_back(f.text);
+    std::pair<std::uint64_t, SampleResult> row;
     try {
-      const std::optional<Outcome> outcome = parse_name<Outcome>(f[first_metric - 2].text);
-      if (!outcome) throw std::invalid_argument("unknown outcome " + f[first_metric - 2].text);
-      r.outcome = *outcome;
-      for (std::size_t c = 0; c < spec.columns.metrics.size(); ++c) r.metrics.push_back(metric_cell(f[first_metric + c].text));
-      const std::size_t first_expectation = first_metric + spec.columns.metrics.size();
-      for (std::size_t c = 0; c < spec.columns.expectations.size(); ++c) {
-        r.expectations.push_back(expectation_value(f[first_expectation + c].text));
-      }
-      r.problem = f.back().text;
+      row = read_sample_row(spec, fields);
     } catch (const std::invalid_argument& e) {
       table.fail(line.number, 1, e.what());
     }
-    r.ran = true;
+    const std::uint64_t k = row.first;
+    if (k >= results.size() || !m.shard.owns(k) || results[k].ran) {
+      table.fail(line.number, 1, "sample '" + fields[0] + "' is not one of shard " + m.shard.describe() + "'s, or repeats");
+    }
+    results[k] = std::move(row.second);
     ++rows;
   }
-  const std::uint64_t expected = spec.sample_count() / m.shard.count + (m.shard.index < spec.sample_count() % m.shard.count ? 1 : 0);
+  const std::uint64_t expected = m.shard.owned_of(spec.sample_count());
   if (rows != expected) {
     throw MergeError(file.string() + ": " + std::to_string(rows) + " samples, but shard " + m.shard.describe() + " has " +
                      std::to_string(expected));

@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "quadsim/scenario/detail/csv_table.hpp"
 #include "quadsim/scenario/detail/junit.hpp"
 #include "quadsim/scenario/json_output.hpp"
 #include "quadsim/scenario/names.hpp"
@@ -154,7 +155,7 @@ Json summary_json(const SweepSpec& spec, const std::vector<SampleResult>& result
   for (const SweepBase& b : spec.bases) bases.push_back(b.label);
   j["scenarios"] = bases;
   Json vary = Json::array();
-  const std::vector<double> separation = separation_scores(spec, results);
+  const std::vector<double> separation = separation_scores(results, variable_numbers(spec, results));
   for (std::size_t j = 0; j < spec.vary.size(); ++j) {
     const Variable& v = spec.vary[j];
     vary.push_back({{"key", v.key_path}, {"distribution", name_of(v.distribution)}, {"mode", name_of(v.mode)},
@@ -253,6 +254,21 @@ void write_report_body(std::ostream& out, const SweepSpec& spec, const std::vect
   }
 }
 
+// The cells of samples.csv read back: a number or empty (NaN); pass, fail or empty (-1).
+double metric_value(const std::string& text) {
+  if (text.empty()) return std::nan("");
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size()) throw std::invalid_argument("not a number: " + text);
+  return v;
+}
+
+signed char expectation_value(const std::string& text) {
+  if (text.empty()) return -1;
+  if (text == "pass" || text == "fail") return text == "pass" ? 1 : 0;
+  throw std::invalid_argument("not pass, fail or empty: " + text);
+}
+
 }  // namespace
 
 Interval wilson_interval(std::uint64_t passed, std::uint64_t n, double z) {
@@ -272,23 +288,28 @@ double quantile(const std::vector<double>& sorted, double p) {
   return sorted[lo] + (h - double(lo)) * (sorted[hi] - sorted[lo]);
 }
 
-std::vector<double> variable_numbers(const SweepSpec& spec, const std::vector<SampleResult>& results, std::size_t j) {
-  std::vector<double> out(results.size(), std::nan(""));
+VariableNumbers variable_numbers(const SweepSpec& spec, const std::vector<SampleResult>& results) {
+  VariableNumbers out(spec.vary.size(), std::vector<double>(results.size(), std::nan("")));
   for (std::uint64_t k = 0; k < results.size(); ++k) {
     if (!results[k].ran) continue;
     const SampleDraw d = draw_sample(spec, k);
-    const std::string& value = d.values[j];
-    double x = 0.0;
-    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), x);
-    out[k] = !std::isnan(d.numbers[j]) ? d.numbers[j] : ec == std::errc() && end == value.data() + value.size() ? x : out[k];
+    for (std::size_t j = 0; j < spec.vary.size(); ++j) {
+      const std::string& value = d.values[j];
+      double x = 0.0;
+      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), x);
+      if (!std::isnan(d.numbers[j])) {
+        out[j][k] = d.numbers[j];
+      } else if (ec == std::errc() && end == value.data() + value.size()) {
+        out[j][k] = x;
+      }
+    }
   }
   return out;
 }
 
-std::vector<double> separation_scores(const SweepSpec& spec, const std::vector<SampleResult>& results) {
+std::vector<double> separation_scores(const std::vector<SampleResult>& results, const VariableNumbers& numbers) {
   std::vector<double> scores;
-  for (std::size_t j = 0; j < spec.vary.size(); ++j) {
-    const std::vector<double> x = variable_numbers(spec, results, j);
+  for (const std::vector<double>& x : numbers) {
     Moments pass, fail;
     bool numeric = true;
     for (std::uint64_t k = 0; k < results.size(); ++k) {
@@ -315,22 +336,51 @@ void write_samples_csv(const SweepSpec& spec, const std::vector<SampleResult>& r
   header += ",problem";
   CsvFile csv(file, header);
   for (std::uint64_t k = 0; k < results.size(); ++k) {
-    const SampleResult& r = results[k];
-    if (!r.ran) continue;
-    const SampleDraw d = draw_sample(spec, k);
-    std::string line = std::to_string(k);
-    append_field(line, std::to_string(d.seed));
-    if (spec.bases.size() > 1) append_field(line, csv_field(spec.bases[d.base].label));
-    for (const std::string& v : d.values) append_field(line, csv_field(v));
-    append_field(line, std::string(name_of(r.outcome)));
-    append_field(line, r.passed() ? "1" : "0");
-    for (double m : r.metrics) append_field(line, number_cell(m));
-    for (signed char e : r.expectations) append_field(line, expectation_cell(e));
-    append_field(line, csv_field(r.problem));
-    line += '\n';
-    csv.append(line);
+    if (results[k].ran) csv.append(sample_row(spec, k, results[k]) + '\n');
   }
   csv.finish();
+}
+
+std::string sample_row(const SweepSpec& spec, std::uint64_t k, const SampleResult& r) {
+  const SampleDraw d = draw_sample(spec, k);
+  std::string line = std::to_string(k);
+  append_field(line, std::to_string(d.seed));
+  if (spec.bases.size() > 1) append_field(line, csv_field(spec.bases[d.base].label));
+  for (const std::string& v : d.values) append_field(line, csv_field(v));
+  append_field(line, std::string(name_of(r.outcome)));
+  append_field(line, r.passed() ? "1" : "0");
+  for (double m : r.metrics) append_field(line, number_cell(m));
+  for (signed char e : r.expectations) append_field(line, expectation_cell(e));
+  append_field(line, csv_field(r.problem));
+  return line;
+}
+
+std::pair<std::uint64_t, SampleResult> read_sample_row(const SweepSpec& spec, const std::vector<std::string>& f) {
+  const std::size_t variables = spec.bases.size() > 1 ? 1 + spec.vary.size() : spec.vary.size();
+  const std::size_t first_metric = 4 + variables;  // index, seed, the variables, outcome, passed
+  const std::size_t first_expectation = first_metric + spec.columns.metrics.size();
+  const std::size_t fields = first_expectation + spec.columns.expectations.size() + 1;
+  if (f.size() != fields) {
+    throw std::invalid_argument(std::to_string(f.size()) + " fields, not " + std::to_string(fields));
+  }
+  std::uint64_t k = 0;
+  const auto [end, ec] = std::from_chars(f[0].data(), f[0].data() + f[0].size(), k);
+  if (ec != std::errc() || end != f[0].data() + f[0].size()) throw std::invalid_argument("not a sample index: " + f[0]);
+  SampleResult r;
+  r.ran = true;
+  const std::optional<Outcome> outcome = parse_name<Outcome>(f[first_metric - 2]);
+  if (!outcome) throw std::invalid_argument("unknown outcome " + f[first_metric - 2]);
+  r.outcome = *outcome;
+  for (std::size_t c = first_metric; c < first_expectation; ++c) r.metrics.push_back(metric_value(f[c]));
+  for (std::size_t c = first_expectation; c + 1 < fields; ++c) r.expectations.push_back(expectation_value(f[c]));
+  r.problem = f.back();
+  return {k, std::move(r)};
+}
+
+std::pair<std::uint64_t, SampleResult> read_sample_row(const SweepSpec& spec, std::string_view row) {
+  std::vector<std::string> fields;
+  for (csv::Field& f : csv::split_row(row)) fields.push_back(std::move(f.text));
+  return read_sample_row(spec, fields);
 }
 
 void write_sweep_summary(const SweepSpec& spec, const std::vector<SampleResult>& results,

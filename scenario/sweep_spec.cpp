@@ -179,11 +179,13 @@ std::string fingerprint(const std::string& spec_text, const SweepSpec& spec) {
 
 }  // namespace
 
-std::uint64_t SweepSpec::sample_count() const {
+std::uint64_t SweepSpec::grid_points() const {
   std::uint64_t points = 1;
   for (const Variable& v : vary) points *= v.distribution == Distribution::grid ? v.values.size() : 1;
-  return bases.size() * points * samples;
+  return points;
 }
+
+std::uint64_t SweepSpec::sample_count() const { return bases.size() * grid_points() * samples; }
 
 SweepSpec load_sweep(const std::filesystem::path& file, const SweepLoadOptions& options) {
   const std::string text = Document::read(file, "sweep spec");

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace quadsim::csv {
@@ -20,6 +21,9 @@ struct Line {
   int number;  // 1-based
   std::vector<Field> fields;
 };
+
+// One line's fields (a line without its newline).
+std::vector<Field> split_row(std::string_view row);
 
 class Table {
  public:

@@ -220,6 +220,38 @@ TEST(Sweep, OutputsAreTheSameBytesForOneAndTwoThreads) {
   EXPECT_NE(csv.find(",failed_expectations,0,"), std::string::npos);
 }
 
+// A result's row (the form shards write and MPI ranks send) reads back as the result,
+// bit for bit; a row of another shape is refused saying why.
+TEST(Sweep, ASamplesRowReadsBackAsItsResult) {
+  const SweepSpec spec = load_sweep(kSpec);
+  SampleResult r;
+  r.ran = true;
+  r.outcome = Outcome::failed_expectations;
+  r.metrics.assign(spec.columns.metrics.size(), 0.1 + 1e-17);
+  r.metrics.front() = std::nan("");
+  r.metrics.back() = 1.0 / 3.0;
+  r.expectations.assign(spec.columns.expectations.size(), 1);
+  r.expectations.front() = -1;
+  r.expectations.back() = 0;
+  r.problem = "z: \"settling\", 7.2 s > 5 s";
+  const auto [k, back] = read_sample_row(spec, sample_row(spec, 11, r));
+  EXPECT_EQ(k, 11u);
+  EXPECT_TRUE(back.ran);
+  EXPECT_EQ(back.outcome, r.outcome);
+  ASSERT_EQ(back.metrics.size(), r.metrics.size());
+  EXPECT_TRUE(std::isnan(back.metrics.front()));
+  for (std::size_t i = 1; i < r.metrics.size(); ++i) EXPECT_EQ(back.metrics[i], r.metrics[i]) << i;
+  EXPECT_EQ(back.expectations, r.expectations);
+  EXPECT_EQ(back.problem, r.problem);
+  const std::size_t fields = 5 + spec.vary.size() + spec.columns.metrics.size() + spec.columns.expectations.size();
+  try {
+    read_sample_row(spec, std::string_view("3,7,ok"));
+    ADD_FAILURE() << "a short row was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "3 fields, not " + std::to_string(fields));
+  }
+}
+
 TEST(Sweep, ASampleWrittenAsAScenarioFliesTheSameFlight) {
   const fs::path dir = test::scratch_dir("sweep_replay");
   const SweepSpec spec = load_sweep(kSpec);
