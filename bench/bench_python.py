@@ -8,8 +8,9 @@
 Each pair of figures is timed in alternating rounds (the machines here are shared and
 their speed drifts): the best of each, and the median of the rounds' ratios. The two
 cores of a shared virtual machine can differ in speed by a third (another tenant on
-one): part 1 runs on one core, and part 2 also times one thread on each core alone,
-whose sum over the faster is the most two threads could scale there and then.
+one), and two busy cores are each slower than one alone: part 1 runs on one core, and
+part 2 also times two bench_env processes at once against one alone, the most that two
+threads can scale there and then.
 Usage: PYTHONPATH=build/python python3 bench/bench_python.py [--bench-env build/bench/bench_env]
        [--seconds S] [--rounds N]
 """
@@ -40,6 +41,13 @@ def python_env_steps_per_s(env, seconds):
 
 def cpp_env_steps_per_s(bench_env, steps):
     return float(subprocess.run([bench_env, "--steps", str(steps)], check=True, capture_output=True, text=True).stdout)
+
+
+def machine_pair_steps_per_s(bench_env, steps, cores):
+    """Two bench_env processes at once, one pinned to each core: their summed rate."""
+    runs = [subprocess.Popen(["taskset", "-c", str(core), bench_env, "--steps", str(steps)], stdout=subprocess.PIPE,
+                             text=True) for core in cores[:2]]
+    return sum(float(run.communicate()[0]) for run in runs)
 
 
 def vec_env_steps_per_s(vec, seconds):
@@ -82,19 +90,16 @@ def main():
     one, two = quadsim.VecEnv(64, threads=1), quadsim.VecEnv(64, threads=2)
     one.reset(0)
     two.reset(0)
-    per_core = []  # one thread on each core alone: what two threads could reach on this machine now
-    for core in cores[:2]:
-        os.sched_setaffinity(0, [core])
-        per_core.append(max(vec_env_steps_per_s(one, args.seconds) for _ in range(2)))
-    os.sched_setaffinity(0, cores)
     one_rate, two_rate, scaling = interleaved(args.rounds, lambda: vec_env_steps_per_s(one, args.seconds),
                                               lambda: vec_env_steps_per_s(two, args.seconds))
+    alone, together = interleaved(3, lambda: cpp_env_steps_per_s(args.bench_env, steps),
+                                  lambda: machine_pair_steps_per_s(args.bench_env, steps, cores))[:2]
     print(f"2. VecEnv(64), best of {args.rounds} rounds")
-    print(f"   1 thread  {one_rate:10.0f} steps/s   (on each core alone: "
-          + ", ".join(f"{r:.0f}" for r in per_core) + " steps/s)")
+    print(f"   1 thread  {one_rate:10.0f} steps/s")
     print(f"   2 threads {two_rate:10.0f} steps/s (target >= 100,000)   scaling {two_rate / one_rate:.2f}x of the bests, "
-          f"{scaling:.2f}x the median round (target >= 1.8x); the cores' speeds allow "
-          f"{sum(per_core) / max(per_core):.2f}x")
+          f"{scaling:.2f}x the median round (target >= 1.8x)")
+    print(f"   the machine: two bench_env processes at once, one per core, {together / alone:.2f}x one alone "
+          f"({together:.0f} against {alone:.0f} steps/s): the most two threads can scale here now")
 
 
 if __name__ == "__main__":

@@ -172,12 +172,13 @@ VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options
       rewards_(scenarios.size(), 0.0),
       terminated_(scenarios.size(), 0),
       truncated_(scenarios.size(), 0),
-      threads_(std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(scenarios.size(), 1)))) {
+      threads_(std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(scenarios.size(), 1)))),
+      cursors_(static_cast<std::size_t>(threads_)) {
   if (scenarios.empty()) throw std::invalid_argument("a VecEnv needs n >= 1 environments");
   // Building an env (its world) takes milliseconds: on the workers too.
   detail::for_each_index(envs_.size(), threads_,
                          [&](std::uint64_t i) { envs_[i] = std::make_unique<Env>(scenarios[i], options); });
-  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this] { work(); });
+  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
 VecEnv::~VecEnv() {
@@ -233,20 +234,29 @@ void VecEnv::await(std::condition_variable& signal, Ready ready) {
   }
 }
 
-// The envs are taken one at a time by whichever thread is free: the cores of a shared
-// machine differ in speed, and a fixed share would wait for the slower. An env's step
-// depends on its own state alone, not on the thread that takes it.
-void VecEnv::step_share() {
-  for (std::size_t i = next_.fetch_add(1); i < envs_.size(); i = next_.fetch_add(1)) step_env(i);
+// Thread t steps its own share first, envs t, t + threads, ..., so that an env's world
+// stays in one core's cache from step to step; then it takes what is left of the other
+// shares, one env at a time: the cores of a shared machine differ in speed, and the
+// faster would otherwise wait for the slower. Each env is taken once, through its share's
+// cursor; its step depends on its own state alone, not on the thread that takes it.
+void VecEnv::step_share(int thread) {
+  const auto n = static_cast<std::size_t>(threads_);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::size_t share = (static_cast<std::size_t>(thread) + s) % n;
+    std::atomic<std::size_t>& cursor = cursors_[share].next;
+    for (std::size_t i = share + n * cursor.fetch_add(1); i < envs_.size(); i = share + n * cursor.fetch_add(1)) {
+      step_env(i);
+    }
+  }
 }
 
-void VecEnv::work() {
+void VecEnv::work(int thread) {
   std::uint64_t seen = 0;
   while (true) {
     await(start_, [&] { return quit_.load() || generation_.load() != seen; });
     if (quit_.load()) return;
     seen = generation_.load();
-    step_share();
+    step_share(thread);
     if (busy_.fetch_sub(1) == 1) {
       const std::lock_guard lock(mutex_);  // the caller is waiting, or will see busy_ == 0
       finished_.notify_one();
@@ -255,14 +265,14 @@ void VecEnv::work() {
 }
 
 void VecEnv::run_all() {
-  next_.store(0);
+  for (Cursor& c : cursors_) c.next.store(0);
   busy_.store(threads_ - 1);
   {
     const std::lock_guard lock(mutex_);
     generation_.fetch_add(1);
   }
   start_.notify_all();
-  step_share();
+  step_share(0);
   await(finished_, [&] { return busy_.load() == 0; });
 }
 

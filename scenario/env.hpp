@@ -115,8 +115,8 @@ class VecEnv {
 
  private:
   void step_env(std::size_t i);
-  void step_share();  // envs taken in turn until none is left
-  void work();
+  void step_share(int thread);  // its own share, then what is left of the others'
+  void work(int thread);
   void run_all();  // every worker's share, once
   template <class Ready>
   void await(std::condition_variable& signal, Ready ready);
@@ -125,12 +125,15 @@ class VecEnv {
   std::vector<double> actions_, observations_, final_observations_, rewards_;
   std::vector<std::uint8_t> terminated_, truncated_;
   int threads_;
+  struct alignas(64) Cursor {  // a cache line each: the threads take from them at once
+    std::atomic<std::size_t> next{0};  // how many of the share's envs are taken this generation
+  };
+  std::vector<Cursor> cursors_;  // per thread's share
   std::vector<std::thread> workers_;
   std::mutex mutex_;  // with the two signals, for a wait past the spin
   std::condition_variable start_, finished_;
   std::atomic<std::uint64_t> generation_{0};  // steps started; changed under the mutex
   std::atomic<int> busy_{0};                  // workers still stepping this generation
-  std::atomic<std::size_t> next_{0};          // the next env to take this generation
   std::atomic<bool> quit_{false};             // changed under the mutex
 };
 
