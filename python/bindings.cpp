@@ -336,7 +336,10 @@ PYBIND11_MODULE(_quadsim, m) {
 
   py::class_<EnvOptions>(m, "EnvOptions", "The options of quadsim.envs' environments (docs/python.md).")
       .def(py::init(&env_options), py::arg("action") = "rotor_speeds", py::arg("ticks_per_step") = 10,
-           py::arg("start_dispersion_m") = 0.0, py::arg("arena_m") = 5.0, py::arg("crash_speed_m_s") = 0.0);
+           py::arg("start_dispersion_m") = 0.0, py::arg("arena_m") = 5.0, py::arg("crash_speed_m_s") = 0.0,
+           "action: 'rotor_speeds', 'thrust_rates', 'control' or 'pilot'; ticks_per_step: physics ticks per step; "
+           "start_dispersion_m: the start's std per axis [m]; arena_m: the episode ends this far from the set point "
+           "[m]; crash_speed_m_s: a contact this fast or faster is a crash [m/s] (0: any). Raises ValueError.");
 
   py::class_<Env>(m, "Env", "The C++ core of quadsim.envs.ScenarioEnv (use that).")
       .def(py::init<Scenario, EnvOptions>(), py::arg("scenario"), py::arg("options"))

@@ -16,6 +16,7 @@ Truncated: the scenario's duration reached.
 """
 
 import os
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -34,7 +35,8 @@ except ImportError:
         """A minimal stand-in for gymnasium.spaces.Box: low, high, shape, dtype,
         sample(), contains()."""
 
-        def __init__(self, low, high, shape=None, dtype=np.float64, seed=None):
+        def __init__(self, low, high, shape: Optional[Tuple[int, ...]] = None, dtype=np.float64,
+                     seed: Optional[int] = None):
             self.dtype = np.dtype(dtype)
             shape = tuple(shape) if shape is not None else np.shape(low)
             self.low = np.broadcast_to(np.asarray(low, self.dtype), shape).copy()
@@ -42,19 +44,19 @@ except ImportError:
             self.shape = shape
             self._rng = np.random.default_rng(seed)
 
-        def seed(self, seed=None):
+        def seed(self, seed: Optional[int] = None) -> None:
             self._rng = np.random.default_rng(seed)
 
-        def sample(self):
+        def sample(self) -> np.ndarray:
             low = np.where(np.isfinite(self.low), self.low, -1.0)
             high = np.where(np.isfinite(self.high), self.high, 1.0)
             return self._rng.uniform(low, high).astype(self.dtype)
 
-        def contains(self, x):
+        def contains(self, x) -> bool:
             x = np.asarray(x)
             return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
 
-        def __repr__(self):
+        def __repr__(self) -> str:
             return f"Box({self.low}, {self.high}, {self.shape}, {self.dtype})"
 
 
@@ -62,7 +64,10 @@ ACTIONS = ("rotor_speeds", "thrust_rates", "control", "pilot")
 OBSERVATION_SIZE = 17
 
 
-def _scenario(scenario):
+ScenarioLike = Union[str, _quadsim.Scenario]  # a Scenario, or a path (relative: under the assets)
+
+
+def _scenario(scenario: ScenarioLike) -> _quadsim.Scenario:
     if isinstance(scenario, _quadsim.Scenario):
         return scenario
     path = scenario if os.path.exists(scenario) else os.path.join(ASSET_ROOT, scenario)
@@ -89,14 +94,14 @@ class ScenarioEnv(_EnvBase):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, scenario, action="rotor_speeds", ticks_per_step=10, start_dispersion_m=0.0, arena_m=5.0,
-                 crash_speed_m_s=0.0):
+    def __init__(self, scenario: ScenarioLike, action: str = "rotor_speeds", ticks_per_step: int = 10,
+                 start_dispersion_m: float = 0.0, arena_m: float = 5.0, crash_speed_m_s: float = 0.0):
         self.scenario = _scenario(scenario)
         self.options = _quadsim.EnvOptions(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s)
         self._env = _quadsim.Env(self.scenario, self.options)
         self.action_space, self.observation_space = _spaces(self._env)
 
-    def reset(self, seed=None, options=None):
+    def reset(self, seed: Optional[int] = None, options: Optional[dict] = None) -> Tuple[np.ndarray, Dict[str, Any]]:
         """A new episode: (observation, info). seed: the episode's (start dispersion,
         sensor noise, turbulence); without, the next of the last seed's stream."""
         if options:
@@ -104,11 +109,11 @@ class ScenarioEnv(_EnvBase):
         observation = self._env.reset(seed)
         return observation, {"episode_seed": self._env.episode_seed}
 
-    def step(self, action):
+    def step(self, action) -> Tuple[np.ndarray, float, bool, bool, Dict[str, Any]]:
         """(observation, reward, terminated, truncated, info); info is empty."""
         return self._env.step(action)
 
-    def close(self):
+    def close(self) -> None:
         pass
 
 
@@ -116,7 +121,8 @@ class HoverEnv(ScenarioEnv):
     """Hold (0, 0, 1) for 5 s (assets/scenarios/envs/hover.yaml) from a start dispersed by
     0.3 m per axis."""
 
-    def __init__(self, action="rotor_speeds", ticks_per_step=10, start_dispersion_m=0.3, arena_m=3.0):
+    def __init__(self, action: str = "rotor_speeds", ticks_per_step: int = 10, start_dispersion_m: float = 0.3,
+                 arena_m: float = 3.0):
         super().__init__("scenarios/envs/hover.yaml", action, ticks_per_step, start_dispersion_m, arena_m)
 
 
@@ -124,7 +130,8 @@ class WaypointEnv(ScenarioEnv):
     """Follow a 2 m square at 1.5 m, the set point moving at 0.8 m/s
     (assets/scenarios/envs/waypoints.yaml)."""
 
-    def __init__(self, action="rotor_speeds", ticks_per_step=10, start_dispersion_m=0.1, arena_m=3.0):
+    def __init__(self, action: str = "rotor_speeds", ticks_per_step: int = 10, start_dispersion_m: float = 0.1,
+                 arena_m: float = 3.0):
         super().__init__("scenarios/envs/waypoints.yaml", action, ticks_per_step, start_dispersion_m, arena_m)
 
 
@@ -142,8 +149,9 @@ class VecEnv:
     with seed s + i, and its later episodes those of reset() without a seed, whatever
     the thread count."""
 
-    def __init__(self, n, scenario="scenarios/envs/hover.yaml", threads=None, action="rotor_speeds",
-                 ticks_per_step=10, start_dispersion_m=0.3, arena_m=3.0, crash_speed_m_s=0.0):
+    def __init__(self, n: Optional[int], scenario: Union[ScenarioLike, Sequence[ScenarioLike]] = "scenarios/envs/hover.yaml",
+                 threads: Optional[int] = None, action: str = "rotor_speeds", ticks_per_step: int = 10,
+                 start_dispersion_m: float = 0.3, arena_m: float = 3.0, crash_speed_m_s: float = 0.0):
         if isinstance(scenario, (list, tuple)):
             if n is not None and n != len(scenario):
                 raise ValueError(f"n is {n} but {len(scenario)} scenarios were given")
@@ -167,12 +175,12 @@ class VecEnv:
         self.num_envs = n
         self.action_space, self.observation_space = _spaces(_quadsim.Env(self.scenario, options))
 
-    def reset(self, seed=0):
+    def reset(self, seed: int = 0) -> np.ndarray:
         """Every env; the observations (n, 17)."""
         self._core.reset(seed)
         return self.observations
 
-    def step(self, actions=None):
+    def step(self, actions=None) -> Tuple[np.ndarray, np.ndarray, np.ndarray, List[Dict[str, Any]]]:
         """actions (n, 4), or None to use what is already in self.actions."""
         if actions is not None:
             actions = np.asarray(actions, dtype=np.float64)
@@ -185,5 +193,5 @@ class VecEnv:
             self.infos[i] = {"terminal_observation": self._final[i].copy(), "TimeLimit.truncated": bool(self.truncated[i])}
         return self.observations, self.rewards, self.dones, self.infos
 
-    def close(self):
+    def close(self) -> None:
         self._core = None
