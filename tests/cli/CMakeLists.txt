@@ -59,6 +59,9 @@ add_test(NAME cli.check.swarm COMMAND quadsim check ${SCENARIOS}/swarm)
 add_test(NAME cli.check.wind COMMAND quadsim check ${SCENARIOS}/wind)
 cli_test(check_jobs ${CLI_TESTS}/check_jobs.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/check_jobs ${SCENARIOS}
          ${CLI_DATA}/cli/arch_too_high.yaml ${CLI_DATA}/cli/diverge.yaml)
+# It flies every shipped scenario twice more, whose flights cli.scenario.* sanitize: not
+# under the sanitizers (.ci/run).
+set_tests_properties(cli.check_jobs PROPERTIES LABELS reflies)
 cli_test(determinism ${CLI_TESTS}/determinism.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/determinism
          ${SCENARIOS}/hover_noisy.yaml)
 cli_test(interrupt ${CLI_TESTS}/interrupt.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/interrupt
