@@ -141,7 +141,9 @@ StepResult Env::step(const Action& action, Observation& observation) {
   bool crashed = false;
   for (int k = 0; k < options_.ticks_per_step && !session_.stopped(); ++k) {
     tick(a);
-    for (const ContactEvent& c : session_.data().contacts) crashed = crashed || c.relative_speed_m_s >= options_.crash_speed_m_s;
+    for (const ContactEvent& c : session_.data().contacts) {
+      crashed = crashed || c.relative_speed_m_s >= options_.crash_speed_m_s;
+    }
   }
   const SimData& d = session_.data();
   const RigidBodyState& x = d.state.front();

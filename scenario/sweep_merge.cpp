@@ -119,7 +119,8 @@ void read_shard_rows(const SweepSpec& spec, const Manifest& m, std::vector<Sampl
     }
     const std::uint64_t k = row.first;
     if (k >= results.size() || !m.shard.owns(k) || results[k].ran) {
-      table.fail(line.number, 1, "sample '" + fields[0] + "' is not one of shard " + m.shard.describe() + "'s, or repeats");
+      table.fail(line.number, 1,
+                 "sample '" + fields[0] + "' is not one of shard " + m.shard.describe() + "'s, or repeats");
     }
     results[k] = std::move(row.second);
     ++rows;

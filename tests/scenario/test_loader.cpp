@@ -71,10 +71,15 @@ TEST(Loader, InlinePdDesignIsTheFilesDesign) {
       "      phi: {poles_rad_s: [8.0, 25.0], derivative_filter_rad_s: 100.0}\n"
       "      theta: {poles_rad_s: [8.0, 25.0], derivative_filter_rad_s: 100.0}\n"
       "      psi: {poles_rad_s: [4.0, 15.0], derivative_filter_rad_s: 100.0}\n";
-  const auto gains = [](const Scenario& s) { return std::get<std::shared_ptr<const PdConfig>>(s.pilots[0].controller.law); };
+  const auto gains = [](const Scenario& s) {
+    return std::get<std::shared_ptr<const PdConfig>>(s.pilots[0].controller.law);
+  };
+  const auto z_loop = [](const char* slow) {
+    return std::string("      z: {poles_rad_s: [") + slow + ", 25.0], derivative_filter_rad_s: 30.0}\n";
+  };
   const Scenario file = parse_scenario("controller: {type: pd}\n", "file.yaml");
-  const Scenario shipped = parse_scenario(loops + "      z: {poles_rad_s: [2.5, 25.0], derivative_filter_rad_s: 30.0}\n", "inline.yaml");
-  const Scenario faster = parse_scenario(loops + "      z: {poles_rad_s: [5.0, 25.0], derivative_filter_rad_s: 30.0}\n", "inline.yaml");
+  const Scenario shipped = parse_scenario(loops + z_loop("2.5"), "inline.yaml");
+  const Scenario faster = parse_scenario(loops + z_loop("5.0"), "inline.yaml");
   EXPECT_TRUE(shipped.pilots[0].controller.config_file.empty());
   for (auto [a, b] : {std::pair{gains(file)->z, gains(shipped)->z}, std::pair{gains(file)->phi, gains(shipped)->phi},
                       std::pair{gains(file)->x, gains(shipped)->x}}) {
