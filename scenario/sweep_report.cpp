@@ -8,6 +8,7 @@
 #include <limits>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "quadsim/scenario/detail/csv_table.hpp"
@@ -254,13 +255,21 @@ void write_report_body(std::ostream& out, const SweepSpec& spec, const std::vect
   }
 }
 
+// The text as a number of type T, if the whole of it is one.
+template <class T>
+std::optional<T> whole_number(const std::string& text) {
+  T v{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
 // The cells of samples.csv read back: a number or empty (NaN); pass, fail or empty (-1).
 double metric_value(const std::string& text) {
   if (text.empty()) return std::nan("");
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size()) throw std::invalid_argument("not a number: " + text);
-  return v;
+  const std::optional<double> v = whole_number<double>(text);
+  if (!v) throw std::invalid_argument("not a number: " + text);
+  return *v;
 }
 
 signed char expectation_value(const std::string& text) {
@@ -294,13 +303,10 @@ VariableNumbers variable_numbers(const SweepSpec& spec, const std::vector<Sample
     if (!results[k].ran) continue;
     const SampleDraw d = draw_sample(spec, k);
     for (std::size_t j = 0; j < spec.vary.size(); ++j) {
-      const std::string& value = d.values[j];
-      double x = 0.0;
-      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), x);
       if (!std::isnan(d.numbers[j])) {
         out[j][k] = d.numbers[j];
-      } else if (ec == std::errc() && end == value.data() + value.size()) {
-        out[j][k] = x;
+      } else if (const std::optional<double> x = whole_number<double>(d.values[j])) {
+        out[j][k] = *x;
       }
     }
   }
@@ -363,9 +369,8 @@ std::pair<std::uint64_t, SampleResult> read_sample_row(const SweepSpec& spec, co
   if (f.size() != fields) {
     throw std::invalid_argument(std::to_string(f.size()) + " fields, not " + std::to_string(fields));
   }
-  std::uint64_t k = 0;
-  const auto [end, ec] = std::from_chars(f[0].data(), f[0].data() + f[0].size(), k);
-  if (ec != std::errc() || end != f[0].data() + f[0].size()) throw std::invalid_argument("not a sample index: " + f[0]);
+  const std::optional<std::uint64_t> k = whole_number<std::uint64_t>(f[0]);
+  if (!k) throw std::invalid_argument("not a sample index: " + f[0]);
   SampleResult r;
   r.ran = true;
   const std::optional<Outcome> outcome = parse_name<Outcome>(f[first_metric - 2]);
@@ -374,7 +379,7 @@ std::pair<std::uint64_t, SampleResult> read_sample_row(const SweepSpec& spec, co
   for (std::size_t c = first_metric; c < first_expectation; ++c) r.metrics.push_back(metric_value(f[c]));
   for (std::size_t c = first_expectation; c + 1 < fields; ++c) r.expectations.push_back(expectation_value(f[c]));
   r.problem = f.back();
-  return {k, std::move(r)};
+  return {*k, std::move(r)};
 }
 
 std::pair<std::uint64_t, SampleResult> read_sample_row(const SweepSpec& spec, std::string_view row) {
