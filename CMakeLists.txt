@@ -67,6 +67,7 @@ if(NOT PROJECT_BINARY_DIR STREQUAL PROJECT_SOURCE_DIR)
 endif()
 
 # The layers, bottom to top; each links only the ones below it.
+add_subdirectory(fields)
 add_subdirectory(models)
 add_subdirectory(controllers)
 add_subdirectory(world)
@@ -100,7 +101,7 @@ if(QUADSIM_FUZZ)
 endif()
 
 # --- Install: headers, libraries, assets and the CMake package ---------------
-foreach(layer models controllers world engine render scenario)
+foreach(layer fields models controllers world engine render scenario)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadsim/${layer}
     FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
 endforeach()

@@ -41,7 +41,8 @@ constexpr StudyCase kCases[] = {
     {"S5", "s5_roll", TrackedSignal::phi, false, 11, "phi [rad]"},
     {"S6", "s6_yaw", TrackedSignal::psi, false, 12, "psi [rad]"},
 };
-constexpr ControllerKind kControllers[] = {ControllerKind::pd, ControllerKind::fuzzy};
+// The paper's two controllers, by their types' names (scenario/controller_registry.hpp).
+constexpr std::string_view kControllers[] = {"pd", "fuzzy"};
 
 // S4-S6 are judged over [2 s, 10 s] (docs/controllers.md).
 constexpr double kSineWindowBegin_s = 2.0;
@@ -100,7 +101,7 @@ const char* label(Variant v) { return variant_name(v).label; }
 
 struct RunKey {
   const StudyCase* study;
-  ControllerKind controller;
+  std::string_view controller;
   Variant variant;
 };
 
@@ -155,69 +156,68 @@ std::vector<Expectation> specification(const StudyCase& study, Variant v) {
   return {};
 }
 
-// The wind's direction as YAML: along the case's horizontal axis (y for S3, else x; a
-// horizontal wind for the altitude step too).
-std::string along_axis(const StudyCase& study, double value) {
-  std::ostringstream out;
+// The wind's direction: along the case's horizontal axis (y for S3, else x; a horizontal
+// wind for the altitude step too) [m/s].
+Eigen::Vector3d along_axis(const StudyCase& study, double value) {
   const bool y = study.signal == TrackedSignal::y;
-  out << "[" << (y ? 0.0 : value) << ", " << (y ? value : 0.0) << ", 0]";
-  return out.str();
+  return {y ? 0.0 : value, y ? value : 0.0, 0.0};
 }
 
-// A variant is the nominal file with a few values replaced, validated as the file is.
-std::vector<Override> overrides_of(const Scenario& nominal, const StudyCase& study, Variant v) {
+std::vector<double> as_list(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// A variant is the nominal spec with a few values set, validated as the file is.
+Scenario variant_of(const Scenario& nominal, const StudyCase& study, Variant v) {
   const std::string origin = std::string("quadsim paper (") + label(v) + ")";
-  std::vector<Override> o{{"name", nominal.name + variant_name(v).suffix, origin}};
+  ScenarioSpec s = *nominal.spec;
+  s.name = nominal.name + variant_name(v).suffix;
   switch (v) {
     case Variant::noise:
-      o.push_back({"sensors.noise", "true", origin});
-      o.push_back({"sensors.measurement", "sensors", origin});
+      set_value(s, "sensors.noise", true, origin);
+      set_value(s, "sensors.measurement", std::string("sensors"), origin);
       break;
     case Variant::mass_low:
-      o.push_back({"controller.mass_error", "-0.2", origin});
+      set_value(s, "controller.mass_error", -0.2, origin);
       break;
     case Variant::mass_high:
-      o.push_back({"controller.mass_error", "0.2", origin});
+      set_value(s, "controller.mass_error", 0.2, origin);
       break;
     case Variant::analytical:
-      o.push_back({"backend", "analytical", origin});
+      set_value(s, "backend", std::string("analytical"), origin);
       break;
     case Variant::wind:
-      o.push_back({"world.wind.mean_W_m_s", along_axis(study, 5.0), origin});
+      set_value(s, "world.wind.mean_W_m_s", as_list(along_axis(study, 5.0)), origin);
       break;
     case Variant::turbulence:
-      o.push_back({"world.wind.turbulence", "{intensity: moderate}", origin});
+      set_value(s, "world.wind.turbulence.intensity", std::string("moderate"), origin);
       break;
     case Variant::gust: {
-      const std::string t = std::to_string(kDisturbedFrom_s);
-      o.push_back({"world.wind.gusts",
-                   "[{amplitude_m_s: " + along_axis(study, 3.0) + ", length_m: [5, 5, 5], start_s: [" + t + ", " + t +
-                       ", " + t + "], speed_m_s: 5}]",
-                   origin});
+      DiscreteGust g;
+      g.amplitude_W_m_s = along_axis(study, 3.0);
+      g.length_m = {5.0, 5.0, 5.0};
+      g.start_s = Eigen::Vector3d::Constant(kDisturbedFrom_s);
+      g.speed_m_s = 5.0;
+      s.world.wind.gusts = {g};
+      s.sources.set_by(FieldPath::parse("world.wind.gusts"), origin);
       break;
     }
     case Variant::nominal:
       break;
   }
-  return o;
-}
-
-Scenario variant_of(const fs::path& file, const Scenario& nominal, const StudyCase& study, Variant v) {
-  Scenario s = load_scenario(file, {overrides_of(nominal, study, v)});
-  s.expectations = specification(study, v);
-  return s;
+  Scenario out = compile(s);
+  out.expectations = specification(study, v);
+  return out;
 }
 
 void add_runs(const PaperOptions& options, std::vector<Scenario>& scenarios, std::vector<RunKey>& keys) {
   for (const StudyCase& study : kCases) {
-    for (ControllerKind c : kControllers) {
-      const fs::path file = options.scenario_dir / (std::string(study.stem) + "_" + std::string(name_of(c)) + ".yaml");
+    for (std::string_view c : kControllers) {
+      const fs::path file = options.scenario_dir / (std::string(study.stem) + "_" + std::string(c) + ".yaml");
       const Scenario nominal = load_scenario(file);
       scenarios.push_back(nominal);
       keys.push_back({&study, c, Variant::nominal});
       if (!study.step) continue;
       for (Variant v : kVariants) {
-        scenarios.push_back(variant_of(file, nominal, study, v));
+        scenarios.push_back(variant_of(nominal, study, v));
         keys.push_back({&study, c, v});
       }
     }
@@ -279,7 +279,7 @@ class CaseMonitor final : public RowSink {
   TrackingAccumulator disturbed_{kDisturbedFrom_s, kInfinity};
 };
 
-const StudyRun* find_run(const std::vector<StudyRun>& runs, const StudyCase& study, ControllerKind c, Variant v) {
+const StudyRun* find_run(const std::vector<StudyRun>& runs, const StudyCase& study, std::string_view c, Variant v) {
   for (const StudyRun& r : runs) {
     if (r.key.study == &study && r.key.controller == c && r.key.variant == v) return &r;
   }
@@ -290,7 +290,7 @@ const StudyRun* find_run(const std::vector<StudyRun>& runs, const StudyCase& stu
 
 struct Agreement {
   const StudyCase* study;
-  ControllerKind controller;
+  std::string_view controller;
   std::string metric;
   double bullet, analytical;
   bool agrees;
@@ -305,7 +305,7 @@ std::vector<Agreement> agreements(const std::vector<StudyRun>& runs) {
   std::vector<Agreement> out;
   for (const StudyCase& study : kCases) {
     if (!study.step) continue;
-    for (ControllerKind c : kControllers) {
+    for (std::string_view c : kControllers) {
       const StudyRun* b = find_run(runs, study, c, Variant::nominal);
       const StudyRun* a = find_run(runs, study, c, Variant::analytical);
       const StepMetrics& sb = *b->metrics.step;
@@ -338,10 +338,10 @@ std::string fmt(double v, int precision = 3) {
 std::vector<Claim> claims(const std::vector<StudyRun>& runs) {
   const StudyCase& s1 = kCases[0];
   const StudyCase& s3 = kCases[2];
-  const StepMetrics& pd1 = *find_run(runs, s1, ControllerKind::pd, Variant::nominal)->metrics.step;
-  const StepMetrics& fz1 = *find_run(runs, s1, ControllerKind::fuzzy, Variant::nominal)->metrics.step;
-  const StudyRun& pd3 = *find_run(runs, s3, ControllerKind::pd, Variant::nominal);
-  const StudyRun& fz3 = *find_run(runs, s3, ControllerKind::fuzzy, Variant::nominal);
+  const StepMetrics& pd1 = *find_run(runs, s1, "pd", Variant::nominal)->metrics.step;
+  const StepMetrics& fz1 = *find_run(runs, s1, "fuzzy", Variant::nominal)->metrics.step;
+  const StudyRun& pd3 = *find_run(runs, s3, "pd", Variant::nominal);
+  const StudyRun& fz3 = *find_run(runs, s3, "fuzzy", Variant::nominal);
   std::vector<Claim> out;
   out.push_back({"PD rises and settles faster on altitude (S1)",
                  pd1.rise_time_s < fz1.rise_time_s && pd1.settling_time_s < fz1.settling_time_s,
@@ -394,7 +394,7 @@ void write_report_json(const Study& study, const fs::path& file) {
   for (const StudyRun& r : study.runs) {
     runs.push_back({{"scenario", r.key.study->id},
                     {"name", r.report.name},
-                    {"controller", name_of(r.key.controller)},
+                    {"controller", r.key.controller},
                     {"variant", label(r.key.variant)},
                     {"backend", name_of(r.report.backend)},
                     {"status", name_of(r.report.outcome)},
@@ -403,7 +403,7 @@ void write_report_json(const Study& study, const fs::path& file) {
   }
   for (const Agreement& a : study.agreement) {
     agreement.push_back({{"scenario", a.study->id},
-                         {"controller", name_of(a.controller)},
+                         {"controller", a.controller},
                          {"metric", a.metric},
                          {"bullet", a.bullet},
                          {"analytical", a.analytical},
@@ -430,7 +430,7 @@ void write_step_table(std::ostream& md, const Study& study) {
   for (const StudyRun& r : study.runs) {
     if (!r.key.study->step || r.key.variant != Variant::nominal) continue;
     const CaseMetrics& m = r.metrics;
-    md << "| " << r.key.study->id << " | " << name_of(r.key.controller) << " | " << fmt(m.step->rise_time_s) << " | "
+    md << "| " << r.key.study->id << " | " << r.key.controller << " | " << fmt(m.step->rise_time_s) << " | "
        << fmt(m.step->settling_time_s) << " | " << fmt(m.step->overshoot_percent) << " | "
        << fmt(m.step->steady_state_error) << " | " << fmt(m.tracking.rms_error) << " | " << fmt(m.tracking.max_error)
        << " | " << fmt(m.effort.thrust_rms_N) << " | " << fmt(m.effort.torque_rms_Nm) << " | " << yes_no(passed(r))
@@ -446,7 +446,7 @@ void write_sine_table(std::ostream& md, const Study& study) {
      << "|---|---|---|---|---|---|\n";
   for (const StudyRun& r : study.runs) {
     if (r.key.study->step) continue;
-    md << "| " << r.key.study->id << " | " << name_of(r.key.controller) << " | " << fmt(r.metrics.tracking.rms_error)
+    md << "| " << r.key.study->id << " | " << r.key.controller << " | " << fmt(r.metrics.tracking.rms_error)
        << " | " << fmt(r.metrics.tracking.max_error) << " | " << fmt(r.metrics.effort.torque_rms_Nm) << " | "
        << yes_no(passed(r)) << " |\n";
   }
@@ -458,7 +458,7 @@ void write_robustness_table(std::ostream& md, const Study& study) {
      << "| scenario | controller | variant | steady-state error [m] | holds |\n|---|---|---|---|---|\n";
   for (const StudyRun& r : study.runs) {
     if (r.key.variant == Variant::nominal || r.key.variant == Variant::analytical || is_wind(r.key.variant)) continue;
-    md << "| " << r.key.study->id << " | " << name_of(r.key.controller) << " | " << label(r.key.variant) << " | "
+    md << "| " << r.key.study->id << " | " << r.key.controller << " | " << label(r.key.variant) << " | "
        << fmt(r.metrics.step->steady_state_error) << " | " << yes_no(passed(r)) << " |\n";
   }
 }
@@ -473,7 +473,7 @@ void write_wind_table(std::ostream& md, const Study& study) {
         "[m] | holds |\n|---|---|---|---|---|---|---|\n";
   for (const StudyRun& r : study.runs) {
     if (!is_wind(r.key.variant)) continue;
-    md << "| " << r.key.study->id << " | " << name_of(r.key.controller) << " | " << label(r.key.variant) << " | "
+    md << "| " << r.key.study->id << " | " << r.key.controller << " | " << label(r.key.variant) << " | "
        << fmt(r.metrics.step->steady_state_error) << " | " << fmt(r.metrics.disturbed.rms_error) << " | "
        << fmt(r.metrics.disturbed.max_error) << " | " << yes_no(passed(r)) << " |\n";
   }
@@ -485,7 +485,7 @@ void write_agreement_table(std::ostream& md, const Study& study) {
         "its resolution (0.01 s, 0.1 %, 1 mm) when both are near zero.\n\n"
      << "| scenario | controller | metric | Bullet | analytical | agrees |\n|---|---|---|---|---|---|\n";
   for (const Agreement& a : study.agreement) {
-    md << "| " << a.study->id << " | " << name_of(a.controller) << " | " << a.metric << " | " << fmt(a.bullet, 4)
+    md << "| " << a.study->id << " | " << a.controller << " | " << a.metric << " | " << fmt(a.bullet, 4)
        << " | " << fmt(a.analytical, 4) << " | " << yes_no(a.agrees) << " |\n";
   }
 }
@@ -515,8 +515,8 @@ void write_report_md(const Study& study, const fs::path& file) {
 std::span<const LogRow> trace_of(const StudyRun& r) { return r.report.vehicles.front().trace; }
 
 void plot_case(const Study& study, const StudyCase& c, const fs::path& dir) {
-  const StudyRun& pd = *find_run(study.runs, c, ControllerKind::pd, Variant::nominal);
-  const StudyRun& fz = *find_run(study.runs, c, ControllerKind::fuzzy, Variant::nominal);
+  const StudyRun& pd = *find_run(study.runs, c, "pd", Variant::nominal);
+  const StudyRun& fz = *find_run(study.runs, c, "fuzzy", Variant::nominal);
   PlotPanel panel{c.y_label,
                   {signal_plot_series(trace_of(pd), c.signal, true, "reference"),
                    signal_plot_series(trace_of(pd), c.signal, false, "PD"),
@@ -556,7 +556,7 @@ void write_plots(const Study& study, const fs::path& dir) {
   create_output_directory(dir);
   write_fuzzy_surface(dir);
   for (const StudyCase& c : kCases) plot_case(study, c, dir);
-  const StudyRun& s2 = *find_run(study.runs, kCases[1], ControllerKind::pd, Variant::nominal);
+  const StudyRun& s2 = *find_run(study.runs, kCases[1], "pd", Variant::nominal);
   plot_rotor_speeds(s2.report.name + ": rotor speeds", trace_of(s2), dir / "s2_x_pd_rotors.png");
 }
 

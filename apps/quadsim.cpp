@@ -184,7 +184,7 @@ std::unique_ptr<VideoRecorder> open_video(const RunArgs& args, const Scenario& s
   video.follow = args.follow ? vehicle_named(s, *args.follow) : 0;
   const auto followed = static_cast<std::size_t>(video.follow);
   video.scenario_name = s.model->vehicle_count() == 1 ? s.name : s.name + " / " + s.model->config.vehicles[followed].name;
-  video.controller_name = std::string(name_of(s.pilots[followed].controller.kind));
+  video.controller_name = s.pilots[followed].controller;
   video.end_s = s.duration_s;
   create_output_directory(out_dir);
   return std::make_unique<VideoRecorder>(*s.model, out_dir / "flight.mp4", std::move(video));

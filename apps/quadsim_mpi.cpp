@@ -347,7 +347,7 @@ SuiteEntry unpack_entry(const Bytes& in, const fs::path& file) {
 // The files, in order, as every rank's fingerprint of what it read.
 std::string files_fingerprint(const std::vector<Scenario>& scenarios) {
   std::string all;
-  for (const Scenario& s : scenarios) all += s.file.string() + "\n" + s.source_yaml + "\n";
+  for (const Scenario& s : scenarios) all += s.file.string() + "\n" + resolved_scenario_yaml(s) + "\n";
   return std::to_string(std::hash<std::string>{}(all)) + "/" + std::to_string(scenarios.size());
 }
 

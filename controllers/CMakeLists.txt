@@ -5,7 +5,7 @@
 # controller_interface: the contract between the world and a controller
 # (controllers/interface.hpp). The engine links only this, not the controllers.
 quadsim_add_library(controller_interface INTERFACE)
-target_link_libraries(quadsim_controller_interface INTERFACE quadsim_models)
+target_link_libraries(quadsim_controller_interface INTERFACE quadsim_models quadsim_fields)
 
 quadsim_add_library(controllers
   cascade.cpp filtered_derivative.cpp pd.cpp fuzzy.cpp fuzzy_controller.cpp reference.cpp metrics.cpp)

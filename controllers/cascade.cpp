@@ -6,6 +6,12 @@
 
 namespace quadsim {
 
+void describe(Binder& b, CascadeLimits& l) {
+  b(l.tilt_max_rad, {"tilt_max_rad", "rad", {0.0, std::numbers::pi / 2.0, true},
+                     "bound on |(phi_d, theta_d)| from the position loops"});
+  b(l.min_tilt_cos, {"min_tilt_cos", "-", {0.0, 1.0, true}, "clamp on cos(phi) cos(theta) in the thrust compensation"});
+}
+
 double wrap_angle(double a) {
   // The common case first: std::remainder would return a unchanged, at many times the cost.
   if (a > -std::numbers::pi && a <= std::numbers::pi) return a;
@@ -24,6 +30,11 @@ double compensated_thrust_N(double u_z, const EulerAngles& eta, const VehicleMod
                             const CascadeLimits& limits) {
   const double cos_tilt = std::max(std::cos(eta.x()) * std::cos(eta.y()), limits.min_tilt_cos);
   return (model.mass_kg * model.gravity_m_s2 + u_z) / cos_tilt;
+}
+
+Eigen::Vector3d rate_loop_torque_Nm(const Eigen::Vector3d& I, const Eigen::Vector3d& w, const Eigen::Vector3d& w_des,
+                                    double T_s) {
+  return I.cwiseProduct(w_des - w) / T_s + w.cross(I.cwiseProduct(w));
 }
 
 Eigen::Vector3d euler_rates_rad_s(const FlightMeasurement& meas) {

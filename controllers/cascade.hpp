@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "quadsim/controllers/interface.hpp"
+#include "quadsim/fields/fields.hpp"
 #include "quadsim/models/mixer.hpp"
 
 namespace quadsim {
@@ -23,7 +24,9 @@ struct VehicleModel {
 struct CascadeLimits {
   double tilt_max_rad = 0.5;  // bound on |(phi_d, theta_d)| from the position loops [rad]
   double min_tilt_cos = 0.5;  // lower clamp on cos(phi) cos(theta) in the thrust compensation [-]
+  friend bool operator==(const CascadeLimits&, const CascadeLimits&) = default;
 };
+void describe(Binder& b, CascadeLimits& l);
 
 // The six feedback channels, in the order of Eq. (41).
 enum class Channel { x, y, z, phi, theta, psi };
@@ -44,6 +47,12 @@ Eigen::Vector2d tilt_setpoint(double u_x_rad, double u_y_rad, double psi_rad, do
 double compensated_thrust_N(double u_z_N, const EulerAngles& eta, const VehicleModel& model,
                             const CascadeLimits& limits);
 
+// The torques of a first-order body-rate loop: tau = I (w_des - w_B) / T + w_B x I w_B
+// (Euler's equations: the rate error decays with time constant T). I = diag(inertia)
+// [kg m^2], rates [rad/s], T [s]; returns [N m].
+Eigen::Vector3d rate_loop_torque_Nm(const Eigen::Vector3d& inertia_kg_m2, const Eigen::Vector3d& w_B_rad_s,
+                                    const Eigen::Vector3d& w_des_B_rad_s, double time_constant_s);
+
 // Euler-angle rates eta' = W_eta^{-1} w_B [rad/s], Eq. (4).
 Eigen::Vector3d euler_rates_rad_s(const FlightMeasurement& meas);
 
@@ -57,10 +66,11 @@ enum class RateFeedback { used, unused };
 // error is set point minus measurement (angles wrapped); feedback_rate is the measured
 // rate of the feedback signal (v_W for positions, eta' for angles). In attitude-direct
 // mode eta_d comes from the reference; the x and y laws still run (their output unused)
-// so that stateful laws stay current and a later switch back does not kick.
+// so that stateful laws stay current and a later switch back does not kick. `commanded`,
+// if given, receives eta_d and the thrust.
 template <RateFeedback kRates, class Law>
 ControlInput cascade_step(const Reference& ref, const FlightMeasurement& meas, const VehicleModel& model,
-                          const CascadeLimits& limits, Law&& law) {
+                          const CascadeLimits& limits, Law&& law, AttitudeCommand* commanded = nullptr) {
   const double u_x = law(Channel::x, ref.p_W.x() - meas.p_W.x(), meas.v_W.x());
   const double u_y = law(Channel::y, ref.p_W.y() - meas.p_W.y(), meas.v_W.y());
   EulerAngles eta_d = ref.eta_d;
@@ -76,6 +86,7 @@ ControlInput cascade_step(const Reference& ref, const FlightMeasurement& meas, c
   U[1] = law(Channel::phi, wrap_angle(eta_d.x() - meas.eta.x()), eta_rate.x());
   U[2] = law(Channel::theta, wrap_angle(eta_d.y() - meas.eta.y()), eta_rate.y());
   U[3] = law(Channel::psi, wrap_angle(eta_d.z() - meas.eta.z()), eta_rate.z());
+  if (commanded) *commanded = {eta_d, U[0]};
   return U;
 }
 

@@ -10,6 +10,8 @@
 #include <variant>
 #include <vector>
 
+#include "quadsim/fields/fields.hpp"
+
 namespace quadsim {
 
 // Feet a, c and peak b, a <= b <= c.
@@ -51,6 +53,10 @@ std::size_t find_term(const FuzzyInput& input, const std::string& name);
 FuzzyInput seven_term_partition(double scale, const std::vector<double>& peaks);
 
 enum class TNorm { product, min };
+template <>
+struct EnumNames<TNorm> {
+  static constexpr std::array<std::string_view, 2> names{"product", "min"};
+};
 
 struct FuzzyRule {
   std::vector<std::size_t> antecedent;  // one term index per input

@@ -38,12 +38,17 @@ double grid_value(const GridAxis& a, int i) { return a.min + (a.max - a.min) * i
 
 }  // namespace
 
+void describe(Binder& b, OutputScale& o) {
+  b(o.neutral, {"neutral", "table units", kAny, "the rule output that commands nothing", Presence::required});
+  b(o.gain, {"gain", "[rad], [N] or [N m] per unit", kAny, "command = gain (y - neutral)", Presence::required});
+}
+
 ControlInput fuzzy_step(const Reference& ref, const FlightMeasurement& meas, FuzzyState& /*state*/,
-                        const FuzzyConfig& config, double /*dt_s*/) {
+                        const FuzzyConfig& config, double /*dt_s*/, AttitudeCommand* commanded) {
   const auto law = [&](Channel ch, double error, double rate) {
     return channel_command(channel(ch, config), error, rate);
   };
-  return cascade_step<RateFeedback::used>(ref, meas, config.model, config.limits, law);
+  return cascade_step<RateFeedback::used>(ref, meas, config.model, config.limits, law, commanded);
 }
 
 void write_control_surface_csv(std::ostream& out, const FuzzyChannel& ch, const GridAxis& error, const GridAxis& rate) {

@@ -20,7 +20,9 @@ namespace quadsim {
 struct OutputScale {
   double neutral = 0.0;  // rule output that commands nothing [table units]
   double gain = 1.0;     // command per table unit: [rad], [N] or [N m] per unit
+  friend bool operator==(const OutputScale&, const OutputScale&) = default;
 };
+void describe(Binder& b, OutputScale& o);
 
 // Two inputs: (error, feedback rate), in that order.
 struct FuzzyChannel {
@@ -43,8 +45,9 @@ double rule_output(const FuzzyChannel& channel, double error, double feedback_ra
 // The channel's command: gain (rule_output - neutral).
 double channel_command(const FuzzyChannel& channel, double error, double feedback_rate);
 
+// `commanded`, if given, receives the outer loops' attitude set point and the thrust.
 ControlInput fuzzy_step(const Reference& ref, const FlightMeasurement& meas, FuzzyState& state,
-                        const FuzzyConfig& config, double dt_s);
+                        const FuzzyConfig& config, double dt_s, AttitudeCommand* commanded = nullptr);
 
 struct GridAxis {
   double min = -1.0;

@@ -4,6 +4,7 @@
 // backends.
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "quadsim/models/mixer.hpp"
 #include "quadsim/models/rigid_body.hpp"
@@ -27,6 +28,14 @@ struct Reference {
   // position loops only hold altitude p_W.z(); eta_d.z() replaces psi_rad.
   bool attitude_direct = false;
   EulerAngles eta_d = EulerAngles::Zero();  // attitude set point [rad]
+};
+
+// What a cascade's outer loops asked the inner loops for on a control tick: the attitude
+// and the collective thrust, logged beside what the vehicle did. NaN: not commanded (a
+// controller without such a cascade).
+struct AttitudeCommand {
+  EulerAngles eta_rad = EulerAngles::Constant(std::numeric_limits<double>::quiet_NaN());  // (phi_d, theta_d, psi_d) [rad]
+  double thrust_N = std::numeric_limits<double>::quiet_NaN();                              // U1 [N]
 };
 
 }  // namespace quadsim

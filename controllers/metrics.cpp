@@ -9,7 +9,6 @@ namespace quadsim {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void require_samples(std::size_t n) {
   if (n < 2) throw std::invalid_argument("metrics: need at least two samples");

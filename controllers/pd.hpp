@@ -4,6 +4,8 @@
 // the error signals (Simulink's N-filter), not measured rates. The gains come from pole
 // placement on the corrected hover-linear model (models/hover_linear.hpp, docs/controllers.md).
 
+#include <array>
+
 #include "quadsim/controllers/cascade.hpp"
 #include "quadsim/controllers/filtered_derivative.hpp"
 #include "quadsim/controllers/interface.hpp"
@@ -45,15 +47,33 @@ struct SecondOrderPlant {
 // One loop's design: closed-loop poles -slow and -fast [rad/s] under u = kp e + kd e',
 // and the derivative filter's N [rad/s].
 struct LoopDesign {
-  double slow_rad_s = 1.0;
-  double fast_rad_s = 1.0;
+  std::array<double, 2> poles_rad_s{1.0, 1.0};  // [slow, fast], slow <= fast [rad/s]
   double derivative_filter_rad_s = 100.0;
+  double slow_rad_s() const { return poles_rad_s[0]; }
+  double fast_rad_s() const { return poles_rad_s[1]; }
+  friend bool operator==(const LoopDesign&, const LoopDesign&) = default;
 };
 
-struct PdDesign {
+struct PdLoops {
   LoopDesign x, y, z, phi, theta, psi;
-  CascadeLimits limits;
+  friend bool operator==(const PdLoops&, const PdLoops&) = default;
 };
+
+// What a PD is designed from (assets/rules/pd.yaml): the gains follow for an airframe.
+struct PdDesign {
+  PdLoops loops;
+  CascadeLimits limits;
+  friend bool operator==(const PdDesign&, const PdDesign&) = default;
+};
+
+// The fields, their units and ranges (fields/fields.hpp).
+void describe(Binder& b, LoopDesign& l);
+void describe(Binder& b, PdLoops& l);
+void describe(Binder& b, PdDesign& d);
+
+// What the fields' ranges cannot say: slow <= fast. Throws ConfigError naming the field
+// (relative to the design).
+void validate(const PdDesign& design);
 
 // Gains placing the roots of J s^2 + (c + beta kd) s + beta kp at -slow and -fast:
 // kp = J slow fast / beta, kd = (J (slow + fast) - c) / beta.
@@ -63,8 +83,9 @@ PdGains pd_gains_from_poles(const SecondOrderPlant& plant, const LoopDesign& loo
 PdConfig pd_config_from_design(const PdDesign& design, const AirframeParams& airframe, double gravity_m_s2);
 
 // U = [T, tau_phi, tau_theta, tau_psi] for the reference at this instant. dt_s is the
-// time since the previous call (the control period).
+// time since the previous call (the control period). `commanded`, if given, receives the
+// outer loops' attitude set point and the thrust.
 ControlInput pd_step(const Reference& ref, const FlightMeasurement& meas, PdState& state, const PdConfig& config,
-                     double dt_s);
+                     double dt_s, AttitudeCommand* commanded = nullptr);
 
 }  // namespace quadsim

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace quadsim {
@@ -58,6 +59,10 @@ struct ReferenceVisitor {
     return position_reference(w.waypoints.back().p_W, w.waypoints.back().psi_rad);
   }
 
+  Reference operator()(const CircleReference& c) const {
+    return (*this)(HelixReference{c.center_W, c.radius_m, c.angular_rate_rad_s, c.phase_rad, 0.0, c.t_start_s, c.psi_rad});
+  }
+
   Reference operator()(const HelixReference& h) const {
     const double s = std::max(t - h.t_start_s, 0.0);
     const double a = h.phase_rad + h.angular_rate_rad_s * s;
@@ -77,15 +82,103 @@ struct ReferenceVisitor {
 
 double evaluate(const ScalarSignal& signal, double t) { return std::visit(SignalVisitor{t}, signal); }
 
-HelixReference circle(const Eigen::Vector3d& center_W, double radius_m, double angular_rate_rad_s, double t_start_s) {
-  HelixReference h;
-  h.center_W = center_W;
-  h.radius_m = radius_m;
-  h.angular_rate_rad_s = angular_rate_rad_s;
-  h.t_start_s = t_start_s;
-  return h;
+Reference reference_at(const ReferenceSpec& spec, double t) { return std::visit(ReferenceVisitor{t}, spec); }
+
+void describe(Binder& b, StepSignal& s) {
+  b(s.t_s, {"t_s", "s", kAny, "the step's time", Presence::required});
+  b(s.initial, {"initial", "", kAny, "before t_s"});
+  b(s.final, {"final", "", kAny, "from t_s on", Presence::required});
 }
 
-Reference reference_at(const ReferenceSpec& spec, double t) { return std::visit(ReferenceVisitor{t}, spec); }
+void describe(Binder& b, SineSignal& s) {
+  b(s.amplitude, {"amplitude", "", kAny, "", Presence::required});
+  b(s.frequency_rad_s, {"frequency_rad_s", "rad/s", kAny, "", Presence::required});
+  b(s.phase_rad, {"phase_rad", "rad"});
+  b(s.offset, {"offset"});
+}
+
+void describe(Binder& b, RampSignal& s) {
+  b(s.t_start_s, {"t_start_s", "s", kAny, "", Presence::required});
+  b(s.t_end_s, {"t_end_s", "s", kAny, "> t_start_s", Presence::required});
+  b(s.initial, {"initial", "", kAny, "before t_start_s"});
+  b(s.final, {"final", "", kAny, "after t_end_s", Presence::required});
+}
+
+void describe(Binder& b, AxisReference& a) {
+  b(a.x, {"x", "m", kAny, "a number or a signal"});
+  b(a.y, {"y", "m", kAny, "a number or a signal"});
+  b(a.z, {"z", "m", kAny, "a number or a signal"});
+  b(a.psi, {"psi", "rad", kAny, "a number or a signal"});
+  b(a.phi, {"phi", "rad", kAny, "tracked with attitude_direct"});
+  b(a.theta, {"theta", "rad", kAny, "tracked with attitude_direct"});
+  b(a.attitude_direct, {"attitude_direct", "-", kAny, "true: track phi, theta, psi directly, hold z"});
+}
+
+void describe(Binder& b, Waypoint& w) {
+  b(w.p_W, {"p_W", "m", kAny, "", Presence::required});
+  b(w.psi_rad, {"psi_rad", "rad"});
+  b(w.dwell_s, {"dwell_s", "s", kNonNegative, "how long it is held", Presence::required});
+}
+
+void describe(Binder& b, WaypointReference& w) {
+  b(w.waypoints, {"waypoints", "", kAny, "at least one", Presence::required});
+  b(w.travel_speed_m_s, {"travel_speed_m_s", "m/s", kNonNegative, "0: jump"});
+  b(w.t_start_s, {"t_start_s", "s"});
+}
+
+namespace {
+
+template <class Round>
+void describe_round(Binder& b, Round& r) {
+  b(r.center_W, {"center_W", "m", kAny, "", Presence::required});
+  b(r.radius_m, {"radius_m", "m", kPositive, "", Presence::required});
+  b(r.angular_rate_rad_s, {"angular_rate_rad_s", "rad/s", kAny, "", Presence::required});
+  b(r.phase_rad, {"phase_rad", "rad"});
+  b(r.t_start_s, {"t_start_s", "s"});
+  b(r.psi_rad, {"psi_rad", "rad", kAny, "the held yaw"});
+}
+
+}  // namespace
+
+void describe(Binder& b, CircleReference& c) { describe_round(b, c); }
+
+void describe(Binder& b, HelixReference& h) {
+  describe_round(b, h);
+  b(h.climb_rate_m_s, {"climb_rate_m_s", "m/s", kAny, "", Presence::required});
+}
+
+void describe(Binder& b, FigureEightReference& f) {
+  b(f.center_W, {"center_W", "m", kAny, "", Presence::required});
+  b(f.half_width_m, {"half_width_m", "m", kPositive, "", Presence::required});
+  b(f.angular_rate_rad_s, {"angular_rate_rad_s", "rad/s", kAny, "", Presence::required});
+  b(f.t_start_s, {"t_start_s", "s"});
+  b(f.psi_rad, {"psi_rad", "rad", kAny, "the held yaw"});
+}
+
+namespace {
+
+void validate_signal(const ScalarSignal& signal, std::string_view axis) {
+  const auto* ramp = std::get_if<RampSignal>(&signal);
+  if (!ramp || ramp->t_end_s > ramp->t_start_s) return;
+  std::ostringstream why;
+  why << "must be > " << ramp->t_start_s << " (got " << ramp->t_end_s << ")";
+  throw ConfigError(FieldPath() / axis / "t_end_s", why.str());
+}
+
+}  // namespace
+
+void validate(const ReferenceSpec& spec) {
+  std::visit([](const auto& r) { check_fields(r); }, spec);
+  if (const auto* a = std::get_if<AxisReference>(&spec)) {
+    validate_signal(a->x, "x");
+    validate_signal(a->y, "y");
+    validate_signal(a->z, "z");
+    validate_signal(a->psi, "psi");
+    validate_signal(a->phi, "phi");
+    validate_signal(a->theta, "theta");
+  }
+  const auto* w = std::get_if<WaypointReference>(&spec);
+  if (w && w->waypoints.empty()) throw ConfigError(FieldPath() / "waypoints", "must list at least one waypoint");
+}
 
 }  // namespace quadsim

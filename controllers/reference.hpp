@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "quadsim/controllers/interface.hpp"
+#include "quadsim/fields/fields.hpp"
 
 namespace quadsim {
 
@@ -34,6 +35,13 @@ struct RampSignal {
 };
 // A constant is a double.
 using ScalarSignal = std::variant<double, StepSignal, SineSignal, RampSignal>;
+template <>
+struct VariantNames<ScalarSignal> {
+  static constexpr std::string_view tag = "type";
+  static constexpr std::string_view doc = "the signal's shape; a plain number is a constant";
+  static constexpr std::array<std::string_view, 4> names{"", "step", "sine", "ramp"};
+  static constexpr bool scalar = true;  // a number is the constant alternative
+};
 
 double evaluate(const ScalarSignal& signal, double t_s);
 
@@ -59,9 +67,18 @@ struct WaypointReference {
   double t_start_s = 0.0;           // time at which the first dwell begins [s]
 };
 
-// p_W(t) = center + radius (cos a, sin a, 0) + (0, 0, climb_rate (t - t_start)) with
-// a = phase + angular_rate (t - t_start), from t_start on; before it, held at the start
-// point. climb_rate = 0 is a circle.
+// p_W(t) = center + radius (cos a, sin a, 0) with a = phase + angular_rate (t - t_start),
+// from t_start on; before it, held at the start point.
+struct CircleReference {
+  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  // [m]
+  double radius_m = 1.0;
+  double angular_rate_rad_s = 0.5;
+  double phase_rad = 0.0;
+  double t_start_s = 0.0;
+  double psi_rad = 0.0;  // held yaw [rad]
+};
+
+// A circle that climbs: p_W(t) = circle + (0, 0, climb_rate (t - t_start)).
 struct HelixReference {
   Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  // [m]
   double radius_m = 1.0;
@@ -82,10 +99,29 @@ struct FigureEightReference {
   double psi_rad = 0.0;
 };
 
-using ReferenceSpec = std::variant<AxisReference, WaypointReference, HelixReference, FigureEightReference>;
+using ReferenceSpec =
+    std::variant<AxisReference, WaypointReference, CircleReference, HelixReference, FigureEightReference>;
+template <>
+struct VariantNames<ReferenceSpec> {
+  static constexpr std::string_view tag = "type";
+  static constexpr std::string_view doc = "the reference's shape";
+  static constexpr std::array<std::string_view, 5> names{"axes", "waypoints", "circle", "helix", "figure_eight"};
+};
 
-// A circle is a helix that does not climb.
-HelixReference circle(const Eigen::Vector3d& center_W, double radius_m, double angular_rate_rad_s, double t_start_s);
+// The fields, their units and ranges (fields/fields.hpp).
+void describe(Binder& b, StepSignal& s);
+void describe(Binder& b, SineSignal& s);
+void describe(Binder& b, RampSignal& s);
+void describe(Binder& b, AxisReference& a);
+void describe(Binder& b, Waypoint& w);
+void describe(Binder& b, WaypointReference& w);
+void describe(Binder& b, CircleReference& c);
+void describe(Binder& b, HelixReference& h);
+void describe(Binder& b, FigureEightReference& f);
+
+// What its fields' ranges cannot say: a ramp that ends after it starts, at least one
+// waypoint. Throws ConfigError naming the field (relative to the reference).
+void validate(const ReferenceSpec& spec);
 
 Reference reference_at(const ReferenceSpec& spec, double t_s);
 

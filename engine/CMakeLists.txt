@@ -6,5 +6,5 @@ quadsim_add_library(engine
   random.cpp sensors.cpp observer.cpp sim.cpp input.cpp recorder.cpp compare.cpp
   bullet_backend.cpp analytical_backend.cpp)
 target_link_libraries(quadsim_engine
-  PUBLIC quadsim_models quadsim_controller_interface quadsim_world
+  PUBLIC quadsim_fields quadsim_models quadsim_controller_interface quadsim_world
   PRIVATE PkgConfig::BULLET)

@@ -5,12 +5,18 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "quadsim/fields/fields.hpp"
+
 namespace quadsim {
 
 enum class ContactPhase {
   begin,    // first tick the pair touches
   persist,  // touched last tick and still touches
   end,      // touched last tick, no longer touches (point, normal, impulse are last tick's)
+};
+template <>
+struct EnumNames<ContactPhase> {
+  static constexpr std::array<std::string_view, 3> names{"begin", "persist", "end"};
 };
 
 // One vehicle/other-body pair in one tick. Several manifold points (one manifold per

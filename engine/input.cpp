@@ -52,9 +52,16 @@ void apply_input(const SimModel& m, SimData& d, int vehicle, InputSource& input)
   std::visit(Overloaded{[&](ClosedLoop& loop) {
                           if (d.tick % m.control_period_ticks != 0) return;
                           d.reference[v] = loop.reference(d.t_s);
-                          d.U[v] = loop.controller(d.reference[v], measurement(m, d, vehicle),
-                                                   m.control_period_ticks * m.dt_s);
-                          d.command[v] = CommandKind::control_input;
+                          const ControllerOutput out =
+                              loop.controller({d.t_s, m.control_period_ticks * m.dt_s, d.reference[v],
+                                               measurement(m, d, vehicle), &d.sensors[v]});
+                          d.command[v] = out.kind;
+                          d.commanded[v] = out.commanded;
+                          if (out.kind == CommandKind::control_input) {
+                            d.U[v] = out.U;
+                          } else {
+                            d.w_cmd_rad_s[v] = out.w_cmd_rad_s;
+                          }
                         },
                         [&](const RotorSpeedTable& table) {
                           d.w_cmd_rad_s[v] = table.at(static_cast<double>(d.tick + 1) * m.dt_s);

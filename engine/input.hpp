@@ -17,12 +17,29 @@
 namespace quadsim {
 
 using ReferenceFn = std::function<Reference(double t_s)>;
-// Maps the set point and the measurement to U = [T, tau_phi, tau_theta, tau_psi]; dt_s
-// is the control period [s]. It may keep state (filters, integrators).
-using ControllerFn = std::function<ControlInput(const Reference&, const FlightMeasurement&, double dt_s)>;
 
-// Closed loop: on every control tick, reference(t) and the controller's U, which act()
-// mixes into rotor speed commands.
+// What a closed loop's controller sees on a control tick.
+struct ControllerInput {
+  double t_s = 0.0;   // now [s]
+  double dt_s = 0.0;  // the control period [s]
+  Reference reference;
+  FlightMeasurement measurement;             // as the vehicle's MeasurementSource says (truth, or pose and gyro)
+  const SensorReadings* sensors = nullptr;   // every sensor's latest reading, for a controller that reads them
+};
+
+// What it commands until the next control tick: U, mixed every tick, or rotor speeds; and
+// the attitude and thrust it asked its inner loops for, logged (NaN: none).
+struct ControllerOutput {
+  CommandKind kind = CommandKind::control_input;
+  ControlInput U = ControlInput::Zero();           // [N, N m, N m, N m]
+  RotorVector w_cmd_rad_s = RotorVector::Zero();   // [rad/s]
+  AttitudeCommand commanded;
+};
+
+// The controller of one vehicle for one run: it may keep state (filters, integrators).
+using ControllerFn = std::function<ControllerOutput(const ControllerInput&)>;
+
+// Closed loop: on every control tick, reference(t) and the controller's command.
 struct ClosedLoop {
   ReferenceFn reference;
   ControllerFn controller;
@@ -50,8 +67,8 @@ class RotorSpeedTable {
 using InputSource = std::variant<ClosedLoop, RotorSpeedTable>;
 
 // Writes vehicle v's commands for the coming tick. A closed loop, on a control tick:
-// reference(t), measurement() and the controller give data.reference and data.U
-// (CommandKind::control_input); between control ticks the commands are held. A table,
+// reference(t), measurement() and the controller give data.reference, data.commanded and
+// data.U or data.w_cmd_rad_s; between control ticks the commands are held. A table,
 // every tick: its speeds at t + dt (CommandKind::rotor_speeds), the speeds the motors
 // head for over the tick, so that ideal motors follow the table exactly.
 void apply_input(const SimModel& model, SimData& data, int vehicle, InputSource& input);

@@ -21,6 +21,7 @@ struct LogRow {
   RotorVector w_cmd_rad_s = RotorVector::Zero();  // rotor speed commands [rad/s]
   ControlInput U = ControlInput::Zero();          // the control vector (zero for rotor-speed commands)
   Reference reference;                            // the set point (default for rotor-speed commands)
+  AttitudeCommand commanded;                      // the controller's attitude and thrust set point (NaN: none)
   bool in_contact = false;                        // touching anything at the end of the tick
 };
 

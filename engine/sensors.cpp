@@ -93,4 +93,42 @@ FlightMeasurement assemble_measurement(MeasurementSource source, const SensorRea
   return m;
 }
 
+namespace {
+
+constexpr FieldInfo rate_info(std::string_view doc) { return {"rate_hz", "Hz", kPositive, doc}; }
+
+}  // namespace
+
+void describe(Binder& b, TruthSensorConfig& c) { b(c.rate_hz, rate_info("divides the physics rate")); }
+
+void describe(Binder& b, ImuConfig& c) {
+  b(c.rate_hz, rate_info("divides the physics rate"));
+  b(c.gyro_noise_density_rad_s_rthz, {"gyro_noise_density_rad_s_rthz", "rad/s/sqrt(Hz)", kNonNegative, "white noise"});
+  b(c.gyro_bias_walk_rad_s2_rthz, {"gyro_bias_walk_rad_s2_rthz", "rad/s^2/sqrt(Hz)", kNonNegative, "bias random walk"});
+  b(c.accel_noise_density_m_s2_rthz, {"accel_noise_density_m_s2_rthz", "m/s^2/sqrt(Hz)", kNonNegative, "white noise"});
+  b(c.accel_bias_walk_m_s3_rthz, {"accel_bias_walk_m_s3_rthz", "m/s^3/sqrt(Hz)", kNonNegative, "bias random walk"});
+}
+
+void describe(Binder& b, PoseSensorConfig& c) {
+  b(c.rate_hz, rate_info("mocap-like pose and velocity"));
+  b(c.position_noise_m, {"position_noise_m", "m", kNonNegative, "std per axis"});
+  b(c.velocity_noise_m_s, {"velocity_noise_m_s", "m/s", kNonNegative, "std per axis"});
+  b(c.attitude_noise_rad, {"attitude_noise_rad", "rad", kNonNegative, "std per axis of a body-frame rotation vector"});
+}
+
+void describe(Binder& b, RangefinderConfig& c) {
+  b(c.rate_hz, rate_info("points along -z_B"));
+  b(c.p_B_m, {"p_B_m", "m", kAny, "mounting point, body frame"});
+  b(c.max_range_m, {"max_range_m", "m", kPositive, "beyond this it reads no return"});
+  b(c.noise_m, {"noise_m", "m", kNonNegative, "std of the range"});
+}
+
+void describe(Binder& b, SensorsConfig& c) {
+  b(c.noise, {"noise", "-", kAny, "false: exact readings, no random numbers drawn"});
+  b(c.truth, {"truth"});
+  b(c.imu, {"imu", "", kAny, "defaults: the Kalibr ADIS16448 example"});
+  b(c.pose, {"pose"});
+  b(c.rangefinder, {"rangefinder"});
+}
+
 }  // namespace quadsim

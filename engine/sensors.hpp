@@ -10,6 +10,7 @@
 
 #include "quadsim/controllers/interface.hpp"
 #include "quadsim/engine/random.hpp"
+#include "quadsim/fields/fields.hpp"
 #include "quadsim/models/rigid_body.hpp"
 
 namespace quadsim {
@@ -131,6 +132,19 @@ enum class MeasurementSource {
   truth,    // the truth sensor
   sensors,  // pose sensor for p, v and attitude; gyro for body rates
 };
+
+template <>
+struct EnumNames<MeasurementSource> {
+  static constexpr std::array<std::string_view, 2> names{"truth", "sensors"};
+};
+
+// The fields, their units and ranges (fields/fields.hpp); every rate must also divide the
+// physics rate (make_model checks that).
+void describe(Binder& b, TruthSensorConfig& c);
+void describe(Binder& b, ImuConfig& c);
+void describe(Binder& b, PoseSensorConfig& c);
+void describe(Binder& b, RangefinderConfig& c);
+void describe(Binder& b, SensorsConfig& c);
 
 FlightMeasurement assemble_measurement(MeasurementSource source, const SensorReadings& readings, double t_s);
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "quadsim/engine/detail/physics.hpp"
-#include "quadsim/models/config_error.hpp"
+#include "quadsim/fields/config_error.hpp"
 #include "quadsim/models/motor.hpp"
 #include "quadsim/world/geometry.hpp"
 
@@ -14,8 +14,6 @@ namespace quadsim {
 
 namespace {
 
-constexpr double kMaxPhysicsRate_hz = 1e6;
-constexpr double kMaxMeshScale = 1e6;
 // Beyond 2^53 ticks, tick * dt no longer tells consecutive ticks apart.
 constexpr double kMaxTicks = 9007199254740992.0;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -26,22 +24,19 @@ std::string number(double v) {
   return out.str();
 }
 
-void require_positive(double value, const std::string& field) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw ConfigError(field, "must be finite and > 0 (got " + number(value) + ")");
-  }
-}
-
-// Meshes are single precision: a scale stays well inside float's range.
-void require_scale(double scale, const std::string& field) {
-  if (!(scale > 0.0 && scale <= kMaxMeshScale)) {
-    throw ConfigError(field, "must be in (0, 1e6] (got " + number(scale) + ")");
+// A problem of a part named below where the part sits.
+template <class Check>
+void checked(const FieldPath& at, Check&& check) {
+  try {
+    check();
+  } catch (const ConfigError& e) {
+    throw e.prefixed(at);
   }
 }
 
 // A rate as a whole number of physics ticks.
-int period_ticks(double physics_rate_hz, double rate_hz, const std::string& field) {
-  require_positive(rate_hz, field);
+int period_ticks(double physics_rate_hz, double rate_hz, const FieldPath& field) {
+  check_number(rate_hz, kPositive, field);
   const double ratio = physics_rate_hz / rate_hz;
   const double ticks = std::round(ratio);
   if (ticks < 1.0 || std::abs(ratio - ticks) > 1e-9 * ratio) {
@@ -54,50 +49,25 @@ int period_ticks(double physics_rate_hz, double rate_hz, const std::string& fiel
   return static_cast<int>(ticks);
 }
 
-void validate_material(const Material& m, const std::string& field) {
-  if (!(std::isfinite(m.friction) && m.friction >= 0.0))
-    throw ConfigError(field + ".friction", "must be finite and >= 0");
-  if (!(std::isfinite(m.restitution) && m.restitution >= 0.0 && m.restitution <= 1.0)) {
-    throw ConfigError(field + ".restitution", "must be in [0, 1]");
+void validate_obstacle(const Obstacle& o) {
+  if (o.name.empty() || o.name == kGroundName) throw ConfigError(FieldPath() / "name", "must be non-empty and not \"ground\"");
+  if (!o.p_W_m.allFinite() || !o.q_WO.coeffs().allFinite() || o.q_WO.norm() == 0.0) {
+    throw ConfigError(FieldPath(), "pose must be finite, with a non-zero quaternion");
   }
-}
-
-void validate_shape(const ObstacleShape& shape, const std::string& field) {
-  std::visit(
-      [&](const auto& s) {
-        using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, BoxShape>) {
-          for (int i = 0; i < 3; ++i) require_positive(s.half_extents_m[i], field + ".half_extents_m");
-        } else if constexpr (std::is_same_v<S, SphereShape>) {
-          require_positive(s.radius_m, field + ".radius_m");
-        } else if constexpr (std::is_same_v<S, MeshShape>) {
-          require_scale(s.scale, field + ".scale");
-        } else {
-          require_positive(s.radius_m, field + ".radius_m");
-          require_positive(s.half_height_m, field + ".half_height_m");
-        }
-      },
-      shape);
+  std::visit([](const auto& shape) { check_fields(shape); }, o.shape);
+  checked(FieldPath() / "material", [&] { check_fields(o.material); });
 }
 
 void validate_world(const WorldDesc& w) {
-  if (!w.g_W_m_s2.allFinite()) throw ConfigError("world.g_W_m_s2", "must be finite");
-  if (!std::isfinite(w.ground.height_m)) throw ConfigError("world.ground.height_m", "must be finite");
-  require_positive(w.ground.half_size_m, "world.ground.half_size_m");
-  validate_material(w.ground.material, "world.ground.material");
+  if (!w.g_W_m_s2.allFinite()) throw ConfigError(FieldPath() / "g_W_m_s2", "must be finite");
+  checked(FieldPath() / "ground", [&] { check_fields(w.ground); });
   std::set<std::string> names;
   for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
-    const Obstacle& o = w.obstacles[i];
-    const std::string field = "world.obstacles[" + std::to_string(i) + "]";
-    if (o.name.empty() || o.name == kGroundName) {
-      throw ConfigError(field + ".name", "must be non-empty and not \"ground\"");
+    const FieldPath at = (FieldPath() / "obstacles")[i];
+    checked(at, [&] { validate_obstacle(w.obstacles[i]); });
+    if (!names.insert(w.obstacles[i].name).second) {
+      throw ConfigError(at / "name", "\"" + w.obstacles[i].name + "\" is not unique");
     }
-    if (!names.insert(o.name).second) throw ConfigError(field + ".name", "\"" + o.name + "\" is not unique");
-    if (!o.p_W_m.allFinite() || !o.q_WO.coeffs().allFinite() || o.q_WO.norm() == 0.0) {
-      throw ConfigError(field, "pose must be finite, with a non-zero quaternion");
-    }
-    validate_shape(o.shape, field + ".shape");
-    validate_material(o.material, field + ".material");
   }
 }
 
@@ -105,45 +75,33 @@ void validate_initial(const InitialCondition& ic) {
   const RigidBodyState& s = ic.state;
   if (!s.p_W.allFinite() || !s.v_W.allFinite() || !s.w_B.allFinite() || !s.q_WB.coeffs().allFinite() ||
       s.q_WB.norm() == 0.0) {
-    throw ConfigError("initial.state", "must be finite, with a non-zero quaternion");
+    throw ConfigError(FieldPath() / "initial" / "state", "must be finite, with a non-zero quaternion");
   }
   if (!ic.w_rad_s.allFinite() || (ic.w_rad_s.array() < 0.0).any()) {
-    throw ConfigError("initial.w_rad_s", "must be finite, >= 0");
+    throw ConfigError(FieldPath() / "initial" / "w_rad_s", "must be finite, >= 0");
   }
 }
 
 // The fields of one vehicle, named as in a one-vehicle scenario file.
 void validate_vehicle(const VehicleConfig& v) {
-  if (v.name.empty()) throw ConfigError("name", "must not be empty");
-  validate(v.airframe);
+  if (v.name.empty()) throw ConfigError(FieldPath() / "name", "must not be empty");
+  checked(FieldPath() / "airframe", [&] { validate(v.airframe); });
   validate_initial(v.initial);
-  const double margin_m = v.vehicle.collision_margin_m;
-  if (!(margin_m > 0.0 && margin_m <= 0.005))
-    throw ConfigError("vehicle.collision_margin_m", "must be in (0, 0.005] m");
-  require_scale(v.vehicle.mesh_scale, "vehicle.mesh_scale");
-  validate_material(v.vehicle.material, "vehicle.material");
-  require_positive(v.sensors.rangefinder.max_range_m, "sensors.rangefinder.max_range_m");
+  checked(FieldPath() / "vehicle", [&] { check_fields(v.vehicle); });
+  checked(FieldPath() / "sensors", [&] { check_fields(v.sensors); });
 }
 
 void validate_config(const SimConfig& c) {
-  require_positive(c.physics_rate_hz, "physics_rate_hz");
-  if (c.physics_rate_hz > kMaxPhysicsRate_hz) {
-    throw ConfigError("physics_rate_hz", "must be <= 1e6 Hz (got " + number(c.physics_rate_hz) + " Hz)");
-  }
-  validate_world(c.world);
-  require_positive(c.limits.max_position_m, "limits.max_position_m");
-  require_positive(c.limits.max_body_rate_rad_s, "limits.max_body_rate_rad_s");
-  if (c.vehicles.empty()) throw ConfigError("vehicles", "must list at least one vehicle");
+  check_number(c.physics_rate_hz, kPhysicsRate_hz, FieldPath() / "physics_rate_hz");
+  checked(FieldPath() / "world", [&] { validate_world(c.world); });
+  checked(FieldPath() / "limits", [&] { check_fields(c.limits); });
+  if (c.vehicles.empty()) throw ConfigError(FieldPath() / "vehicles", "must list at least one vehicle");
   std::set<std::string> names;
   for (std::size_t v = 0; v < c.vehicles.size(); ++v) {
-    const std::string prefix = "vehicles[" + std::to_string(v) + "].";
-    try {
-      validate_vehicle(c.vehicles[v]);
-    } catch (const ConfigError& e) {
-      throw e.prefixed(prefix);
-    }
+    const FieldPath at = (FieldPath() / "vehicles")[v];
+    checked(at, [&] { validate_vehicle(c.vehicles[v]); });
     if (!names.insert(c.vehicles[v].name).second) {
-      throw ConfigError(prefix + "name", "\"" + c.vehicles[v].name + "\" is not unique");
+      throw ConfigError(at / "name", "\"" + c.vehicles[v].name + "\" is not unique");
     }
   }
   // One name space for every body (SimModel::body_name). A lone vehicle's name names
@@ -153,34 +111,35 @@ void validate_config(const SimConfig& c) {
     const bool obstacle = std::any_of(c.world.obstacles.begin(), c.world.obstacles.end(),
                                       [&](const Obstacle& o) { return o.name == name; });
     if (obstacle || name == kGroundName) {
-      throw ConfigError("vehicles[" + std::to_string(v) + "].name",
+      throw ConfigError((FieldPath() / "vehicles")[v] / "name",
                         "\"" + name + "\" already names " + (obstacle ? "an obstacle" : "the ground"));
     }
   }
-  validate(c.downwash);
-  validate(c.wind);
-  validate(c.ground_effect);
+  checked(FieldPath() / "world" / "downwash", [&] { validate(c.downwash); });
+  checked(FieldPath() / "world" / "wind", [&] { validate(c.wind); });
+  checked(FieldPath() / "world" / "ground_effect", [&] { validate(c.ground_effect); });
 }
 
 // Vehicles that start inside each other are not a start.
 void require_vehicles_apart(const SimModel& m) {
   const auto overlap = first_overlapping_vehicles(m);
   if (!overlap) return;
-  const std::string a = "vehicles[" + std::to_string(overlap->first) + "]";
-  const std::string b = "vehicles[" + std::to_string(overlap->second) + "]";
-  throw ConfigError(b + ".initial.p_W_m",
+  const FieldPath a = (FieldPath() / "vehicles")[static_cast<std::size_t>(overlap->first)];
+  const FieldPath b = (FieldPath() / "vehicles")[static_cast<std::size_t>(overlap->second)];
+  throw ConfigError(b / "initial" / "p_W_m",
                     "starts inside vehicle \"" + m.config.vehicles[static_cast<std::size_t>(overlap->first)].name +
                         "\" (their collision shapes overlap)",
-                    {a + ".initial.p_W_m"});
+                    {a / "initial" / "p_W_m"});
 }
 
-SensorPeriods sensor_periods(const SimConfig& c, const SensorsConfig& s, double dt_s, const std::string& prefix) {
+SensorPeriods sensor_periods(const SimConfig& c, const SensorsConfig& s, double dt_s, const FieldPath& vehicle) {
   const double f = c.physics_rate_hz;
+  const FieldPath at = vehicle / "sensors";
   SensorPeriods p;
-  p.truth = period_ticks(f, s.truth.rate_hz, prefix + "sensors.truth.rate_hz");
-  p.imu = period_ticks(f, s.imu.rate_hz, prefix + "sensors.imu.rate_hz");
-  p.pose = period_ticks(f, s.pose.rate_hz, prefix + "sensors.pose.rate_hz");
-  p.rangefinder = period_ticks(f, s.rangefinder.rate_hz, prefix + "sensors.rangefinder.rate_hz");
+  p.truth = period_ticks(f, s.truth.rate_hz, at / "truth" / "rate_hz");
+  p.imu = period_ticks(f, s.imu.rate_hz, at / "imu" / "rate_hz");
+  p.pose = period_ticks(f, s.pose.rate_hz, at / "pose" / "rate_hz");
+  p.rangefinder = period_ticks(f, s.rangefinder.rate_hz, at / "rangefinder" / "rate_hz");
   const double imu_period_s = p.imu * dt_s;
   p.imu_white_per_density_rthz = 1.0 / std::sqrt(imu_period_s);
   p.imu_walk_per_density_rts = std::sqrt(imu_period_s);
@@ -201,10 +160,10 @@ void validate_ground_extent(const SimModel& m) {
   }
   const double needed_m = c.limits.max_position_m + radius_m;
   if (c.world.ground.half_size_m < needed_m) {
-    throw ConfigError("world.ground.half_size_m",
+    throw ConfigError(FieldPath() / "world" / "ground" / "half_size_m",
                       "must be >= limits.max_position_m + the vehicle's radius = " + number(needed_m) + " m (got " +
                           number(c.world.ground.half_size_m) + " m): the vehicle could leave the ground",
-                      {"limits.max_position_m"});
+                      {FieldPath() / "limits" / "max_position_m"});
   }
 }
 
@@ -213,7 +172,7 @@ VehicleConstants vehicle_constants(const SimConfig& c, std::size_t v, double dt_
   VehicleConstants k;
   k.mesh = load_scaled(vc.vehicle.mesh_file, vc.vehicle.mesh_scale);
   k.radius_m = bounding_radius_m(*k.mesh);
-  k.sensor_periods = sensor_periods(c, vc.sensors, dt_s, "vehicles[" + std::to_string(v) + "].");
+  k.sensor_periods = sensor_periods(c, vc.sensors, dt_s, (FieldPath() / "vehicles")[v]);
   k.mixer = mixer_tables(vc.airframe);
   k.motor_decay = motor_decay(vc.airframe.motor, dt_s);
   return k;
@@ -408,7 +367,7 @@ std::vector<InitialCondition> initial_conditions(const SimModel& m, const ResetO
     return out;
   }
   if (options.initial.size() != m.vehicles.size()) {
-    throw ConfigError("initial", "needs one initial condition per vehicle (" + std::to_string(m.vehicles.size()) +
+    throw ConfigError(FieldPath() / "initial", "needs one initial condition per vehicle (" + std::to_string(m.vehicles.size()) +
                                      ", got " + std::to_string(options.initial.size()) + ")");
   }
   std::vector<InitialCondition> out = options.initial;
@@ -416,7 +375,7 @@ std::vector<InitialCondition> initial_conditions(const SimModel& m, const ResetO
     try {
       validate_initial(out[v]);
     } catch (const ConfigError& e) {
-      throw e.prefixed("vehicles[" + std::to_string(v) + "].");
+      throw e.prefixed((FieldPath() / "vehicles")[v]);
     }
     out[v].state.q_WB.normalize();
   }
@@ -442,6 +401,7 @@ void restart(const SimModel& m, SimData& d, const std::vector<InitialCondition>&
   d.command.assign(n, CommandKind::rotor_speeds);
   d.U.assign(n, ControlInput::Zero());
   d.reference.assign(n, Reference{});
+  d.commanded.assign(n, AttitudeCommand{});
   d.sensors.assign(n, SensorReadings{});
   d.rotors.assign(n, RotorState{});
   d.air.assign(n, AirOverStep{});
@@ -471,6 +431,11 @@ const std::string& SimModel::body_name(int id) const {
   return config.vehicles.at(static_cast<std::size_t>(id - obstacles - 1)).name;
 }
 
+void describe(Binder& b, DivergenceLimits& l) {
+  b(l.max_position_m, {"max_position_m", "m", kPositive, "|p_W| beyond this is a runaway"});
+  b(l.max_body_rate_rad_s, {"max_body_rate_rad_s", "rad/s", kPositive, "|w_B| beyond this is a runaway"});
+}
+
 SimModel make_model(const SimConfig& config) {
   validate_config(config);
   SimModel m;
@@ -478,7 +443,7 @@ SimModel make_model(const SimConfig& config) {
   m.config.wind.ground_height_m = config.world.ground.height_m;
   for (VehicleConfig& v : m.config.vehicles) v.initial.state.q_WB.normalize();
   m.dt_s = 1.0 / config.physics_rate_hz;
-  m.control_period_ticks = period_ticks(config.physics_rate_hz, config.control_rate_hz, "control_rate_hz");
+  m.control_period_ticks = period_ticks(config.physics_rate_hz, config.control_rate_hz, FieldPath() / "control_rate_hz");
   for (std::size_t v = 0; v < config.vehicles.size(); ++v) m.vehicles.push_back(vehicle_constants(config, v, m.dt_s));
   for (const Obstacle& o : config.world.obstacles) {
     const auto* mesh = std::get_if<MeshShape>(&o.shape);
@@ -521,7 +486,7 @@ void set_state(const SimModel&, SimData& d, int vehicle, const RigidBodyState& s
   try {
     validate_initial(ic);
   } catch (const ConfigError& e) {
-    throw e.prefixed("vehicles[" + std::to_string(vehicle) + "].");
+    throw e.prefixed((FieldPath() / "vehicles")[static_cast<std::size_t>(vehicle)]);
   }
   ic.state.q_WB.normalize();
   d.state[static_cast<std::size_t>(vehicle)] = ic.state;

@@ -44,11 +44,19 @@ enum class Backend {
   bullet,      // Bullet rigid body: semi-implicit Euler, contacts
   analytical,  // RK4 of the Newton-Euler ODE; no ground, no obstacles, no contacts
 };
+template <>
+struct EnumNames<Backend> {
+  static constexpr std::array<std::string_view, 2> names{"bullet", "analytical"};
+};
+
+// The physics rate: a fixed step 1/rate [Hz].
+inline constexpr Range kPhysicsRate_hz{0.0, 1e6, true};
 
 struct DivergenceLimits {
   double max_position_m = 1e4;       // |p_W| beyond this is a runaway [m]
   double max_body_rate_rad_s = 1e3;  // |w_B| beyond this is a runaway [rad/s]
 };
+void describe(Binder& b, DivergenceLimits& l);
 
 struct InitialCondition {
   RigidBodyState state;                       // at t = 0
@@ -111,7 +119,7 @@ struct SimModel {
   const std::string& body_name(int id) const;
 };
 
-// Validates the config (ConfigError naming the field, models/config_error.hpp), loads the
+// Validates the config (ConfigError naming the field, fields/config_error.hpp), loads the
 // meshes (MeshError naming the file; world/mesh.hpp keeps them for the next model) and,
 // for the Bullet backend, builds the static world's collision shapes.
 SimModel make_model(const SimConfig& config);
@@ -122,6 +130,10 @@ enum class CommandKind {
 };
 
 enum class StopReason { none, duration, stop_requested, contact, diverged };
+template <>
+struct EnumNames<StopReason> {
+  static constexpr std::array<std::string_view, 5> names{"none", "duration", "stop_requested", "contact", "diverged"};
+};
 
 struct RunStatus {
   StopReason reason = StopReason::none;
@@ -170,6 +182,7 @@ struct SimData {
   std::vector<RotorVector> w_cmd_rad_s;  // with control_input, act() writes the mixer's output here
   std::vector<ControlInput> U;           // [N, N m, N m, N m]
   std::vector<Reference> reference;      // the set point being tracked; logged, not used by act()
+  std::vector<AttitudeCommand> commanded;  // what the controller asked its inner loops for; logged
 
   std::vector<ContactEvent> contacts;           // the last tick's events, every phase
   std::vector<ContactEvent> previous_contacts;  // the tick before's (a buffer act() reuses)

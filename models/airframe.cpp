@@ -1,48 +1,46 @@
 #include "quadsim/models/airframe.hpp"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
-#include "quadsim/models/config_error.hpp"
-
 namespace quadsim {
+
+void describe(Binder& b, MotorParams& m) {
+  b(m.w_max_rad_s, {"w_max_rad_s", "rad/s", kPositive, "rotor speed at full throttle"});
+  b(m.time_constant_s, {"time_constant_s", "s", kNonNegative, "first-order lag (0: ideal motor)"});
+  b(m.idle_throttle, {"idle_throttle", "-", {0.0, 1.0, false, true}, "below this throttle the motor cuts off"});
+}
+
+void describe(Binder& b, AirframeParams& a) {
+  b(a.mass_kg, {"mass_kg", "kg", kPositive, "m"});
+  b(a.arm_length_m, {"arm_length_m", "m", kPositive, "l, centre of mass to rotor axis"});
+  b(a.thrust_coeff_N_s2, {"thrust_coeff_N_s2", "N s^2", kPositive, "k: T_i = k w_i^2"});
+  b(a.drag_torque_coeff_Nm_s2, {"drag_torque_coeff_Nm_s2", "N m s^2", kNonNegative, "b: tau_i = b w_i^2"});
+  b(a.rotor_inertia_kg_m2, {"rotor_inertia_kg_m2", "kg m^2", kNonNegative, "I_m, one rotor about its axis"});
+  b(a.rotor_radius_m, {"rotor_radius_m", "m", kPositive, "R: the downwash, the ground effect"});
+  b(a.rotor_height_m, {"rotor_height_m", "m", kAny, "the rotor discs' centres above the centre of mass, along z_B"});
+  b(a.rotor_drag_coeff_kg, {"rotor_drag_coeff_kg", "N / (rad/s m/s)", kNonNegative,
+                            "k_d of the rotor drag (docs/model.md; 0: none)"});
+  b(a.inertia_kg_m2, {"inertia_kg_m2", "kg m^2", kPositive, "diag(Ixx, Iyy, Izz); each <= the sum of the other two"});
+  b(a.linear_drag_kg_s, {"linear_drag_kg_s", "kg/s", kNonNegative, "D_x, D_y, D_z, on the air-relative velocity"});
+  b(a.motor, {"motor", "", kAny, "the motors (all four alike)"});
+}
 
 AirframeParams luukkonen2011() { return AirframeParams{}; }
 
 namespace {
 
-enum class Bound { Positive, NonNegative, Finite };
-
-void require(double value, const char* field, Bound bound) {
-  const bool ok = std::isfinite(value) && (bound == Bound::Finite || (bound == Bound::Positive ? value > 0.0 : value >= 0.0));
-  if (ok) return;
-  std::ostringstream why;
-  if (!std::isfinite(value)) {
-    why << "must be finite";
-  } else {
-    why << (bound == Bound::Positive ? "must be > 0" : "must be >= 0");
-  }
-  why << " (got " << value << ")";
-  throw ConfigError(std::string("airframe.") + field, why.str());
-}
+constexpr std::array<std::string_view, 1> kPresetNames{"luukkonen2011"};
 
 }  // namespace
 
+std::span<const std::string_view> airframe_preset_names() { return kPresetNames; }
+
+AirframeParams airframe_preset(std::string_view) { return luukkonen2011(); }
+
 void validate(const AirframeParams& p) {
-  require(p.mass_kg, "mass_kg", Bound::Positive);
-  require(p.arm_length_m, "arm_length_m", Bound::Positive);
-  require(p.thrust_coeff_N_s2, "thrust_coeff_N_s2", Bound::Positive);
-  require(p.drag_torque_coeff_Nm_s2, "drag_torque_coeff_Nm_s2", Bound::NonNegative);
-  require(p.rotor_inertia_kg_m2, "rotor_inertia_kg_m2", Bound::NonNegative);
-  require(p.rotor_radius_m, "rotor_radius_m", Bound::Positive);
-  require(p.rotor_height_m, "rotor_height_m", Bound::Finite);
-  require(p.rotor_drag_coeff_kg, "rotor_drag_coeff_kg", Bound::NonNegative);
-  const char* inertia_names[3] = {"inertia_kg_m2.xx", "inertia_kg_m2.yy", "inertia_kg_m2.zz"};
-  const char* drag_names[3] = {"linear_drag_kg_s.x", "linear_drag_kg_s.y", "linear_drag_kg_s.z"};
-  for (int i = 0; i < 3; ++i) {
-    require(p.inertia_kg_m2[i], inertia_names[i], Bound::Positive);
-    require(p.linear_drag_kg_s[i], drag_names[i], Bound::NonNegative);
-  }
+  check_fields(p);
   // A rigid body's principal moments obey the triangle inequality (Ixx <= Iyy + Izz, ...).
   const Eigen::Vector3d& I = p.inertia_kg_m2;
   for (int i = 0; i < 3; ++i) {
@@ -50,16 +48,8 @@ void validate(const AirframeParams& p) {
       std::ostringstream why;
       why << "violates the triangle inequality of principal inertias (got " << I[i] << " > " << I[(i + 1) % 3] << " + "
           << I[(i + 2) % 3] << ")";
-      throw ConfigError(std::string("airframe.") + inertia_names[i], why.str());
+      throw ConfigError((FieldPath() / "inertia_kg_m2")[static_cast<std::size_t>(i)], why.str());
     }
-  }
-  require(p.motor.w_max_rad_s, "motor.w_max_rad_s", Bound::Positive);
-  require(p.motor.time_constant_s, "motor.time_constant_s", Bound::NonNegative);
-  require(p.motor.idle_throttle, "motor.idle_throttle", Bound::NonNegative);
-  if (p.motor.idle_throttle >= 1.0) {
-    std::ostringstream why;
-    why << "must be < 1 (got " << p.motor.idle_throttle << ")";
-    throw ConfigError("airframe.motor.idle_throttle", why.str());
   }
 }
 

@@ -4,7 +4,11 @@
 // SI units on every field.
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
+#include <string_view>
+
+#include "quadsim/fields/fields.hpp"
 
 namespace quadsim {
 
@@ -31,11 +35,19 @@ struct AirframeParams {
   MotorParams motor;
 };
 
+// The fields, their units and ranges (fields/fields.hpp).
+void describe(Binder& b, MotorParams& m);
+void describe(Binder& b, AirframeParams& a);
+
 // The default airframe: Luukkonen 2011, "Modelling and control of quadcopter".
 AirframeParams luukkonen2011();
 
-// Throws ConfigError (models/config_error.hpp) naming the first non-physical field and its value,
-// e.g. "airframe.mass_kg must be > 0 (got -1)".
+// The airframe presets by name ("luukkonen2011" first, the default), and the one named so.
+std::span<const std::string_view> airframe_preset_names();
+AirframeParams airframe_preset(std::string_view name);
+
+// Throws ConfigError (fields/config_error.hpp) naming the first non-physical field,
+// relative to the airframe, and its value, e.g. "mass_kg must be > 0 (got -1)".
 void validate(const AirframeParams& params);
 
 // Rotor i's hub (1..4) in the body frame: l along its arm (docs/conventions.md), at the

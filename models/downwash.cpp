@@ -2,9 +2,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
-
-#include "quadsim/models/config_error.hpp"
 
 namespace quadsim {
 
@@ -14,13 +11,6 @@ double smoothstep(double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
   return x * x * (3.0 - 2.0 * x);
-}
-
-void require_positive(double value, const char* field) {
-  if (std::isfinite(value) && value > 0.0) return;
-  std::ostringstream why;
-  why << "must be finite and > 0 (got " << value << ")";
-  throw ConfigError(std::string("world.downwash.") + field, why.str());
 }
 
 }  // namespace
@@ -40,10 +30,14 @@ Eigen::Vector3d wake_velocity_W(const DownwashParams& p, const WakeSource& src, 
   return (u_c_m_s * profile * taper * smoothstep(s_m / src.rotor_radius_m)) * src.axis_W;
 }
 
-void validate(const DownwashParams& p) {
-  require_positive(p.air_density_kg_m3, "air_density_kg_m3");
-  require_positive(p.range_m, "range_m");
-  require_positive(p.spreading_rate, "spreading_rate");
+void describe(Binder& b, DownwashParams& d) {
+  b(d.enabled, {"enabled", "-", kAny,
+                "each vehicle feels the others' rotor wakes (docs/engine.md, \"Downwash\"); no effect with one vehicle"});
+  b(d.air_density_kg_m3, {"air_density_kg_m3", "kg/m^3", kPositive, "rho"});
+  b(d.range_m, {"range_m", "m", kPositive, "the wake vanishes this far below its source"});
+  b(d.spreading_rate, {"spreading_rate", "-", kPositive, "growth of the wake's radius per metre below the source"});
 }
+
+void validate(const DownwashParams& p) { check_fields(p); }
 
 }  // namespace quadsim

@@ -19,6 +19,8 @@
 
 #include <Eigen/Core>
 
+#include "quadsim/fields/fields.hpp"
+
 namespace quadsim {
 
 struct DownwashParams {
@@ -43,7 +45,9 @@ struct WakeSource {
 // The wake's air velocity at p_W_m [m/s], world frame: along axis_W.
 Eigen::Vector3d wake_velocity_W(const DownwashParams& params, const WakeSource& source, const Eigen::Vector3d& p_W_m);
 
-// Throws ConfigError naming "world.downwash.<field>" for a non-physical value.
+void describe(Binder& b, DownwashParams& d);
+
+// Throws ConfigError naming the field (relative to the downwash) for a non-physical value.
 void validate(const DownwashParams& params);
 
 }  // namespace quadsim

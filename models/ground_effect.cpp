@@ -4,7 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "quadsim/models/config_error.hpp"
 
 namespace quadsim {
 
@@ -16,18 +15,21 @@ double ground_effect_ratio(const GroundEffectParams& p, double R_m, double z_m) 
   return 1.0 / (1.0 - near * near + far * far);
 }
 
-void validate(const GroundEffectParams& p) {
-  const auto fail = [](const char* field, const char* rule, double got) {
-    std::ostringstream why;
-    why << rule << " (got " << got << ")";
-    throw ConfigError(std::string("world.ground_effect.") + field, why.str());
-  };
+void describe(Binder& b, GroundEffectParams& g) {
+  b(g.enabled, {"enabled", "-", kAny,
+                "Cheeseman-Bennett ground effect per rotor, above the ground and the obstacles (the flat ground only on "
+                "the analytical backend)"});
   // Above z / R = 1/4 the ratio is finite; 0.3 keeps the cap at 3.3.
-  if (!(std::isfinite(p.min_height_ratio) && p.min_height_ratio >= 0.3)) {
-    fail("min_height_ratio", "must be >= 0.3", p.min_height_ratio);
-  }
-  if (!(std::isfinite(p.max_height_ratio) && p.max_height_ratio > p.min_height_ratio)) {
-    fail("max_height_ratio", "must be finite and above min_height_ratio", p.max_height_ratio);
+  b(g.min_height_ratio, {"min_height_ratio", "-", {0.3, kInf}, "z / R below which the ratio is held (a cap of 4/3 at 0.5)"});
+  b(g.max_height_ratio, {"max_height_ratio", "-", kPositive, "z / R from which there is no effect; > min_height_ratio"});
+}
+
+void validate(const GroundEffectParams& p) {
+  check_fields(p);
+  if (!(p.max_height_ratio > p.min_height_ratio)) {
+    std::ostringstream why;
+    why << "must be above min_height_ratio (got " << p.max_height_ratio << ")";
+    throw ConfigError(FieldPath() / "max_height_ratio", why.str());
   }
 }
 

@@ -8,6 +8,8 @@
 // where the surface is no longer looked for (1.0001 unshifted at the default 25):
 //   ratio(z) = 1 / (1 - (R / 4z)^2 + (R / 4 z_max)^2),  z in [z_min, z_max]; 1 beyond.
 
+#include "quadsim/fields/fields.hpp"
+
 namespace quadsim {
 
 struct GroundEffectParams {
@@ -20,7 +22,9 @@ struct GroundEffectParams {
 // it; no surface within max_height_ratio R: pass z_m = infinity.
 double ground_effect_ratio(const GroundEffectParams& params, double rotor_radius_m, double z_m);
 
-// Throws ConfigError naming "world.ground_effect.<field>" for a non-physical value.
+void describe(Binder& b, GroundEffectParams& g);
+
+// Throws ConfigError naming the field (relative to the ground effect) for a non-physical value.
 void validate(const GroundEffectParams& params);
 
 }  // namespace quadsim

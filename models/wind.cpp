@@ -6,7 +6,6 @@
 #include <sstream>
 #include <string>
 
-#include "quadsim/models/config_error.hpp"
 
 namespace quadsim {
 
@@ -56,48 +55,30 @@ void advance_second_order(Eigen::Vector2d& x, double T_s, double h, double n_a, 
   x.y() = a * (before.y() + h * before.x()) + l21 * n_a + l22 * n_b;
 }
 
-void fail(const std::string& field, const std::string& rule, double got) {
-  std::ostringstream why;
-  why << rule << " (got " << got << ")";
-  throw ConfigError("world.wind." + field, why.str());
-}
-
-void require_finite(double v, const std::string& field) {
-  if (!std::isfinite(v)) fail(field, "must be finite", v);
-}
-
-void require_positive(double v, const std::string& field) {
-  if (!(std::isfinite(v) && v > 0.0)) fail(field, "must be finite and > 0", v);
-}
-
 void validate_shear(const WindShear& s) {
-  require_positive(s.reference_height_m, "shear.reference_height_m");
-  if (s.law == ShearLaw::power && !(std::isfinite(s.exponent) && s.exponent >= 0.0 && s.exponent <= 1.0)) {
-    fail("shear.exponent", "must be in [0, 1]", s.exponent);
-  }
-  if (s.law == ShearLaw::log) {
-    require_positive(s.roughness_m, "shear.roughness_m");
-    if (s.roughness_m >= s.reference_height_m) fail("shear.roughness_m", "must be below reference_height_m", s.roughness_m);
-  }
-}
-
-void validate_gust(const DiscreteGust& g, const std::string& at) {
-  require_positive(g.speed_m_s, at + ".speed_m_s");
-  for (int i = 0; i < 3; ++i) {
-    require_finite(g.amplitude_W_m_s[i], at + ".amplitude_m_s");
-    require_positive(g.length_m[i], at + ".length_m");
-    require_finite(g.start_s[i], at + ".start_s");
+  check_fields(s);
+  if (s.law == ShearLaw::log && s.roughness_m >= s.reference_height_m) {
+    std::ostringstream why;
+    why << "must be below reference_height_m (got " << s.roughness_m << ")";
+    throw ConfigError(FieldPath() / "roughness_m", why.str());
   }
 }
 
 void validate_table(const std::vector<WindRow>& table) {
   for (std::size_t i = 0; i < table.size(); ++i) {
-    const std::string at = "table[" + std::to_string(i) + "]";
-    require_finite(table[i].t_s, at);
-    for (int k = 0; k < 3; ++k) require_finite(table[i].w_W_m_s[k], at);
-    if (i > 0 && !(table[i].t_s > table[i - 1].t_s)) {
-      fail(at, "must come after the row before (time not increasing)", table[i].t_s);
-    }
+    const FieldPath at = (FieldPath() / "table")[i];
+    if (!std::isfinite(table[i].t_s) || !table[i].w_W_m_s.allFinite()) throw ConfigError(at, "must be finite");
+    if (i > 0 && !(table[i].t_s > table[i - 1].t_s)) throw ConfigError(at, "must come after the row before: times increase");
+  }
+}
+
+// Each part's problem named below its key in the wind.
+template <class Check>
+void checked(const FieldPath& at, Check&& check) {
+  try {
+    check();
+  } catch (const ConfigError& e) {
+    throw e.prefixed(at);
   }
 }
 
@@ -234,14 +215,36 @@ Eigen::Vector3d sample_turbulence_W(const WindParams& p, DrydenState& state, con
   return turbulence_axes_W(c.steady_W) * uvw;
 }
 
+void describe(Binder& b, WindShear& s) {
+  b.tag(s.law, {"law", "-", kAny, "how the mean scales with the height above the ground"});
+  if (s.law == ShearLaw::none) return;
+  b(s.reference_height_m, {"reference_height_m", "m", kPositive, "z_ref, where the mean is given"});
+  if (s.law == ShearLaw::power) {
+    b(s.exponent, {"exponent", "-", {0.0, 1.0}, "alpha of w (z / z_ref)^alpha"});
+  } else {
+    b(s.roughness_m, {"roughness_m", "m", kPositive, "z0 of w ln(z / z0) / ln(z_ref / z0), below z_ref"});
+  }
+}
+
+void describe(Binder& b, DiscreteGust& g) {
+  b(g.amplitude_W_m_s, {"amplitude_m_s", "m/s", kAny, "A per world axis", Presence::required});
+  b(g.length_m, {"length_m", "m", kPositive, "d per axis, the distance to full amplitude", Presence::required});
+  b(g.start_s, {"start_s", "s", kAny, "when the gust begins, per axis"});
+  b(g.speed_m_s, {"speed_m_s", "m/s", kPositive, "the speed at which the gust passes the vehicle: x = speed (t - start)",
+                  Presence::required});
+}
+
+void describe(Binder& b, DrydenParams& d) {
+  b(d.w20_m_s, {"w20_m_s", "m/s", kNonNegative, "the wind speed at 20 ft, sigma_w = 0.1 W20"});
+  b(d.airspeed_floor_m_s, {"airspeed_floor_m_s", "m/s", kPositive, "the least airspeed the frozen-turbulence filters run at"});
+}
+
 void validate(const WindParams& p) {
-  for (int i = 0; i < 3; ++i) require_finite(p.mean_W_m_s[i], "mean_W_m_s");
-  validate_shear(p.shear);
+  if (!p.mean_W_m_s.allFinite()) throw ConfigError(FieldPath() / "mean_W_m_s", "must be finite");
+  checked(FieldPath() / "shear", [&] { validate_shear(p.shear); });
   validate_table(p.table);
-  for (std::size_t i = 0; i < p.gusts.size(); ++i) validate_gust(p.gusts[i], "gusts[" + std::to_string(i) + "]");
-  const DrydenParams& d = p.turbulence;
-  if (!(std::isfinite(d.w20_m_s) && d.w20_m_s >= 0.0)) fail("turbulence.w20_m_s", "must be finite and >= 0", d.w20_m_s);
-  require_positive(d.airspeed_floor_m_s, "turbulence.airspeed_floor_m_s");
+  for (std::size_t i = 0; i < p.gusts.size(); ++i) checked((FieldPath() / "gusts")[i], [&] { check_fields(p.gusts[i]); });
+  checked(FieldPath() / "turbulence", [&] { check_fields(p.turbulence); });
 }
 
 }  // namespace quadsim

@@ -15,12 +15,18 @@
 #include <array>
 #include <vector>
 
+#include "quadsim/fields/fields.hpp"
+
 namespace quadsim {
 
 enum class ShearLaw {
   none,   // the mean wind at every height
   power,  // w(z) = w_ref (z / z_ref)^alpha
   log,    // w(z) = w_ref ln(z / z0) / ln(z_ref / z0)
+};
+template <>
+struct EnumNames<ShearLaw> {
+  static constexpr std::array<std::string_view, 3> names{"none", "power", "log"};
 };
 
 struct WindShear {
@@ -47,6 +53,10 @@ struct WindRow {
 
 // W20, the wind speed at 20 ft, of MIL-F-8785C's low-altitude intensities (Fig. 11).
 enum class TurbulenceIntensity { light, moderate, severe };
+template <>
+struct EnumNames<TurbulenceIntensity> {
+  static constexpr std::array<std::string_view, 3> names{"light", "moderate", "severe"};
+};
 double w20_m_s(TurbulenceIntensity intensity);
 
 struct DrydenParams {
@@ -127,7 +137,13 @@ Eigen::Vector3d sample_turbulence_W(const WindParams& params, DrydenState& state
 Eigen::Vector3d dryden_time_scales_s(const WindParams& params, const Eigen::Vector3d& p_W_m,
                                      const Eigen::Vector3d& v_W_m_s, double t_s);
 
-// Throws ConfigError naming "world.wind.<field>" for a non-physical value.
+// The fields of the parts a scenario writes as they are (fields/fields.hpp); the shear's
+// keys follow its law.
+void describe(Binder& b, WindShear& s);
+void describe(Binder& b, DiscreteGust& g);
+void describe(Binder& b, DrydenParams& d);  // W20 and the airspeed floor: `enabled` is whether it is given
+
+// Throws ConfigError naming the field (relative to the wind) for a non-physical value.
 void validate(const WindParams& params);
 
 }  // namespace quadsim

@@ -14,7 +14,7 @@
 #include <map>
 #include <sstream>
 
-#include "quadsim/models/config_error.hpp"
+#include "quadsim/fields/config_error.hpp"
 #include "quadsim/scenario/config_files.hpp"
 #include "quadsim/scenario/env.hpp"
 #include "quadsim/scenario/video_recorder.hpp"

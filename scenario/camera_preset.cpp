@@ -29,7 +29,7 @@ Keys camera_keys(std::string_view rig) {
 
 std::optional<Eigen::Vector3d> optional_point(const Map& m, std::string_view key) {
   if (!m.has(key)) return std::nullopt;
-  return m.at(key).vector3();
+  return m.vector3(key, Eigen::Vector3d::Zero());
 }
 
 CameraRig read_rig(const Map& m, std::string_view rig) {

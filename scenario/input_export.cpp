@@ -19,15 +19,14 @@ fs::path table_path(const fs::path& file, bool scenario_format, const SimModel& 
   return file.parent_path() / (stem + vehicle_file_suffix(m, v) + ".csv");
 }
 
-// The scenario's overrides that make vehicle v's controller fly its table on ideal motors.
-void add_open_loop(std::vector<Override>& o, const SimModel& m, int v, const fs::path& table) {
-  const std::string at = m.vehicle_count() == 1 ? "" : "vehicles[" + std::to_string(v) + "].";
-  const std::string origin = "quadsim run --export-inputs";
-  o.push_back({at + "controller", "{type: open_loop, rotor_speeds_rad_s: {file: '" +
-                                      fs::absolute(table).lexically_normal().string() + "'}}",
-               origin});
-  o.push_back({at + "airframe.motor.time_constant_s", "0", origin});
-  o.push_back({at + "airframe.motor.idle_throttle", "0", origin});
+// Vehicle v flies its table on ideal motors. The spec is only written: its rows stay in
+// the table's file, which the replay reads.
+void fly_open_loop(VehicleSpec& v, const fs::path& table) {
+  const ControllerRegistry* registry = v.controller.registry;
+  v.controller = open_loop_controller(TimedTable{fs::absolute(table).lexically_normal(), {}});
+  v.controller.registry = registry;
+  v.airframe.params.motor.time_constant_s = 0.0;
+  v.airframe.params.motor.idle_throttle = 0.0;
 }
 
 }  // namespace
@@ -56,9 +55,10 @@ void InputExporter::finish() {
   for (const auto& t : tables_) t->finish();
   if (!scenario_format_) return;
   // An open-loop pilot tracks no reference: the file's expectations would judge a zero one.
-  std::vector<Override> open_loop{{"expectations", "[]", "quadsim run --export-inputs"}};
-  for (std::size_t v = 0; v < tables_.size(); ++v) add_open_loop(open_loop, *scenario_.model, static_cast<int>(v), tables_[v]->path());
-  const std::string yaml = resolved_scenario_yaml(scenario_, open_loop);
+  ScenarioSpec replay = *scenario_.spec;
+  replay.expectations.clear();
+  for (std::size_t v = 0; v < tables_.size(); ++v) fly_open_loop(replay.vehicles[v], tables_[v]->path());
+  const std::string yaml = scenario_yaml(replay);
   write_text_file(file_, "# Exported by quadsim run --export-inputs from " + scenario_.file.string() +
                              ": the rotor speeds its motors reached, replayed open loop on ideal motors.\n" + yaml);
 }

@@ -1,10 +1,7 @@
 #pragma once
-// The kinds a scenario names: who flies a vehicle, which signal and metric an expectation
-// judges, how a run ended, how a sweep varies a value, and what an environment's action holds. Their names (scenario/names.hpp) are the files' words.
+// The kinds a scenario names: which signal and metric an expectation judges, how a run ended, how a sweep varies a value, and what an environment's action holds. Their names (scenario/names.hpp) are the files' words.
 
 namespace quadsim {
-
-enum class ControllerKind { pd, fuzzy, open_loop };
 
 enum class TrackedSignal { x, y, z, phi, theta, psi };
 

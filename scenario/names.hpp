@@ -1,6 +1,6 @@
 #pragma once
-// One table of names per enum: what the files, the command line, telemetry and
-// summary.json call each enumerator. Every reader and writer goes through these.
+// The names of the scenario layer's enums (fields/fields.hpp EnumNames: each enum's table
+// sits beside it), and every table's check that it lists its enum in order.
 
 #include <array>
 #include <cstddef>
@@ -15,22 +15,6 @@
 
 namespace quadsim {
 
-// names[i] is the name of the enumerator with value i.
-template <class Enum>
-struct EnumNames;
-
-template <>
-struct EnumNames<Backend> {
-  static constexpr std::array<std::string_view, 2> names{"bullet", "analytical"};
-};
-template <>
-struct EnumNames<ControllerKind> {
-  static constexpr std::array<std::string_view, 3> names{"pd", "fuzzy", "open_loop"};
-};
-template <>
-struct EnumNames<MeasurementSource> {
-  static constexpr std::array<std::string_view, 2> names{"truth", "sensors"};
-};
 template <>
 struct EnumNames<TrackedSignal> {
   static constexpr std::array<std::string_view, 6> names{"x", "y", "z", "phi", "theta", "psi"};
@@ -39,26 +23,6 @@ template <>
 struct EnumNames<MetricKind> {
   static constexpr std::array<std::string_view, 6> names{"overshoot_percent",  "settling_time_s", "rise_time_s",
                                                          "steady_state_error", "rms_error",       "max_error"};
-};
-template <>
-struct EnumNames<TNorm> {
-  static constexpr std::array<std::string_view, 2> names{"product", "min"};
-};
-template <>
-struct EnumNames<ContactPhase> {
-  static constexpr std::array<std::string_view, 3> names{"begin", "persist", "end"};
-};
-template <>
-struct EnumNames<StopReason> {
-  static constexpr std::array<std::string_view, 5> names{"none", "duration", "stop_requested", "contact", "diverged"};
-};
-template <>
-struct EnumNames<ShearLaw> {
-  static constexpr std::array<std::string_view, 3> names{"none", "power", "log"};
-};
-template <>
-struct EnumNames<TurbulenceIntensity> {
-  static constexpr std::array<std::string_view, 3> names{"light", "moderate", "severe"};
 };
 template <>
 struct EnumNames<Outcome> {
@@ -79,28 +43,7 @@ struct EnumNames<ActionMode> {
   static constexpr std::array<std::string_view, 4> names{"rotor_speeds", "thrust_rates", "control", "pilot"};
 };
 
-template <class Enum>
-constexpr std::string_view name_of(Enum e) {
-  return EnumNames<Enum>::names[static_cast<std::size_t>(e)];
-}
-
-// The enumerator called `name`, if any.
-template <class Enum>
-constexpr std::optional<Enum> parse_name(std::string_view name) {
-  const auto& names = EnumNames<Enum>::names;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return static_cast<Enum>(i);
-  }
-  return std::nullopt;
-}
-
-// The enumerator called `name`, which must be one of the names.
-template <class Enum>
-constexpr Enum enum_named(std::string_view name) {
-  return *parse_name<Enum>(name);
-}
-
-static_assert(name_of(Backend::analytical) == "analytical" && name_of(ControllerKind::open_loop) == "open_loop" &&
+static_assert(name_of(Backend::analytical) == "analytical" &&
                   name_of(MeasurementSource::sensors) == "sensors" && name_of(TrackedSignal::psi) == "psi" &&
                   name_of(MetricKind::max_error) == "max_error" && name_of(TNorm::min) == "min" &&
                   name_of(ContactPhase::end) == "end" && name_of(StopReason::diverged) == "diverged" &&

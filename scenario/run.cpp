@@ -122,7 +122,7 @@ RunReport run_scenario(const Scenario& s, const RunRequest& request) {
     const auto i = static_cast<std::size_t>(v);
     const std::span<const LogRow> trace = w.trace.rows(v);
     r.vehicles.push_back({m.config.vehicles[i].name, vehicle_file_suffix(m, v), telemetry_file_name(m, v),
-                          s.pilots[i].controller.kind,
+                          s.pilots[i].controller,
                           m.vehicles[i].radius_m,
                           w.metrics.results(v), std::vector<LogRow>(trace.begin(), trace.end())});
   }

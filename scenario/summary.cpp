@@ -66,7 +66,7 @@ Json vehicles(const RunReport& r) {
     const VehicleReport& vehicle = r.vehicles[v];
     out.push_back({{"name", vehicle.name},
                    {"telemetry", vehicle.telemetry_file},
-                   {"controller", name_of(vehicle.controller)},
+                   {"controller", vehicle.controller},
                    {"vehicle_radius_m", vehicle.radius_m},
                    {"collisions", contacts(r.contacts, static_cast<int>(v))},
                    {"metrics", metrics(vehicle.metrics)}});
@@ -85,7 +85,7 @@ Json summary(const RunReport& r) {
             {"stop_reason", name_of(r.status.reason)},
             {"stop_detail", r.status.detail},
             {"backend", name_of(r.backend)}};
-  if (only) j["controller"] = name_of(only->controller);
+  if (only) j["controller"] = only->controller;
   j["seed"] = r.seed;
   j["duration_s"] = r.duration_s;
   j["sim_time_s"] = r.sim_time_s;

@@ -42,14 +42,22 @@ double draw_number(const Variable& var, std::uint64_t stream_seed) {
 }
 
 // The drawn number applied to the base value(s): a number, or a list for a list key.
-std::string numeric_value(const Variable& var, std::size_t base, double x) {
-  if (var.mode == VaryMode::set) return number_text(x);
+FieldValue numeric_value(const Variable& var, std::size_t base, double x) {
+  if (var.mode == VaryMode::set) return x;
   const std::vector<double>& b = var.base_values[base];
-  const auto apply = [&](double v) { return number_text(var.mode == VaryMode::scale ? v * x : v + x); };
-  if (b.size() == 1) return apply(b.front());
-  std::string list = "[";
-  for (std::size_t i = 0; i < b.size(); ++i) list += (i == 0 ? "" : ", ") + apply(b[i]);
-  return list + "]";
+  std::vector<double> out;
+  for (double v : b) out.push_back(var.mode == VaryMode::scale ? v * x : v + x);
+  if (out.size() == 1) return out.front();
+  return out;
+}
+
+// As samples.csv and messages show it.
+std::string value_text(const FieldValue& v) {
+  if (const auto* x = std::get_if<double>(&v)) return number_text(*x);
+  const std::vector<double>& list = std::get<std::vector<double>>(v);
+  std::string text = "[";
+  for (std::size_t i = 0; i < list.size(); ++i) text += (i == 0 ? "" : ", ") + number_text(list[i]);
+  return text + "]";
 }
 
 std::size_t choose(const Variable& var, std::uint64_t stream_seed) {
@@ -87,11 +95,13 @@ SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k) {
     const std::uint64_t stream = splitmix64(d.seed, 1 + j);
     std::string value;
     double number = kNaN;
+    FieldValue set;
     switch (var.distribution) {
       case Distribution::normal:
       case Distribution::uniform:
         number = draw_number(var, stream);
-        value = numeric_value(var, d.base, number);
+        set = numeric_value(var, d.base, number);
+        value = value_text(set);
         break;
       case Distribution::choice:
         value = var.values[choose(var, stream)];
@@ -103,27 +113,35 @@ SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k) {
         value = var.values[grid_index[j]];
         break;
     }
-    d.overrides.push_back({var.key_path, value,
-                           var.origin + ": sample " + std::to_string(k) + " sets " + var.key_path + " = " + value});
     d.values.push_back(std::move(value));
     d.numbers.push_back(number);
+    d.set.push_back(std::move(set));
   }
-  d.overrides.push_back({"seed", std::to_string(d.seed), spec.file.string() + ": sample " + std::to_string(k) + "'s seed"});
   return d;
 }
 
-Scenario sample_scenario(const SweepSpec& spec, const SampleDraw& draw) {
+ScenarioSpec sample_spec(const SweepSpec& spec, const SampleDraw& draw) {
   const Scenario& base = spec.bases[draw.base].scenario;
-  LoadOptions options{base.overrides, base.root_key};
-  options.overrides.insert(options.overrides.end(), draw.overrides.begin(), draw.overrides.end());
-  Scenario s = parse_scenario(base.source_yaml, base.file, options);
+  ScenarioSpec s = *base.spec;
+  for (std::size_t j = 0; j < spec.vary.size(); ++j) {
+    const Variable& var = spec.vary[j];
+    const std::string origin = var.origin + ": sample " + std::to_string(draw.index) + " sets " + var.key_path + " = " +
+                               draw.values[j];
+    if (var.numeric()) {
+      set_value(s, var.key_path, draw.set[j], origin);
+    } else {
+      apply_override(s, {var.key_path, draw.values[j], origin});
+    }
+  }
+  s.seed = draw.seed;
   s.name = base.name + "_" + std::to_string(draw.index);
   return s;
 }
 
+Scenario sample_scenario(const SweepSpec& spec, const SampleDraw& draw) { return compile(sample_spec(spec, draw)); }
+
 std::string sample_scenario_yaml(const SweepSpec& spec, std::uint64_t k) {
-  const SampleDraw draw = draw_sample(spec, k);
-  return resolved_scenario_yaml(spec.bases[draw.base].scenario, draw.overrides);
+  return scenario_yaml(sample_spec(spec, draw_sample(spec, k)));
 }
 
 namespace {

@@ -38,7 +38,8 @@ struct Variable {
 // A scenario every sample starts from: a file, or the spec's inline `scenario:`.
 struct SweepBase {
   std::string label;  // the file as written in the spec, or "inline"
-  Scenario scenario;  // loaded with the spec's `set:` applied
+  Scenario scenario;  // loaded with the spec's `set:` applied; each sample edits a copy of its spec
+  std::string text;   // its YAML as read (the spec's own for an inline one), for the fingerprint
 };
 
 // What samples.csv and the summary hold per sample, the same for every sample: the
@@ -60,8 +61,8 @@ struct SweepSpec {
   std::uint64_t seed = 1;
   std::optional<double> min_pass_rate;  // the Wilson lower bound must reach it, else exit 1
   SweepColumns columns;
-  // 16 hex digits of FNV-1a over the spec's text, the sample count and every base scenario's
-  // text and overrides: shards of one sweep have the same one.
+  // 16 hex digits of FNV-1a over the spec's text, the sample count and every base
+  // scenario's text: shards of one sweep have the same one.
   std::string fingerprint;
 
   // The grid's points: every combination of the grid variables' values (the last fastest
@@ -92,13 +93,18 @@ struct SampleDraw {
   std::uint64_t index = 0;
   std::size_t base = 0;              // into SweepSpec::bases
   std::uint64_t seed = 0;
-  std::vector<std::string> values;   // per variable, the value given to its key (YAML)
+  std::vector<std::string> values;   // per variable, the value given to its key, as samples.csv shows it
   std::vector<double> numbers;       // per variable, the number drawn (before scale or offset), or NaN
-  std::vector<Override> overrides;   // the values and the seed, as scenario overrides
+  std::vector<FieldValue> set;       // per variable, a drawn number's value (scale and offset applied)
 };
 SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k);
 
-// Sample k as a scenario (validated). Throws ScenarioError.
+// Sample k as a spec: a copy of its base's with the drawn values set (numbers as typed
+// values, a choice's value read like --set's) and its seed, each named in messages by its
+// variable's position. Throws ScenarioError for a value of the wrong kind.
+ScenarioSpec sample_spec(const SweepSpec& spec, const SampleDraw& draw);
+
+// Sample k as a scenario (compiled). Throws ScenarioError.
 Scenario sample_scenario(const SweepSpec& spec, const SampleDraw& draw);
 
 // Sample k as a scenario file that `quadsim run` flies exactly as the sweep did: the base

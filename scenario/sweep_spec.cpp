@@ -116,13 +116,10 @@ std::vector<SweepBase> read_bases(const Map& m, const std::vector<Override>& set
   }
   std::vector<SweepBase> bases;
   const auto load = [&](const Value& v) {
-    if (v.is_map()) {
-      bases.push_back({"inline", parse_scenario(Document::read(m.value().document().file(), "sweep spec"),
-                                                m.value().document().file(), {set, "scenario"})});
-      return;
-    }
-    const std::string label = v.text();
-    bases.push_back({label, load_scenario(v.existing_file(), {set, ""})});
+    const std::filesystem::path file = v.is_map() ? m.value().document().file() : v.existing_file();
+    const std::string text = Document::read(file, v.is_map() ? "sweep spec" : "scenario file");
+    const std::string root_key = v.is_map() ? "scenario" : "";
+    bases.push_back({v.is_map() ? "inline" : v.text(), parse_scenario(text, file, {set, root_key}), text});
   };
   if (m.has("scenario")) {
     load(m.at("scenario"));
@@ -167,11 +164,7 @@ std::string fingerprint(const std::string& spec_text, const SweepSpec& spec) {
   std::uint64_t h = 0xcbf29ce484222325ull;
   fnv1a(h, spec_text);
   fnv1a(h, std::to_string(spec.samples));
-  for (const SweepBase& b : spec.bases) {
-    fnv1a(h, b.scenario.source_yaml);
-    fnv1a(h, b.scenario.root_key);
-    for (const Override& o : b.scenario.overrides) fnv1a(h, o.key_path + "=" + o.yaml);
-  }
+  for (const SweepBase& b : spec.bases) fnv1a(h, b.text);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;
@@ -211,7 +204,6 @@ SweepSpec load_sweep(const std::filesystem::path& file, const SweepLoadOptions& 
     m.at("samples").fail("the sweep has " + std::to_string(spec.sample_count()) + " samples (bases x grid points x " +
                          "'samples'); at most " + std::to_string(kMaxSweepSamples) + " can run, their results kept");
   }
-  doc.check_overrides_used();
   spec.columns = sweep_columns(spec.bases);
   spec.fingerprint = fingerprint(text, spec);
   if (!options.validate_samples) return spec;

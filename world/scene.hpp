@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "quadsim/fields/fields.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {
@@ -35,6 +36,12 @@ struct MeshShape {
   double scale = 1.0;  // multiplies the file's coordinates, e.g. 0.001 for millimetres [-]
 };
 using ObstacleShape = std::variant<BoxShape, SphereShape, CylinderShape, CapsuleShape, MeshShape>;
+template <>
+struct VariantNames<ObstacleShape> {
+  static constexpr std::string_view tag = "shape";
+  static constexpr std::string_view doc = "centred on the obstacle frame O";
+  static constexpr std::array<std::string_view, 5> names{"box", "sphere", "cylinder", "capsule", "mesh"};
+};
 
 // Contact materials: Bullet combines the two bodies' values as a product.
 struct Material {
@@ -78,5 +85,15 @@ struct VehicleDesc {
 };
 
 inline constexpr const char* kGroundName = "ground";
+
+// The fields, their units and ranges (fields/fields.hpp).
+void describe(Binder& b, BoxShape& s);
+void describe(Binder& b, SphereShape& s);
+void describe(Binder& b, CylinderShape& s);
+void describe(Binder& b, CapsuleShape& s);
+void describe(Binder& b, MeshShape& s);
+void describe(Binder& b, Material& m);
+void describe(Binder& b, GroundDesc& g);
+void describe(Binder& b, VehicleDesc& v);
 
 }  // namespace quadsim

@@ -2,9 +2,13 @@
 // quadsim's whole public API, for `#include <quadsim/quadsim.hpp>` (docs/api.md). The
 // layers, bottom to top; each header can also be included alone.
 
+// fields: the field vocabulary every parameter struct describes itself with; ConfigError.
+#include "quadsim/fields/config_error.hpp"
+#include "quadsim/fields/field_path.hpp"
+#include "quadsim/fields/fields.hpp"
+
 // models: airframe, mixer, motor, force model, the analytical models (Eigen only).
 #include "quadsim/models/airframe.hpp"
-#include "quadsim/models/config_error.hpp"
 #include "quadsim/models/euler_lagrange.hpp"
 #include "quadsim/models/force_model.hpp"
 #include "quadsim/models/hover_linear.hpp"
@@ -55,6 +59,7 @@
 // scenario: scenario files, running them, expectations, outputs.
 #include "quadsim/scenario/comparison.hpp"
 #include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/controller_registry.hpp"
 #include "quadsim/scenario/error.hpp"
 #include "quadsim/scenario/expectations.hpp"
 #include "quadsim/scenario/kinds.hpp"
@@ -63,6 +68,7 @@
 #include "quadsim/scenario/run.hpp"
 #include "quadsim/scenario/scenario.hpp"
 #include "quadsim/scenario/shard.hpp"
+#include "quadsim/scenario/spec.hpp"
 #include "quadsim/scenario/suite.hpp"
 #include "quadsim/scenario/sweep.hpp"
 #include "quadsim/scenario/telemetry.hpp"

@@ -17,19 +17,20 @@ check() {  # LAYER ALLOWED_REGEX: every "quadsim/..." include of LAYER's files m
   done < <(grep -Hn '#include "quadsim/' "$layer"/*.?pp "$layer"/detail/*.?pp 2>/dev/null |
            grep -Ev "#include \"quadsim/($allowed)")
 }
-check models 'models/'
-check controllers 'models/|controllers/'
-check world 'world/'
-check engine 'models/|world/|engine/|controllers/interface\.hpp'
-check render 'models/|world/|render/'
-check scenario 'models/|controllers/|world/|engine/|render/|scenario/'
-check python 'models/|controllers/|world/|engine/|render/|scenario/'
+check fields 'fields/'
+check models 'fields/|models/'
+check controllers 'fields/|models/|controllers/'
+check world 'fields/|world/'
+check engine 'fields/|models/|world/|engine/|controllers/interface\.hpp'
+check render 'fields/|models/|world/|render/'
+check scenario 'fields/|models/|controllers/|world/|engine/|render/|scenario/'
+check python 'fields/|models/|controllers/|world/|engine/|render/|scenario/'
 only_in() {  # PATTERN ALLOWED_FILES_REGEX: the pattern is included only by those files
   local pattern=$1 allowed=$2
   while IFS= read -r file; do
     echo "$file includes $pattern" >&2
     bad=1
-  done < <(grep -l "#include <$pattern" models/* controllers/* world/* engine/*.?pp engine/detail/* render/*.?pp render/detail/* \
+  done < <(grep -l "#include <$pattern" fields/* models/* controllers/* world/* engine/*.?pp engine/detail/* render/*.?pp render/detail/* \
              scenario/*.?pp scenario/detail/* apps/*.?pp 2>/dev/null | grep -Ev "^($allowed)$")
 }
 only_in 'bt\|LinearMath\|BulletCollision' 'engine/[a-z_]+\.cpp|engine/detail/[a-z_]+\.hpp'

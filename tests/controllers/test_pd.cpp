@@ -165,8 +165,8 @@ TEST(Pd, DerivativeActsOnTheError) {
 void expect_poles(const Eigen::Matrix2d& A_cl, const LoopDesign& p) {
   Eigen::Vector2cd ev = Eigen::EigenSolver<Eigen::Matrix2d>(A_cl).eigenvalues();
   if (ev[0].real() < ev[1].real()) std::swap(ev[0], ev[1]);
-  EXPECT_NEAR(ev[0].real(), -p.slow_rad_s, 1e-9);
-  EXPECT_NEAR(ev[1].real(), -p.fast_rad_s, 1e-9);
+  EXPECT_NEAR(ev[0].real(), -p.slow_rad_s(), 1e-9);
+  EXPECT_NEAR(ev[1].real(), -p.fast_rad_s(), 1e-9);
   EXPECT_NEAR(ev[0].imag(), 0.0, 1e-9);
 }
 
@@ -182,14 +182,14 @@ TEST(Pd, PolePlacementOnTheHoverLinearModel) {
     A.row(1) -= lin.B(i + 1, input) * Eigen::RowVector2d(k.kp, k.kd);
     return A;
   };
-  expect_poles(loop(0, 1, c.phi), d.phi);
-  expect_poles(loop(2, 2, c.theta), d.theta);
-  expect_poles(loop(4, 3, c.psi), d.psi);
-  expect_poles(loop(10, 0, c.z), d.z);
+  expect_poles(loop(0, 1, c.phi), d.loops.phi);
+  expect_poles(loop(2, 2, c.theta), d.loops.theta);
+  expect_poles(loop(4, 3, c.psi), d.loops.psi);
+  expect_poles(loop(10, 0, c.z), d.loops.z);
   // Position, inner loop ideal (theta = theta_d = u_x): x'' = g u_x - (D/m) x'.
   Eigen::Matrix2d Ax = lin.A.block<2, 2>(6, 6);
   Ax.row(1) -= lin.A(7, 2) * Eigen::RowVector2d(c.x.kp, c.x.kd);
-  expect_poles(Ax, d.x);
+  expect_poles(Ax, d.loops.x);
 }
 
 TEST(Pd, Eq42IsTheExpandedCascade) {

@@ -53,7 +53,7 @@ TEST(References, WaypointsDwellThenTravel) {
 }
 
 TEST(References, HelixAndCircle) {
-  HelixReference h = circle({1, 2, 3}, 2.0, 0.5, 1.0);
+  HelixReference h{{1, 2, 3}, 2.0, 0.5, 0.0, 0.0, 1.0, 0.0};  // a circle: no climb
   EXPECT_EQ(reference_at(h, 0.0).p_W, Eigen::Vector3d(3, 2, 3));  // held at the start point
   const double a = 0.5 * 3.0;
   EXPECT_TRUE(reference_at(h, 4.0).p_W.isApprox(Eigen::Vector3d(1 + 2 * std::cos(a), 2 + 2 * std::sin(a), 3)));

@@ -137,11 +137,12 @@ TEST(NormalRng, IsStandardNormalAndReproducible) {
 
 // A PD-like stand-in for the real controllers: altitude and attitude hold.
 ControllerFn hold_controller(const AirframeParams& a) {
-  return [a](const Reference& r, const FlightMeasurement& m, double) {
+  return [a](const ControllerInput& in) {
+    const FlightMeasurement& m = in.measurement;
     const double g = 9.81;
-    const double thrust_N = a.mass_kg * (g + 4.0 * (r.p_W.z() - m.p_W.z()) - 3.0 * m.v_W.z());
+    const double thrust_N = a.mass_kg * (g + 4.0 * (in.reference.p_W.z() - m.p_W.z()) - 3.0 * m.v_W.z());
     const Eigen::Vector3d tau_Nm = -a.inertia_kg_m2.cwiseProduct(36.0 * m.eta + 12.0 * m.w_B);
-    return ControlInput(thrust_N, tau_Nm.x(), tau_Nm.y(), tau_Nm.z());
+    return ControllerOutput{.U = ControlInput(thrust_N, tau_Nm.x(), tau_Nm.y(), tau_Nm.z())};
   };
 }
 

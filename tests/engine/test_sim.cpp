@@ -6,7 +6,7 @@
 #include <atomic>
 
 #include "engine_test_util.hpp"
-#include "quadsim/models/config_error.hpp"
+#include "quadsim/fields/config_error.hpp"
 
 namespace quadsim {
 namespace {
@@ -38,7 +38,7 @@ std::string field_of(const SimConfig& c) {
   try {
     make_model(c);
   } catch (const ConfigError& e) {
-    return e.field();
+    return e.field().str();
   }
   return "";
 }
@@ -78,7 +78,7 @@ TEST(SimModelErrors, GroundMustCoverTheDivergenceLimit) {
   try {
     make_model(c);
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.fields(), (std::vector<std::string>{"world.ground.half_size_m", "limits.max_position_m"}));
+    EXPECT_EQ(e.fields(), (std::vector<FieldPath>{FieldPath::parse("world.ground.half_size_m"), FieldPath::parse("limits.max_position_m")}));
   }
   c.limits.max_position_m = 100.0;
   EXPECT_EQ(error_of(c), "");
@@ -135,11 +135,11 @@ TEST(SimLoop, ControllerRunsAtTheControlRateAndLogIsDecimated) {
   InputSource input = ClosedLoop{[](double) {
                                    return Reference{.p_W = {0.0, 0.0, 2.0}};
                                  },
-                                 [&](const Reference&, const FlightMeasurement& m, double dt_s) {
+                                 [&](const ControllerInput& in) {
                                    ++calls;
-                                   seen_dt_s = dt_s;
-                                   EXPECT_NEAR(m.p_W.z(), 2.0, 1e-6);
-                                   return ControlInput(hover_N, 0.0, 0.0, 0.0);
+                                   seen_dt_s = in.dt_s;
+                                   EXPECT_NEAR(in.measurement.p_W.z(), 2.0, 1e-6);
+                                   return ControllerOutput{.U = ControlInput(hover_N, 0.0, 0.0, 0.0)};
                                  }};
   const auto r = test::run_for(c, input, 1.0, /*log_every=*/10);
   EXPECT_EQ(calls, 250);

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "engine_test_util.hpp"
-#include "quadsim/models/config_error.hpp"
+#include "quadsim/fields/config_error.hpp"
 #include "quadsim/models/newton_euler.hpp"
 
 namespace quadsim {
@@ -28,7 +28,7 @@ TEST(Tick, WritingUBetweenSenseAndActIsTheClosedLoopWithoutCallbacks) {
   InputSource loop = ClosedLoop{[](double) {
                                   return Reference{.p_W = {0.0, 0.0, 2.0}};
                                 },
-                                [&](const Reference&, const FlightMeasurement& m, double) { return law(m); }};
+                                [&](const ControllerInput& in) { return ControllerOutput{.U = law(in.measurement)}; }};
   const auto with_callbacks = test::run_for(c, loop, 0.5);
 
   const SimModel m = make_model(c);

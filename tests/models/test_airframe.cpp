@@ -1,4 +1,5 @@
-// Validation of AirframeParams: one test per rejected value, asserting the message.
+// Validation of AirframeParams: one test per rejected value, asserting the message (the
+// field named relative to the airframe: whoever checks a vehicle prefixes where it sits).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,21 +29,21 @@ TEST(AirframeValidation, DefaultPresetIsValidAndHoversAt620) {
 TEST(AirframeValidation, RejectsNonPositiveMass) {
   AirframeParams p;
   p.mass_kg = 0.0;
-  EXPECT_EQ(validation_error(p), "airframe.mass_kg must be > 0 (got 0)");
+  EXPECT_EQ(validation_error(p), "mass_kg must be > 0 (got 0)");
   p.mass_kg = -1.0;
-  EXPECT_EQ(validation_error(p), "airframe.mass_kg must be > 0 (got -1)");
+  EXPECT_EQ(validation_error(p), "mass_kg must be > 0 (got -1)");
 }
 
 TEST(AirframeValidation, RejectsNonPositiveArmLength) {
   AirframeParams p;
   p.arm_length_m = 0.0;
-  EXPECT_EQ(validation_error(p), "airframe.arm_length_m must be > 0 (got 0)");
+  EXPECT_EQ(validation_error(p), "arm_length_m must be > 0 (got 0)");
 }
 
 TEST(AirframeValidation, RejectsNonPositiveThrustCoefficient) {
   AirframeParams p;
   p.thrust_coeff_N_s2 = -2e-6;
-  EXPECT_EQ(validation_error(p), "airframe.thrust_coeff_N_s2 must be > 0 (got -2e-06)");
+  EXPECT_EQ(validation_error(p), "thrust_coeff_N_s2 must be > 0 (got -2e-06)");
 }
 
 TEST(AirframeValidation, RejectsNegativeDragTorqueCoefficientButAcceptsZero) {
@@ -50,19 +51,19 @@ TEST(AirframeValidation, RejectsNegativeDragTorqueCoefficientButAcceptsZero) {
   p.drag_torque_coeff_Nm_s2 = 0.0;
   EXPECT_EQ(validation_error(p), "");
   p.drag_torque_coeff_Nm_s2 = -1e-7;
-  EXPECT_EQ(validation_error(p), "airframe.drag_torque_coeff_Nm_s2 must be >= 0 (got -1e-07)");
+  EXPECT_EQ(validation_error(p), "drag_torque_coeff_Nm_s2 must be >= 0 (got -1e-07)");
 }
 
 TEST(AirframeValidation, RejectsNegativeRotorInertia) {
   AirframeParams p;
   p.rotor_inertia_kg_m2 = -1e-5;
-  EXPECT_EQ(validation_error(p), "airframe.rotor_inertia_kg_m2 must be >= 0 (got -1e-05)");
+  EXPECT_EQ(validation_error(p), "rotor_inertia_kg_m2 must be >= 0 (got -1e-05)");
 }
 
 TEST(AirframeValidation, RejectsNonPositiveInertiaPerAxis) {
-  const char* expected[3] = {"airframe.inertia_kg_m2.xx must be > 0 (got 0)",
-                             "airframe.inertia_kg_m2.yy must be > 0 (got 0)",
-                             "airframe.inertia_kg_m2.zz must be > 0 (got 0)"};
+  const char* expected[3] = {"inertia_kg_m2[0] must be > 0 (got 0)",
+                             "inertia_kg_m2[1] must be > 0 (got 0)",
+                             "inertia_kg_m2[2] must be > 0 (got 0)"};
   for (int i = 0; i < 3; ++i) {
     AirframeParams p;
     p.inertia_kg_m2[i] = 0.0;
@@ -74,43 +75,43 @@ TEST(AirframeValidation, RejectsInertiaViolatingTriangleInequality) {
   AirframeParams p;
   p.inertia_kg_m2.z() = 1e-2;  // > Ixx + Iyy = 9.712e-3
   EXPECT_EQ(validation_error(p),
-            "airframe.inertia_kg_m2.zz violates the triangle inequality of principal inertias (got 0.01 > "
+            "inertia_kg_m2[2] violates the triangle inequality of principal inertias (got 0.01 > "
             "0.004856 + 0.004856)");
 }
 
 TEST(AirframeValidation, RejectsNegativeLinearDrag) {
   AirframeParams p;
   p.linear_drag_kg_s.y() = -0.1;
-  EXPECT_EQ(validation_error(p), "airframe.linear_drag_kg_s.y must be >= 0 (got -0.1)");
+  EXPECT_EQ(validation_error(p), "linear_drag_kg_s[1] must be >= 0 (got -0.1)");
 }
 
 TEST(AirframeValidation, RejectsNegativeMotorTimeConstant) {
   AirframeParams p;
   p.motor.time_constant_s = -0.01;
-  EXPECT_EQ(validation_error(p), "airframe.motor.time_constant_s must be >= 0 (got -0.01)");
+  EXPECT_EQ(validation_error(p), "motor.time_constant_s must be >= 0 (got -0.01)");
 }
 
 TEST(AirframeValidation, RejectsNonPositiveMaxRotorSpeed) {
   AirframeParams p;
   p.motor.w_max_rad_s = 0.0;
-  EXPECT_EQ(validation_error(p), "airframe.motor.w_max_rad_s must be > 0 (got 0)");
+  EXPECT_EQ(validation_error(p), "motor.w_max_rad_s must be > 0 (got 0)");
 }
 
 TEST(AirframeValidation, RejectsIdleThrottleOutsideUnitInterval) {
   AirframeParams p;
   p.motor.idle_throttle = 1.0;
-  EXPECT_EQ(validation_error(p), "airframe.motor.idle_throttle must be < 1 (got 1)");
+  EXPECT_EQ(validation_error(p), "motor.idle_throttle must be in [0, 1) (got 1)");
   p.motor.idle_throttle = -0.1;
-  EXPECT_EQ(validation_error(p), "airframe.motor.idle_throttle must be >= 0 (got -0.1)");
+  EXPECT_EQ(validation_error(p), "motor.idle_throttle must be in [0, 1) (got -0.1)");
 }
 
 TEST(AirframeValidation, RejectsNonFiniteValues) {
   AirframeParams p;
   p.mass_kg = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(validation_error(p), "airframe.mass_kg must be finite (got nan)");
+  EXPECT_EQ(validation_error(p), "mass_kg must be > 0 (got nan)");
   p = AirframeParams{};
   p.inertia_kg_m2.x() = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(validation_error(p), "airframe.inertia_kg_m2.xx must be finite (got inf)");
+  EXPECT_EQ(validation_error(p), "inertia_kg_m2[0] must be > 0 (got inf)");
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "quadsim/models/config_error.hpp"
+#include "quadsim/fields/config_error.hpp"
 #include "quadsim/models/downwash.hpp"
 
 namespace quadsim {
@@ -109,7 +109,7 @@ TEST(Downwash, RejectsNonPhysicalParameters) {
     validate(p);
     FAIL() << "accepted";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "world.downwash.range_m must be finite and > 0 (got 0)");
+    EXPECT_STREQ(e.what(), "range_m must be > 0 (got 0)");
   }
 }
 

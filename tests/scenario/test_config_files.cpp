@@ -2,6 +2,7 @@
 // rule tables, references and camera presets, and their errors at file:line:column.
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <filesystem>
 
 #include "quadsim/scenario/config_files.hpp"
@@ -52,15 +53,26 @@ TEST(FuzzyConfigFile, UnknownKeysAndBadValuesAreAtTheirLine) {
   const TempFile f("fuzzy.yaml", "t_norm: max\nchannels: {}\n");
   EXPECT_EQ(error_of([&] { load_fuzzy_config(f.path, luukkonen2011(), 9.81); }),
             f.path.string() + ":1:9: 't_norm' must be one of 'product', 'min', got 'max'; did you mean 'min'?");
-  const TempFile g("fuzzy2.yaml", "channels:\n  x: {rules: x.csv, error: {scale: -1}}\n");
+  // The shipped config with one scale out of range (its tables named from the asset root).
+  std::string shipped = test::read_file(asset_path("rules/fuzzy.yaml"));
+  for (std::size_t at = shipped.find("rules: "); at != std::string::npos; at = shipped.find("rules: ", at + 1)) {
+    shipped.insert(at + 7, "rules/");
+  }
+  shipped.replace(shipped.find("error: {scale: 5.276}"), 21, "error: {scale: -1}");
+  const TempFile g("fuzzy2.yaml", shipped);
+  const std::size_t line = static_cast<std::size_t>(std::count(shipped.begin(), shipped.begin() + static_cast<long>(shipped.find("scale: -1")), '\n')) + 1;
   EXPECT_EQ(error_of([&] { load_fuzzy_config(g.path, luukkonen2011(), 9.81); }),
-            g.path.string() + ":2:36: 'channels.x.error.scale' must be > 0 (got -1)");
+            g.path.string() + ":" + std::to_string(line) + ":20: 'channels.x.error.scale' must be > 0 (got -1)");
 }
 
 TEST(PdDesignFile, ErrorsNameTheFileAndTheKey) {
   EXPECT_EQ(error_of([] { load_pd_design(kRules / "missing.yaml"); }),
             (kRules / "missing.yaml").string() + ": PD design not found");
-  const TempFile f("pd.yaml", "loops:\n  x: {poles_rad_s: [3, 1.2], derivative_filter_rad_s: 30}\n");
+  std::string loops = "loops:\n  x: {poles_rad_s: [3, 1.2], derivative_filter_rad_s: 30}\n";
+  for (const char* axis : {"y", "z", "phi", "theta", "psi"}) {
+    loops += std::string("  ") + axis + ": {poles_rad_s: [1, 2], derivative_filter_rad_s: 30}\n";
+  }
+  const TempFile f("pd.yaml", loops);
   EXPECT_EQ(error_of([&] { load_pd_design(f.path); }),
             f.path.string() + ":2:20: 'loops.x.poles_rad_s' must be [slow, fast] with slow <= fast");
   const TempFile g("pd2.yaml", "loops: {}\nlimts: {}\n");

@@ -23,9 +23,10 @@ TEST(Loader, ReadsAShippedScenario) {
   EXPECT_EQ(pole.p_W_m, Eigen::Vector3d(1.5, 0.3, 1.5));
   ASSERT_EQ(s.pilots.size(), 1u);
   const Pilot& pilot = s.pilots[0];
-  EXPECT_EQ(pilot.controller.kind, ControllerKind::pd);
-  EXPECT_EQ(pilot.controller.config_file, asset_path("rules/pd.yaml"));
-  ASSERT_TRUE(std::holds_alternative<std::shared_ptr<const PdConfig>>(pilot.controller.law)) << "loaded once";
+  EXPECT_EQ(pilot.controller, "pd");
+  EXPECT_NE(resolved_scenario_yaml(s).find("config: " + asset_path("rules/pd.yaml").string()), std::string::npos)
+      << "the shipped design, named by its file:\n"
+      << resolved_scenario_yaml(s);
   ASSERT_TRUE(std::holds_alternative<WaypointReference>(pilot.reference));
   EXPECT_EQ(std::get<WaypointReference>(pilot.reference).waypoints.size(), 2u);
   ASSERT_EQ(s.expectations.size(), 1u);
@@ -62,32 +63,32 @@ TEST(Loader, FinalReferenceIsTheSetPointOfTheLastLoggedRow) {
   EXPECT_EQ(initial_reference(s, 0).p_W.z(), 0.0);
 }
 
-// A PD design inline gives the gains of the same design in a file; its own numbers count.
+// A PD design inline flies as the same design in a file; its own numbers count.
 TEST(Loader, InlinePdDesignIsTheFilesDesign) {
   const std::string loops =
+      "duration_s: 1\ninitial: {p_W_m: [0, 0, 1]}\nreference: {type: axes, z: 1.5}\n"
       "controller:\n  type: pd\n  config:\n    loops:\n"
       "      x: {poles_rad_s: [1.2, 3.0], derivative_filter_rad_s: 30.0}\n"
       "      y: {poles_rad_s: [1.2, 3.0], derivative_filter_rad_s: 30.0}\n"
       "      phi: {poles_rad_s: [8.0, 25.0], derivative_filter_rad_s: 100.0}\n"
       "      theta: {poles_rad_s: [8.0, 25.0], derivative_filter_rad_s: 100.0}\n"
       "      psi: {poles_rad_s: [4.0, 15.0], derivative_filter_rad_s: 100.0}\n";
-  const auto gains = [](const Scenario& s) {
-    return std::get<std::shared_ptr<const PdConfig>>(s.pilots[0].controller.law);
-  };
   const auto z_loop = [](const char* slow) {
     return std::string("      z: {poles_rad_s: [") + slow + ", 25.0], derivative_filter_rad_s: 30.0}\n";
   };
-  const Scenario file = parse_scenario("controller: {type: pd}\n", "file.yaml");
+  const auto final_z = [](const Scenario& s) {
+    SimData d(*s.model);
+    std::vector<InputSource> inputs = make_inputs(s);
+    run(*s.model, d, inputs, {s.duration_s});
+    return d.state[0].p_W.z();
+  };
+  const Scenario file = parse_scenario(loops.substr(0, loops.find("controller:")) + "controller: {type: pd}\n", "file.yaml");
   const Scenario shipped = parse_scenario(loops + z_loop("2.5"), "inline.yaml");
   const Scenario faster = parse_scenario(loops + z_loop("5.0"), "inline.yaml");
-  EXPECT_TRUE(shipped.pilots[0].controller.config_file.empty());
-  for (auto [a, b] : {std::pair{gains(file)->z, gains(shipped)->z}, std::pair{gains(file)->phi, gains(shipped)->phi},
-                      std::pair{gains(file)->x, gains(shipped)->x}}) {
-    EXPECT_EQ(a.kp, b.kp);
-    EXPECT_EQ(a.kd, b.kd);
-  }
-  // Altitude m s^2 + (D_z + kd) s + kp with poles -2.5, -25 and -5, -25: kp = m p1 p2 doubles.
-  EXPECT_NEAR(gains(faster)->z.kp, 2.0 * gains(shipped)->z.kp, 1e-9 * gains(shipped)->z.kp);
+  EXPECT_EQ(numbers_at(faster, "controller.config.loops.z.poles_rad_s"), (std::vector<double>{5.0, 25.0}));
+  EXPECT_EQ(resolved_scenario_yaml(shipped).find("rules/pd.yaml"), std::string::npos) << "written inline";
+  EXPECT_EQ(final_z(file), final_z(shipped)) << "the same design flies the same flight, bit for bit";
+  EXPECT_GT(final_z(faster), final_z(shipped)) << "a faster altitude loop climbs further in 1 s";
 }
 
 }  // namespace

@@ -16,7 +16,6 @@
 namespace quadsim {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Series {
   std::vector<double> t, r, y;

@@ -34,8 +34,8 @@ TEST(Overrides, ReplaceScalarsListElementsAndMappings) {
   EXPECT_EQ(v.airframe.mass_kg, 0.5);
   EXPECT_EQ(v.initial.state.p_W, Eigen::Vector3d(0, 0, 3));
   EXPECT_EQ(v.initial.state.v_W, Eigen::Vector3d(1.5, 0, 0));
-  EXPECT_EQ(s.pilots[0].controller.kind, ControllerKind::fuzzy);
-  EXPECT_EQ(s.pilots[0].controller.mass_error, 0.1);
+  EXPECT_EQ(s.pilots[0].controller, "fuzzy");
+  EXPECT_EQ(numbers_at(s, "controller.mass_error"), std::vector<double>{0.1});
   EXPECT_EQ(reference_at(s.pilots[0].reference, 1.0).p_W.z(), 3.0) << "the hold follows the override";
 }
 

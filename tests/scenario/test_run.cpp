@@ -119,8 +119,8 @@ TEST(Run, WhatCannotRunIsRefusedUpFront) {
             "x.yaml:1:13: 'duration_s' is 1e+16 physics ticks; at most 2^53 = 9.0072e+15 can be told apart");
   EXPECT_EQ(error_of("duration_s: 1.0e12\nexpectations:\n  - metric: {signal: z, name: steady_state_error, max: 1, "
                      "window_s: 1.0e9}\n"),
-            "x.yaml:3:69: the steady-state window holds 1e+12 logged rows; at most 4.1943e+06 (shorten window_s or "
-            "raise outputs.telemetry_decimation)");
+            "x.yaml:3:69: 'expectations[0].metric.window_s' holds 1e+12 logged rows; at most 4.1943e+06 (shorten "
+            "window_s or raise outputs.telemetry_decimation)");
   EXPECT_EQ(error_of("duration_s: 1.0e9\n"), "no error") << "long, but it streams";
 }
 

@@ -115,7 +115,7 @@ TEST(Vehicles, ExpectationsNameTheirVehicles) {
   EXPECT_EQ(error_of("expectations:\n  - min_separation: {min_m: 1}\n"),
             "v.yaml:2:21: min_separation needs at least two vehicles");
   EXPECT_EQ(error_of("expectations:\n  - final_position: {vehicle: a, p_W_m: [0, 0, 1]}\n"),
-            "v.yaml:2:22: unknown key 'vehicle' in 'expectations[0].final_position'; did you mean 'p_W_m'?")
+            "v.yaml:2:31: 'expectations[0].final_position.vehicle' names a vehicle, but the scenario has only one")
       << "one vehicle: nothing to name";
   const Scenario s = parse_scenario(kTwo + "expectations:\n  - final_position: {vehicle: b, p_W_m: [2, 0, 1]}\n"
                                            "  - no_collision: true\n  - min_separation: {min_m: 1.5}\n",
