@@ -1,5 +1,8 @@
 #include "apps/flight_plots.hpp"
 
+#include <cmath>
+#include <optional>
+
 #include "quadsim/scenario/monitors.hpp"
 
 namespace quadsim {
@@ -22,6 +25,19 @@ PlotSeries signal_plot_series(std::span<const LogRow> rows, TrackedSignal signal
 
 double min_tracking_span(TrackedSignal signal) {
   return static_cast<int>(signal) < 3 ? kMinPositionSpan_m : kMinAngleSpan_rad;
+}
+
+// What the controller's outer loops asked the attitude loops for (axis 0, 1, 2: phi,
+// theta, psi), if it said (NaN otherwise: open loop, a controller without a cascade).
+std::optional<PlotSeries> commanded_series(std::span<const LogRow> rows, int axis) {
+  PlotSeries s{"commanded", {}, {}, true};
+  bool any = false;
+  for (const LogRow& row : rows) {
+    s.x.push_back(row.t_s);
+    s.y.push_back(row.commanded.eta_rad[axis]);
+    any = any || std::isfinite(s.y.back());
+  }
+  return any ? std::optional(std::move(s)) : std::nullopt;
 }
 
 void plot_rotor_speeds(const std::string& title, std::span<const LogRow> rows, const std::filesystem::path& png) {
@@ -49,10 +65,14 @@ void plot_flight(const std::string& name, std::span<const LogRow> rows, const st
   f.title = std::string(name).append(": reference and actual");
   f.panel_height_px = 200;
   for (const auto& [signal, label] : signals) {
-    f.panels.push_back(
-        {label,
-         {signal_plot_series(rows, signal, true, "reference"), signal_plot_series(rows, signal, false, "actual")},
-         min_tracking_span(signal)});
+    PlotPanel panel{label,
+                    {signal_plot_series(rows, signal, true, "reference"), signal_plot_series(rows, signal, false, "actual")},
+                    min_tracking_span(signal)};
+    const int axis = static_cast<int>(signal) - static_cast<int>(TrackedSignal::phi);
+    if (axis >= 0) {
+      if (std::optional<PlotSeries> commanded = commanded_series(rows, axis)) panel.series.push_back(std::move(*commanded));
+    }
+    f.panels.push_back(std::move(panel));
   }
   render_figure(f, dir / ("tracking" + suffix + ".png"));
   plot_rotor_speeds(std::string(name).append(": rotor speeds"), rows, dir / ("rotors" + suffix + ".png"));

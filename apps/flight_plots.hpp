@@ -22,7 +22,8 @@ double min_tracking_span(TrackedSignal signal);
 // rotors.png: w1..w4 over time.
 void plot_rotor_speeds(const std::string& title, std::span<const LogRow> rows, const std::filesystem::path& png);
 
-// tracking<suffix>.png (x, y, z, phi, theta, psi against their references) and
+// tracking<suffix>.png (x, y, z, phi, theta, psi against their references, and the
+// attitude the controller commanded, where it says) and
 // rotors<suffix>.png in dir; the suffix names the vehicle (vehicle_file_suffix).
 void plot_flight(const std::string& name, std::span<const LogRow> rows, const std::filesystem::path& dir,
                  const std::string& suffix);

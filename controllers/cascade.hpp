@@ -67,7 +67,7 @@ enum class RateFeedback { used, unused };
 // rate of the feedback signal (v_W for positions, eta' for angles). In attitude-direct
 // mode eta_d comes from the reference; the x and y laws still run (their output unused)
 // so that stateful laws stay current and a later switch back does not kick. `commanded`,
-// if given, receives eta_d and the thrust.
+// if given, receives eta_d.
 template <RateFeedback kRates, class Law>
 ControlInput cascade_step(const Reference& ref, const FlightMeasurement& meas, const VehicleModel& model,
                           const CascadeLimits& limits, Law&& law, AttitudeCommand* commanded = nullptr) {
@@ -86,7 +86,7 @@ ControlInput cascade_step(const Reference& ref, const FlightMeasurement& meas, c
   U[1] = law(Channel::phi, wrap_angle(eta_d.x() - meas.eta.x()), eta_rate.x());
   U[2] = law(Channel::theta, wrap_angle(eta_d.y() - meas.eta.y()), eta_rate.y());
   U[3] = law(Channel::psi, wrap_angle(eta_d.z() - meas.eta.z()), eta_rate.z());
-  if (commanded) *commanded = {eta_d, U[0]};
+  if (commanded) commanded->eta_rad = eta_d;
   return U;
 }
 

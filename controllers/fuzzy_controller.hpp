@@ -45,7 +45,7 @@ double rule_output(const FuzzyChannel& channel, double error, double feedback_ra
 // The channel's command: gain (rule_output - neutral).
 double channel_command(const FuzzyChannel& channel, double error, double feedback_rate);
 
-// `commanded`, if given, receives the outer loops' attitude set point and the thrust.
+// `commanded`, if given, receives the outer loops' attitude set point.
 ControlInput fuzzy_step(const Reference& ref, const FlightMeasurement& meas, FuzzyState& state,
                         const FuzzyConfig& config, double dt_s, AttitudeCommand* commanded = nullptr);
 

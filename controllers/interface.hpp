@@ -30,12 +30,11 @@ struct Reference {
   EulerAngles eta_d = EulerAngles::Zero();  // attitude set point [rad]
 };
 
-// What a cascade's outer loops asked the inner loops for on a control tick: the attitude
-// and the collective thrust, logged beside what the vehicle did. NaN: not commanded (a
+// What a cascade's outer loops asked the attitude loops for on a control tick, logged
+// beside what the vehicle did (its thrust is U1). NaN: not commanded (open loop, or a
 // controller without such a cascade).
 struct AttitudeCommand {
   EulerAngles eta_rad = EulerAngles::Constant(std::numeric_limits<double>::quiet_NaN());  // (phi_d, theta_d, psi_d) [rad]
-  double thrust_N = std::numeric_limits<double>::quiet_NaN();                              // U1 [N]
 };
 
 }  // namespace quadsim

@@ -84,7 +84,7 @@ PdConfig pd_config_from_design(const PdDesign& design, const AirframeParams& air
 
 // U = [T, tau_phi, tau_theta, tau_psi] for the reference at this instant. dt_s is the
 // time since the previous call (the control period). `commanded`, if given, receives the
-// outer loops' attitude set point and the thrust.
+// outer loops' attitude set point.
 ControlInput pd_step(const Reference& ref, const FlightMeasurement& meas, PdState& state, const PdConfig& config,
                      double dt_s, AttitudeCommand* commanded = nullptr);
 

@@ -33,7 +33,7 @@ struct ControllerOutput {
   CommandKind kind = CommandKind::control_input;
   ControlInput U = ControlInput::Zero();           // [N, N m, N m, N m]
   RotorVector w_cmd_rad_s = RotorVector::Zero();   // [rad/s]
-  AttitudeCommand commanded;
+  AttitudeCommand commanded = {};
 };
 
 // The controller of one vehicle for one run: it may keep state (filters, integrators).

@@ -99,7 +99,7 @@ void set_choice(const ChoiceRef& c, const FieldValue& v) {
   }
   std::string names;
   for (std::string_view n : c.names) {
-    if (!n.empty()) names += (names.empty() ? "'" : ", '") + std::string(n) + "'";
+    if (!n.empty()) names.append(names.empty() ? "'" : ", '").append(n).append(1, '\'');
   }
   throw std::invalid_argument("must be one of " + names + ", got '" + *name + "'");
 }
@@ -140,9 +140,9 @@ FieldLookup find_field(const GroupRef& group, const FieldPath& path, bool make_p
         g = (*list)->element(part.index);
         current = Field{current->info, std::make_shared<GroupRef>(*g)};
       } else if (numbers && part.index < numbers->count && i + 1 == parts.size() && !numbers->derived) {
-        current = Field{current->info, NumbersRef{numbers->data + part.index, 1}};
+        current = Field{current->info, NumbersRef{.data = numbers->data + part.index, .count = 1}};
       } else {
-        out.missing = "[" + std::to_string(part.index) + "]";
+        out.missing = std::string(1, '[').append(std::to_string(part.index)).append(1, ']');
         return out;
       }
       out.reached = out.reached[part.index];

@@ -142,12 +142,12 @@ struct NumbersRef {
   std::size_t count = 0;
   bool broadcast = false;
   bool* derived = nullptr;
-  std::string_view derived_word;
+  std::string_view derived_word = {};
 };
 // One of a set of names (an enum, a registry's types). A tag chooses which other fields
 // its mapping has, so readers read it first.
 struct ChoiceRef {
-  std::span<const std::string_view> names;
+  std::span<const std::string_view> names = {};
   std::function<std::optional<std::size_t>()> get;  // nullopt: an optional choice left out
   std::function<void(std::optional<std::size_t>)> set;
   bool tag = false;
@@ -156,7 +156,7 @@ struct ChoiceRef {
 struct TableRef {
   TimedTable* value = nullptr;
   std::size_t width = 0;        // numbers per row, time included
-  std::string_view csv_header;  // the CSV form's header, e.g. "t,wx,wy,wz"
+  std::string_view csv_header = {};  // the CSV form's header, e.g. "t,wx,wy,wz"
   Range values = kAny;          // of every number but the time
 };
 struct GroupRef;
@@ -191,7 +191,7 @@ struct GroupRef {
   std::function<std::string(std::string_view key)> misplaced;
   // Keyed alternatives: the mapping has exactly one key, which names the alternative
   // (an expectation, `max_tilt: 10`); fields() then holds that one key's mapping.
-  std::span<const std::string_view> keyed;
+  std::span<const std::string_view> keyed = {};
   std::function<std::size_t()> alternative;
   std::function<void(std::size_t)> select;
 };
@@ -262,11 +262,11 @@ class Binder {
   }
   template <int N>
   void operator()(Eigen::Matrix<double, N, 1>& v, FieldInfo info) {
-    add(info, NumbersRef{v.data(), static_cast<std::size_t>(N)});
+    add(info, NumbersRef{.data = v.data(), .count = static_cast<std::size_t>(N)});
   }
   template <std::size_t N>
   void operator()(std::array<double, N>& v, FieldInfo info) {
-    add(info, NumbersRef{v.data(), N});
+    add(info, NumbersRef{.data = v.data(), .count = N});
   }
 
   template <NamedEnum E>

@@ -16,23 +16,22 @@ namespace {
 using schema::in_quotes;
 
 MembershipFunction membership(const FuzzyTermSpec& t, const FieldPath& at) {
-  const std::pair<const char*, const std::vector<double>*> shapes[] = {
-      {"triangular", &t.triangular}, {"trapezoidal", &t.trapezoidal}, {"gaussian", &t.gaussian}};
-  const int given = static_cast<int>(std::count_if(std::begin(shapes), std::end(shapes),
-                                                   [](const auto& s) { return !s.second->empty(); }));
+  const int given = !t.triangular.empty() + !t.trapezoidal.empty() + !t.gaussian.empty();
   if (given != 1) throw ConfigError(at, "needs exactly one of 'triangular', 'trapezoidal', 'gaussian'");
-  const auto& [shape, p] = *std::find_if(std::begin(shapes), std::end(shapes), [](const auto& s) { return !s.second->empty(); });
-  const std::string name = shape;
-  const std::size_t n = name == "triangular" ? 3 : name == "trapezoidal" ? 4 : 2;
-  if (p->size() != n) throw ConfigError(at / shape, "must be a list of " + std::to_string(n) + " numbers");
-  const std::vector<double>& v = *p;
-  if (name == "gaussian") {
-    if (!(v[1] > 0.0)) throw ConfigError(at / shape, "must be [mean, sigma] with sigma > 0");
-    return Gaussian{v[0], v[1]};
+  if (!t.gaussian.empty()) {
+    const std::vector<double>& g = t.gaussian;
+    if (g.size() != 2 || !(g[1] > 0.0)) throw ConfigError(at / "gaussian", "must be [mean, sigma] with sigma > 0");
+    return Gaussian{g[0], g[1]};
   }
-  if (!std::is_sorted(v.begin(), v.end())) throw ConfigError(at / shape, "must be non-decreasing");
-  if (n == 3) return Triangular{v[0], v[1], v[2]};
-  return Trapezoidal{v[0], v[1], v[2], v[3]};
+  const bool triangle = !t.triangular.empty();
+  const std::vector<double>& p = triangle ? t.triangular : t.trapezoidal;
+  const FieldPath shape = at / (triangle ? "triangular" : "trapezoidal");
+  if (p.size() != (triangle ? 3u : 4u)) {
+    throw ConfigError(shape, std::string("must be a list of ") + (triangle ? "3" : "4") + " numbers");
+  }
+  if (!std::is_sorted(p.begin(), p.end())) throw ConfigError(shape, "must be non-decreasing");
+  if (triangle) return Triangular{p[0], p[1], p[2]};
+  return Trapezoidal{p[0], p[1], p[2], p[3]};
 }
 
 FuzzyInput fuzzy_input(const FuzzyInputSpec& in, const FieldPath& at) {

@@ -135,12 +135,12 @@ struct Command {
   Eigen::Vector3d w_des_B_rad_s = Eigen::Vector3d::Zero();  // thrust_rates: body rates [rad/s]
   // thrust_rates: the first-order body-rate loop's time constant [s] (controllers/cascade.hpp).
   double rate_time_constant_s = 0.05;
-  AttitudeCommand commanded;  // the attitude and thrust it asked for, if any: logged
+  AttitudeCommand commanded = {};  // the attitude its outer loops asked for, if any: logged
 
-  static Command control(const ControlInput& U) { return {Kind::control, U}; }
-  static Command rotor_speeds(const RotorVector& w) { return {Kind::rotor_speeds, ControlInput::Zero(), w}; }
+  static Command control(const ControlInput& U) { return {.kind = Kind::control, .U = U}; }
+  static Command rotor_speeds(const RotorVector& w) { return {.kind = Kind::rotor_speeds, .w_cmd_rad_s = w}; }
   static Command thrust_rates(double thrust_N, const Eigen::Vector3d& w_des_B_rad_s) {
-    return {Kind::thrust_rates, ControlInput::Zero(), RotorVector::Zero(), thrust_N, w_des_B_rad_s};
+    return {.kind = Kind::thrust_rates, .thrust_N = thrust_N, .w_des_B_rad_s = w_des_B_rad_s};
   }
 };
 

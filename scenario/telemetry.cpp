@@ -25,7 +25,7 @@ std::string telemetry_file_name(const SimModel& model, int vehicle) {
 
 const char* telemetry_columns() {
   return "t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,w1,w2,w3,w4,U1,U2,U3,U4,w1_cmd,w2_cmd,w3_cmd,w4_cmd,"
-         "x_ref,y_ref,z_ref,phi_ref,theta_ref,psi_ref,contact";
+         "x_ref,y_ref,z_ref,phi_ref,theta_ref,psi_ref,phi_cmd,theta_cmd,psi_cmd,contact";
 }
 
 void append_number(std::string& out, double v) {
@@ -53,6 +53,7 @@ TelemetryValues telemetry_values(const LogRow& row) {
   put(row.reference.eta_d.x());
   put(row.reference.eta_d.y());
   put(psi_reference_rad(row.reference));
+  put_all(row.commanded.eta_rad);
   put(row.in_contact ? 1.0 : 0.0);
   return out;
 }

@@ -27,7 +27,7 @@ const char* telemetry_columns();
 
 // The number of telemetry columns, and a row's values in telemetry_columns() order
 // (contact as 0 or 1).
-inline constexpr std::size_t kTelemetryColumns = 32;
+inline constexpr std::size_t kTelemetryColumns = 35;
 using TelemetryValues = std::array<double, kTelemetryColumns>;
 TelemetryValues telemetry_values(const LogRow& row);
 

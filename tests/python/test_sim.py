@@ -42,7 +42,8 @@ def test_stepping_from_python_logs_the_command_lines_telemetry_bit_for_bit(name,
     assert list(columns) == header
     got = np.column_stack([columns[c] for c in header])
     assert got.shape == expected.shape
-    assert np.array_equal(got, expected)  # every bit: == on doubles
+    # every bit: == on doubles, NaN (a value not commanded, the first row's phi_cmd) equal to itself
+    assert np.array_equal(got, expected, equal_nan=True)
 
 
 def test_run_equals_stepping_and_reset_with_a_seed_replays_the_episode():
@@ -54,7 +55,7 @@ def test_run_equals_stepping_and_reset_with_a_seed_replays_the_episode():
     for _ in range(2000):
         sim.step()
     stepped = sim.telemetry()
-    assert all(np.array_equal(ran[c], stepped[c]) for c in ran)
+    assert all(np.array_equal(ran[c], stepped[c], equal_nan=True) for c in ran)
     episodes = []
     for seed in (7, 7, 8):
         sim.reset(seed=seed)

@@ -4,12 +4,20 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "quadsim/scenario/run.hpp"
 #include "quadsim/scenario/session.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {
 namespace {
+
+// Rows compared bit for bit: a value not commanded is NaN (the t = 0 row's commanded
+// attitude), equal to itself only so.
+bool same_bits(const std::vector<TelemetryValues>& a, const std::vector<TelemetryValues>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(TelemetryValues)) == 0);
+}
 
 std::vector<TelemetryValues> run_rows(const Scenario& s) {
   RowBuffer buffer;
@@ -31,7 +39,9 @@ TEST_P(SessionVsRun, SteppingToTheDurationLogsTheRunsRowsBitForBit) {
   }
   const std::vector<TelemetryValues> expected = run_rows(s);
   ASSERT_EQ(session.rows().size(), expected.size());
-  for (std::size_t i = 0; i < expected.size(); ++i) ASSERT_EQ(session.rows()[i], expected[i]) << "row " << i;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ASSERT_TRUE(same_bits({session.rows()[i]}, {expected[i]})) << "row " << i;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, SessionVsRun, ::testing::Values("hover_noisy.yaml", "collision/pole.yaml"));
@@ -43,10 +53,10 @@ TEST(Session, ResetWithASeedReplaysTheEpisodeAndRunEqualsStepping) {
   const std::vector<TelemetryValues> first = session.rows();
   session.reset(5);
   for (int k = 0; k < 500; ++k) session.step();
-  EXPECT_EQ(session.rows(), first);
+  EXPECT_TRUE(same_bits(session.rows(), first));
   session.reset(6);
   session.run(0.5);
-  EXPECT_NE(session.rows(), first);  // other noise
+  EXPECT_FALSE(same_bits(session.rows(), first));  // other noise
   EXPECT_EQ(session.rows().front()[0], 0.0);
 }
 

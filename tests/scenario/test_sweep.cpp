@@ -40,7 +40,7 @@ SweepSpec spec_of(std::vector<Variable> vary, std::uint64_t samples, std::uint64
   SweepSpec spec;
   spec.file = "by_hand.yaml";
   spec.name = "by_hand";
-  spec.bases.push_back({"hover", load_scenario(asset_path("scenarios/hover.yaml"))});
+  spec.bases.push_back({"hover", load_scenario(asset_path("scenarios/hover.yaml")), ""});
   spec.vary = std::move(vary);
   spec.samples = samples;
   spec.seed = seed;
