@@ -27,12 +27,12 @@ struct SuiteEntry {
 
 struct SuiteOptions {
   int jobs = 1;                                  // worker threads, >= 1
-  std::optional<std::filesystem::path> out_dir;  // each scenario's outputs in out_dir/<name>
+  std::optional<std::filesystem::path> out_dir = {};  // each scenario's outputs in out_dir/<name>
   const std::atomic<bool>* stop_flag = nullptr;
   bool trace = false;  // RunRequest::trace for every run
   // Called before run i (from its worker thread), to add observers or row sinks that
   // belong to that run alone.
-  std::function<void(std::size_t index, RunRequest& request)> prepare;
+  std::function<void(std::size_t index, RunRequest& request)> prepare = {};
 };
 
 // Runs every scenario; the entries are in the order of `scenarios`.
