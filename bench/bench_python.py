@@ -4,7 +4,11 @@
      no PD): environment steps per second from Python against the same loop in C++
      (bench_env), and the Python overhead (target <= 15 %);
   2. VecEnv(64): environment steps per second with 1 and 2 worker threads, and the
-     scaling (targets: >= 100,000 steps/s, >= 1.8x).
+     scaling (targets: >= 100,000 steps/s, >= 1.8x);
+  3. a controller written in Python (quadsim.run): hover.yaml's 10 s at 500 Hz control
+     flown by the built-in PD, by a Python controller that returns a constant command
+     (what a call costs: the GIL, the measurement's copy, the command's conversion) and by
+     a NumPy PD, and the cost per call against the built-in's.
 Each pair of figures is timed in alternating rounds (the machines here are shared and
 their speed drifts): the best of each, and the median of the rounds' ratios. The two
 cores of a shared virtual machine can differ in speed by a third (another tenant on
@@ -60,6 +64,33 @@ def vec_env_steps_per_s(vec, seconds):
     return steps / (time.perf_counter() - start)
 
 
+class Constant:
+    """The least a Python controller can do: hover thrust, no torque."""
+
+    command = "control"
+
+    def __call__(self, t_s, m):
+        return (0.468 * 9.81, 0.0, 0.0, 0.0)
+
+
+class NumpyPd:
+    """A PD on position and attitude in NumPy, as a user might write one."""
+
+    command = "control"
+
+    def __call__(self, t_s, m):
+        a = 4.0 * (m.reference_p_W_m - m.p_W_m) - 4.0 * m.v_W_m_s
+        eta_d = np.array([-a[1] / 9.81, a[0] / 9.81, m.reference_psi_rad])
+        tau = np.array([4.856e-3, 4.856e-3, 8.801e-3]) * (225.0 * (eta_d - m.eta_rad) - 30.0 * m.w_B_rad_s)
+        return [0.468 * (9.81 + a[2]) / (np.cos(m.eta_rad[0]) * np.cos(m.eta_rad[1])), *tau]
+
+
+def run_seconds(scenario):
+    start = time.perf_counter()
+    quadsim.run(scenario)
+    return time.perf_counter() - start
+
+
 def interleaved(rounds, a, b):
     """a() and b() in turn, `rounds` times: each one's best, and the median of b / a over
     the rounds. This machine is shared: its speed drifts by tens of percent over seconds,
@@ -100,6 +131,16 @@ def main():
           f"{scaling:.2f}x the median round (target >= 1.8x)")
     print(f"   the machine: two bench_env processes at once, one per core, {together / alone:.2f}x one alone "
           f"({together:.0f} against {alone:.0f} steps/s): the most two threads can scale here now")
+    hover = os.path.join(quadsim.ASSET_ROOT, "scenarios", "hover.yaml")
+    builtin = quadsim.read_spec(hover).compile()
+    calls = int(round(builtin.duration_s * 500))  # hover.yaml's control rate: 500 Hz
+    print(f"3. a controller in Python: hover.yaml, {builtin.duration_s:g} s, {calls} control calls, best of {args.rounds}")
+    for label, controller in (("constant", Constant), ("NumPy PD", NumpyPd)):
+        python = quadsim.read_spec(hover, {"controller.type": "mine"}, {"mine": controller}).compile()
+        pd_s, py_s = (1.0 / x for x in interleaved(args.rounds, lambda: 1.0 / run_seconds(builtin),
+                                                   lambda: 1.0 / run_seconds(python))[:2])
+        print(f"   built-in PD {1e3 * pd_s:7.1f} ms   Python ({label}) {1e3 * py_s:7.1f} ms   "
+              f"{1e6 * (py_s - pd_s) / calls:5.2f} us more per call")
 
 
 if __name__ == "__main__":

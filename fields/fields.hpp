@@ -161,6 +161,7 @@ struct TableRef {
 };
 struct GroupRef;
 struct ListRef;
+struct DefaultGroup;
 using FieldRef = std::variant<NumberRef, IntegerRef, NaturalRef, BooleanRef, TextRef, FileRef, NamesRef, VectorRef,
                               NumbersRef, ChoiceRef, TableRef, std::shared_ptr<GroupRef>, std::shared_ptr<ListRef>>;
 
@@ -168,9 +169,9 @@ using FieldRef = std::variant<NumberRef, IntegerRef, NaturalRef, BooleanRef, Tex
 // otherwise than as a mapping of its fields.
 struct GroupRef {
   std::function<Fields()> fields;
-  // A default-constructed instance's fields (kept alive by the pointer): what a writer
-  // leaves out. Empty: write every field.
-  std::function<std::shared_ptr<const void>(Fields&)> defaults;
+  // A default instance of what the mapping holds (of its alternative, its type), as a
+  // mapping: what a writer leaves out. Empty: write every field.
+  std::function<DefaultGroup()> defaults;
   // Back to a default instance: an override replaces a whole mapping.
   std::function<void()> reset;
   // An optional mapping, absent unless a file writes it (world.wind.turbulence).
@@ -194,6 +195,12 @@ struct GroupRef {
   std::span<const std::string_view> keyed = {};
   std::function<std::size_t()> alternative;
   std::function<void(std::size_t)> select;
+};
+
+// A default instance and its mapping (the instance kept alive by the pointer).
+struct DefaultGroup {
+  std::shared_ptr<const void> instance;
+  GroupRef group;
 };
 
 // A list of mappings.
@@ -296,7 +303,7 @@ class Binder {
   void operator()(std::optional<T>& t, FieldInfo info) {
     GroupRef g;
     g.fields = [&t] { return t ? group_of(*t).fields() : Fields{}; };
-    g.defaults = [&t](Fields& f) { return t ? group_of(*t).defaults(f) : std::shared_ptr<const void>(); };
+    g.defaults = [&t] { return t ? group_of(*t).defaults() : DefaultGroup{}; };
     g.present = [&t] { return t.has_value(); };
     g.set_present = [&t](bool on) { on ? (t ? void() : void(t.emplace())) : t.reset(); };
     g.reset = [&t] { t.emplace(); };
@@ -345,10 +352,9 @@ class Binder {
     } else {
       GroupRef g;
       g.fields = [&t] { return fields_of(t); };
-      g.defaults = [](Fields& f) {
+      g.defaults = [] {
         auto d = std::make_shared<T>();
-        f = fields_of(*d);
-        return std::shared_ptr<const void>(d);
+        return DefaultGroup{d, group_of(*d)};
       };
       g.reset = [&t] { t = T{}; };
       return g;
@@ -374,11 +380,10 @@ class Binder {
       Binder(f).inline_variant(v);
       return f;
     };
-    g.defaults = [&v](Fields& f) {
+    g.defaults = [&v] {
       auto d = std::make_shared<V>();
       emplace_alternative(*d, v.index());
-      Binder(f).inline_variant(*d);
-      return std::shared_ptr<const void>(d);
+      return DefaultGroup{d, variant_group(*d)};
     };
     g.reset = [&v] { v = V{}; };
     if constexpr (requires { VariantNames<V>::scalar; }) {

@@ -17,7 +17,7 @@ set(QUADSIM_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)
 
 # NO_EXTRAS: no link-time optimisation (it would compile the static libraries again at
 # link time, serially) and no stripping.
-pybind11_add_module(_quadsim NO_EXTRAS bindings.cpp)
+pybind11_add_module(_quadsim NO_EXTRAS bindings.cpp spec_bindings.cpp controller_bindings.cpp)
 target_link_libraries(_quadsim PRIVATE quadsim_scenario)
 set_target_properties(_quadsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/quadsim)
 

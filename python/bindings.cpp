@@ -14,6 +14,7 @@
 #include <map>
 #include <sstream>
 
+#include "bindings.hpp"
 #include "quadsim/fields/config_error.hpp"
 #include "quadsim/scenario/config_files.hpp"
 #include "quadsim/scenario/env.hpp"
@@ -268,6 +269,8 @@ PYBIND11_MODULE(_quadsim, m) {
 
   m.def("set_asset_root", [](const std::filesystem::path& dir) { set_asset_root(dir); }, py::arg("path"),
         "Where meshes, rule tables and the shipped scenarios are found (the package sets it on import).");
+  bind_controllers(m);
+  bind_spec(m);
 
   py::class_<Scenario>(m, "Scenario", "A validated scenario file (docs/scenarios.md): load_scenario or from_yaml.")
       .def_static(
@@ -289,6 +292,8 @@ PYBIND11_MODULE(_quadsim, m) {
             return names;
           },
           "The vehicles' names, in index order.")
+      .def_property_readonly("spec", [](const Scenario& s) { return *s.spec; },
+                             "A copy of the spec it was compiled from (quadsim.Spec), to edit and compile again.")
       .def("__repr__", [](const Scenario& s) { return "<quadsim.Scenario '" + s.name + "' from " + s.file.string() + ">"; });
 
   m.def(

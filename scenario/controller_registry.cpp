@@ -76,9 +76,10 @@ class FactoryDesign final : public ControllerDesign {
   FactoryDesign(std::function<std::unique_ptr<Controller>()> make, const ControllerContext& context)
       : make_(std::move(make)), inertia_kg_m2_(context.airframe.inertia_kg_m2) {}
 
-  InputSource input(ReferenceFn reference, std::uint64_t) const override {
+  InputSource input(ReferenceFn reference, std::uint64_t seed) const override {
     const std::shared_ptr<Controller> controller = make_();
     if (!controller) throw std::invalid_argument("a controller factory returned no controller");
+    controller->reset(seed);
     return ClosedLoop{std::move(reference), [controller, inertia = inertia_kg_m2_](const ControllerInput& in) {
                         return output_of(controller->update(in), inertia, in.measurement.w_B);
                       }};

@@ -147,6 +147,9 @@ struct Command {
 class Controller {
  public:
   virtual ~Controller() = default;
+  // Called once before a run with the run's seed (a controller that draws noise of its
+  // own seeds it from this, so that reruns give the same bytes).
+  virtual void reset(std::uint64_t /*seed*/) {}
   // Called on every control tick with the set point, the measurement (the scenario's
   // sensors.measurement) and every sensor's latest reading.
   virtual Command update(const ControllerInput& input) = 0;
@@ -155,9 +158,9 @@ class Controller {
 template <class P>
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const P& params, const ControllerContext& context)>;
 
-// The closed-loop design of a factory: each run gets a controller it makes, whose
-// commands become the tick's (thrust and rates through the body-rate loop, on the
-// airframe's inertia).
+// The closed-loop design of a factory: each run gets a controller it makes, reset with the
+// run's seed, whose commands become the tick's (thrust and rates through the body-rate
+// loop, on the airframe's inertia).
 std::shared_ptr<const ControllerDesign> closed_loop_design(std::function<std::unique_ptr<Controller>()> make,
                                                            const ControllerContext& context);
 

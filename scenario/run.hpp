@@ -59,8 +59,9 @@ struct RunReport {
 RunReport run_scenario(const Scenario& scenario, const RunRequest& request);
 
 // summary.json: status, collisions, metrics, expectations, timing; with several vehicles,
-// each vehicle's and the contacts between them (docs/scenarios.md).
-// Throws OutputError.
+// each vehicle's and the contacts between them (docs/scenarios.md). The text, and the
+// file (throws OutputError).
+std::string summary_json(const RunReport& report);
 void write_summary_json(const RunReport& report, const std::filesystem::path& file);
 
 }  // namespace quadsim

@@ -26,10 +26,11 @@ template <class T, class Make, class Bind>
 GroupRef group_with_defaults(T& t, Make make, Bind bind) {
   GroupRef g;
   g.fields = [&t, bind] { return bind(t); };
-  g.defaults = [make, bind](Fields& f) {
+  g.defaults = [make, bind] {
     auto d = std::make_shared<T>(make());
-    f = bind(*d);
-    return std::shared_ptr<const void>(d);
+    GroupRef of_default;
+    of_default.fields = [d, bind] { return bind(*d); };
+    return DefaultGroup{d, of_default};
   };
   g.reset = [&t] { t = T{}; };
   return g;
@@ -284,11 +285,10 @@ GroupRef expectation_body(ExpectationSpec& e) {
     std::visit([&b](auto& kind) { describe(b, kind); }, e.kind);
     return f;
   };
-  g.defaults = [&e](Fields& f) {
+  g.defaults = [&e] {
     auto d = std::make_shared<ExpectationSpec>();
     emplace_alternative(d->kind, e.kind.index());
-    f = expectation_body(*d).fields();
-    return std::shared_ptr<const void>(d);
+    return DefaultGroup{d, expectation_body(*d)};
   };
   if (auto* c = std::get_if<CollidesWith>(&e.kind)) g.scalar_form = [c] { return Field{{""}, TextRef{&c->name}}; };
   if (auto* t = std::get_if<MaxTilt>(&e.kind)) {
@@ -337,10 +337,11 @@ GroupRef listed_vehicle(VehicleSpec& v) {
   };
   GroupRef g;
   g.fields = [&v, bind] { return bind(v); };
-  g.defaults = [bind](Fields& f) {
+  g.defaults = [bind] {
     auto d = std::make_shared<VehicleSpec>();
-    f = bind(*d);
-    return std::shared_ptr<const void>(d);
+    GroupRef of_default;
+    of_default.fields = [d, bind] { return bind(*d); };
+    return DefaultGroup{d, of_default};
   };
   g.reset = [&v] { v = VehicleSpec{}; };
   return g;

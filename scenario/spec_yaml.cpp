@@ -235,7 +235,13 @@ const Field* field_named(const Fields& fields, std::string_view key) {
   return it == fields.end() ? nullptr : &*it;
 }
 
-std::optional<YAML::Node> write_group(const GroupRef& g);
+// A mapping as written: what differs from its defaults, and whether anything does (else
+// a parent leaves it out).
+struct Written {
+  YAML::Node node;
+  bool differs = false;
+};
+std::optional<Written> write_group(const GroupRef& g, bool force);
 
 // A field's value as YAML; nothing for an absent optional mapping.
 std::optional<YAML::Node> write_leaf(const Field& f) {
@@ -268,11 +274,14 @@ std::optional<YAML::Node> write_leaf(const Field& f) {
                    for (const std::vector<double>& r : t.value->rows) rows.push_back(numbers(r.data(), r.size()));
                    return rows;
                  },
-                 [](const std::shared_ptr<GroupRef>& g) -> Out { return write_group(*g); },
+                 [](const std::shared_ptr<GroupRef>& g) -> Out {
+                   const std::optional<Written> w = write_group(*g, true);
+                   return w ? Out(w->node) : std::nullopt;
+                 },
                  [](const std::shared_ptr<ListRef>& l) -> Out {
                    YAML::Node list(YAML::NodeType::Sequence);
                    for (std::size_t i = 0; i < l->size(); ++i) {
-                     list.push_back(write_group(l->element(i)).value_or(YAML::Node(YAML::NodeType::Map)));
+                     list.push_back(write_group(l->element(i), true)->node);
                    }
                    return list;
                  }},
@@ -293,26 +302,41 @@ bool as_default(const Field& f, const Fields& defaults) {
   return value_of(f) == value_of(*d);
 }
 
-// What differs from the defaults (tags and required keys always); nothing for an absent
-// optional mapping.
-std::optional<YAML::Node> write_group(const GroupRef& g) {
+// The mapping's fields that differ from the defaults; with `force` (a key its parent must
+// write, a list's element), the tags and required keys too even when nothing differs.
+// Nothing for an absent optional mapping, or when nothing differs and nothing forces it.
+std::optional<Written> write_group(const GroupRef& g, bool force) {
   if (g.present && !g.present()) return std::nullopt;
-  if (g.written_as_scalar && g.written_as_scalar()) return write_leaf(g.scalar_form());
-  if (g.file && !g.file->empty() && g.unchanged_since_read()) return scalar(absolute_name(*g.file));
-  Fields defaults;
-  const std::shared_ptr<const void> keep = g.defaults ? g.defaults(defaults) : nullptr;
-  YAML::Node out(YAML::NodeType::Map);
+  const DefaultGroup d = g.defaults ? g.defaults() : DefaultGroup{};
+  if (g.written_as_scalar && g.written_as_scalar()) {
+    const Field mine = g.scalar_form();
+    const bool differs = !(d.group.written_as_scalar && d.group.written_as_scalar() &&
+                           value_of(mine) == value_of(d.group.scalar_form()));
+    if (!differs && !force) return std::nullopt;
+    return Written{*write_leaf(mine), differs};
+  }
+  if (g.file && !g.file->empty() && g.unchanged_since_read()) return Written{scalar(absolute_name(*g.file)), true};
+  const Fields defaults = d.group.fields ? d.group.fields() : Fields{};
+  Written out{YAML::Node(YAML::NodeType::Map), !g.keyed.empty()};
   for (const Field& f : g.fields()) {
     const bool always = is_tag(f) || f.info.presence == Presence::required || !g.keyed.empty();
-    if (!always && as_default(f, defaults)) continue;
-    const std::optional<YAML::Node> value = write_leaf(f);
-    const auto* sub = std::get_if<std::shared_ptr<GroupRef>>(&f.ref);
-    const bool empty_mapping = value && value->IsMap() && value->size() == 0;
-    if (!value || (empty_mapping && !always && !(sub && (*sub)->present))) continue;
-    const auto* list = std::get_if<std::shared_ptr<ListRef>>(&f.ref);
-    if (list && (*list)->size() == 0 && !always) continue;
-    out[std::string(f.info.key)] = *value;
+    std::optional<YAML::Node> value;
+    if (const auto* sub = std::get_if<std::shared_ptr<GroupRef>>(&f.ref)) {
+      const bool present = (*sub)->present && (*sub)->present();  // an optional mapping the defaults leave out
+      const std::optional<Written> w = write_group(**sub, always || present);
+      if (w) value = w->node;
+      out.differs = out.differs || present || (w && w->differs);
+    } else if (const auto* list = std::get_if<std::shared_ptr<ListRef>>(&f.ref)) {
+      if ((*list)->size() > 0) value = write_leaf(f);
+      out.differs = out.differs || (*list)->size() > 0;
+    } else {
+      const bool differs = !as_default(f, defaults);
+      if (differs || always) value = write_leaf(f);
+      out.differs = out.differs || differs;
+    }
+    if (value) out.node[std::string(f.info.key)] = *value;
   }
+  if (!out.differs && !force) return std::nullopt;
   return out;
 }
 
@@ -433,7 +457,7 @@ std::string scenario_yaml(const ScenarioSpec& spec) {
   // A read-only view: the writer reads the fields and writes nothing through them.
   ScenarioSpec& view = const_cast<ScenarioSpec&>(spec);
   YAML::Emitter out;
-  out << write_group(scenario_group(view)).value_or(YAML::Node(YAML::NodeType::Map));
+  out << write_group(scenario_group(view), true)->node;
   return std::string(out.c_str()) + "\n";
 }
 

@@ -3,6 +3,7 @@
 #include "quadsim/scenario/json_output.hpp"
 #include "quadsim/scenario/names.hpp"
 #include "quadsim/scenario/run.hpp"
+#include "quadsim/world/output_file.hpp"
 
 namespace quadsim {
 
@@ -106,6 +107,8 @@ Json summary(const RunReport& r) {
 
 }  // namespace
 
-void write_summary_json(const RunReport& r, const std::filesystem::path& file) { write_json_file(summary(r), file); }
+std::string summary_json(const RunReport& r) { return summary(r).dump(2) + "\n"; }
+
+void write_summary_json(const RunReport& r, const std::filesystem::path& file) { write_text_file(file, summary_json(r)); }
 
 }  // namespace quadsim

@@ -80,6 +80,8 @@ struct SweepLoadOptions {
   int jobs = 1;                          // threads validating the samples
   std::optional<std::uint64_t> samples = std::nullopt;  // replaces the spec's `samples` (--samples)
   bool validate_samples = true;          // false: the spec and its bases only (merging validated shards)
+  // The controller types the bases may name; default: default_controllers().
+  std::shared_ptr<const ControllerRegistry> controllers = nullptr;
 };
 
 // Reads and validates a spec and every one of its samples (loading each like a scenario),

@@ -110,7 +110,8 @@ Variable read_variable(const Value& entry) {
 }
 
 // The scenarios every sample starts from, with `set:` applied.
-std::vector<SweepBase> read_bases(const Map& m, const std::vector<Override>& set) {
+std::vector<SweepBase> read_bases(const Map& m, const std::vector<Override>& set,
+                                  const std::shared_ptr<const ControllerRegistry>& controllers) {
   if (m.has("scenario") == m.has("scenarios")) {
     m.value().fail("a sweep names its base: 'scenario' (a file or a mapping) or 'scenarios' (a list of files)");
   }
@@ -119,7 +120,7 @@ std::vector<SweepBase> read_bases(const Map& m, const std::vector<Override>& set
     const std::filesystem::path file = v.is_map() ? m.value().document().file() : v.existing_file();
     const std::string text = Document::read(file, v.is_map() ? "sweep spec" : "scenario file");
     const std::string root_key = v.is_map() ? "scenario" : "";
-    bases.push_back({v.is_map() ? "inline" : v.text(), parse_scenario(text, file, {set, root_key}), text});
+    bases.push_back({v.is_map() ? "inline" : v.text(), parse_scenario(text, file, {set, root_key, controllers}), text});
   };
   if (m.has("scenario")) {
     load(m.at("scenario"));
@@ -192,7 +193,7 @@ SweepSpec load_sweep(const std::filesystem::path& file, const SweepLoadOptions& 
   spec.seed = m.has("seed") ? m.at("seed").unsigned_integer() : 1;
   if (m.has("min_pass_rate")) spec.min_pass_rate = m.number("min_pass_rate", 0.0, Range{0.0, 1.0});
   const std::vector<Override> set = read_set(m);
-  spec.bases = read_bases(m, set);
+  spec.bases = read_bases(m, set, options.controllers);
   const Value list = m.require("vary");
   if (!list.is_sequence()) list.fail("'vary' must be a list of {key, distribution}");
   for (std::size_t j = 0; j < list.size(); ++j) {

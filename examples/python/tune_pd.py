@@ -8,9 +8,9 @@ S1 (assets/scenarios/paper/s1_altitude_pd.yaml) is a step from the ground to z =
 t = 1 s: it excites the altitude loop alone (x, y and the attitude hold zero), so the
 search is over the z loop's design (assets/rules/pd.yaml): its closed-loop poles -slow
 and -fast [rad/s] and its derivative filter N [rad/s], in log space; the other loops keep
-the shipped design. Each candidate is a scenario of its own (the design inline as
-`controller.config`), flown by its own PD (`action="pilot"`) in environment i of one
-VecEnv. A rollout's cost is minus its return: the integral of |e_p| + 0.1 |v| + 0.05
+the shipped design. Each candidate is a scenario of its own (a copy of S1's spec with
+the z loop's keys set, `controller.config.loops.z.poles_rad_s`), flown by its own PD
+(`action="pilot"`) in environment i of one VecEnv. A rollout's cost is minus its return: the integral of |e_p| + 0.1 |v| + 0.05
 |w_B| + 0.3 |e_psi| over the 15 s, plus 10 on a crash (a contact at 0.5 m/s or more; S1
 starts resting on the ground). The search keeps the best candidate flown and prints the
 costs of the shipped design and of the best, with their overshoot and settling time.
@@ -18,26 +18,24 @@ costs of the shipped design and of the best, with their overshoot and settling t
 
 import argparse
 import os
-import re
 
 import numpy as np
 
 import quadsim
 
-S1 = os.path.join(quadsim.ASSET_ROOT, "scenarios", "paper", "s1_altitude_pd.yaml")
-with open(os.path.join(quadsim.ASSET_ROOT, "rules", "pd.yaml")) as f:
-    PD_DESIGN = f.read()  # the shipped design, whose z loop each candidate replaces
-Z_LOOP = re.compile(r"^  z: \{poles_rad_s: \[(.*), (.*)\], derivative_filter_rad_s: (.*)\}$", re.MULTILINE)
-SHIPPED_Z = np.array([float(v) for v in Z_LOOP.search(PD_DESIGN).groups()])  # [slow, fast, N] [rad/s]
+S1 = quadsim.read_spec(os.path.join(quadsim.ASSET_ROOT, "scenarios", "paper", "s1_altitude_pd.yaml"))
+POLES, FILTER = "controller.config.loops.z.poles_rad_s", "controller.config.loops.z.derivative_filter_rad_s"
+SHIPPED_Z = np.array(S1.numbers(POLES) + S1.numbers(FILTER))  # the shipped design's [slow, fast, N] [rad/s]
 STEP_M = 5.0 - 0.081  # S1's step in z [m]
 STEP_T_S = 1.0
 
 
 def scenario_with(z):
     """S1 with the z loop's poles [slow, fast] and filter N [rad/s] (slow <= fast)."""
-    slow, fast = sorted(z[:2])
-    loop = f"  z: {{poles_rad_s: [{slow!r}, {fast!r}], derivative_filter_rad_s: {z[2]!r}}}"
-    return quadsim.load_scenario(S1, {"controller.config": Z_LOOP.sub(loop, PD_DESIGN)})
+    spec = S1.copy()
+    spec[POLES] = sorted(z[:2])
+    spec[FILTER] = float(z[2])
+    return spec.compile()
 
 
 def rollouts(designs, threads):

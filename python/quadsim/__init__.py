@@ -10,17 +10,26 @@
     for _ in range(1000):
         sim.step(w_cmd=[620.6] * 4)          # your own rotor speed commands [rad/s]
 
+    spec = quadsim.read_spec("assets/scenarios/hover.yaml")   # a scenario as data
+    spec["airframe.mass_kg"] = 0.5                            # typed values by key path
+    scenario = spec.compile()
+
+    quadsim.check(["assets/scenarios/collision"], controllers={"mine": MyController},
+                  overrides={"controller.type": "mine"}, junit="junit.xml")   # your controller
+
 Scenarios are validated as the command line validates them: a bad one raises
 quadsim.ScenarioError with the same "file:line:column: message".
 """
 
 from ._paths import ASSET_ROOT  # the shipped assets: meshes, rules, scenarios
-from ._quadsim import ScenarioError, Scenario, Sim, load_scenario, set_asset_root
+from ._quadsim import Measurement, ScenarioError, Scenario, Sim, Spec, load_scenario, set_asset_root
 from ._records import Contact
 
 set_asset_root(ASSET_ROOT)
 
+from .runs import check, controllers, read_spec, run, sweep  # noqa: E402
 from . import envs  # noqa: E402  (after the asset root: it loads the shipped scenarios)
 from .envs import VecEnv  # noqa: E402
 
-__all__ = ["ASSET_ROOT", "Contact", "Scenario", "ScenarioError", "Sim", "VecEnv", "envs", "load_scenario", "set_asset_root"]
+__all__ = ["ASSET_ROOT", "Contact", "Measurement", "Scenario", "ScenarioError", "Sim", "Spec", "VecEnv", "check",
+           "controllers", "envs", "load_scenario", "read_spec", "run", "set_asset_root", "sweep"]

@@ -1,5 +1,6 @@
 """examples/python runs: fly.py flies hover twice and writes its plot; tune_pd.py beats the
-shipped PD design on its cost in two generations."""
+shipped PD design on its cost in two generations; my_controller.py's Python PID passes every
+shipped collision scenario, with JUnit."""
 
 import os
 import subprocess
@@ -24,3 +25,13 @@ def test_tune_pd_beats_the_shipped_gains():
              if line.startswith(("shipped gains:", "best found:"))}
     assert set(costs) == {"shipped gains", "best found"}, result.stdout
     assert costs["best found"] < 0.95 * costs["shipped gains"], result.stdout
+
+
+def test_my_controller_flies_the_collision_scenarios_with_junit(tmp_path):
+    junit = tmp_path / "junit.xml"
+    result = subprocess.run([sys.executable, os.path.join(SOURCE, "examples", "python", "my_controller.py"),
+                             os.path.join(SOURCE, "assets", "scenarios", "collision"), "--junit", str(junit),
+                             "--jobs", "2"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "7 of 7 scenarios passed with the Python PID" in result.stdout
+    assert f"JUnit {junit}: 7 tests, 0 failures, 0 errors" in result.stdout
