@@ -21,9 +21,10 @@ target_link_libraries(bench_swarm PRIVATE quadsim_scenario benchmark::benchmark)
 
 # sweep: 1000 hover samples with -j 1, -j 2 and mpirun -n 2 (the scaling), and 1000 S1
 # samples with PD (the aggregate real-time factor, with and without telemetry). It times
-# the quadsim and quadsim-mpi programs, as a user runs them.
+# the quadsim and quadsim-mpi programs, as a user runs them; and in process, a sample's
+# setup (typed, and through YAML text) beside its flight.
 add_executable(bench_sweep bench_sweep.cpp)
-target_link_libraries(bench_sweep PRIVATE quadsim_world CLI11::CLI11)
+target_link_libraries(bench_sweep PRIVATE quadsim_scenario CLI11::CLI11)
 
 # env: the C++ side of bench/bench_python.py (HoverEnv's loop without Python).
 add_executable(bench_env bench_env.cpp)

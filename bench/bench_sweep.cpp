@@ -6,7 +6,11 @@
 //   2. 1000 samples of S1 with PD, 15 s each (assets/sweeps/bench/s1_pd.yaml), with -j 2:
 //      the aggregate real-time factor, without and with per-sample telemetry; and the
 //      PD half of assets/sweeps/s1_robustness.yaml (sensor noise on), whose samples with
-//      slow motors crash and rest on the ground, in contact, for the rest of the flight.
+//      slow motors crash and rest on the ground, in contact, for the rest of the flight;
+//   3. in this process, per sample of the hover sweep: the setup (a copy of the base's
+//      spec with the sample's values set, compiled) beside the flight, and beside the text
+//      path (the base's YAML parsed again with the values as text overrides, compiled), in
+//      alternating rounds.
 // Usage: bench_sweep [--quadsim PATH] [--mpi PATH] [--samples N] [--work DIR]
 // (--samples replaces the specs' 1000, for a quick look; the figures are per sample.)
 
@@ -18,6 +22,8 @@
 #include <optional>
 #include <string>
 
+#include "quadsim/scenario/run.hpp"
+#include "quadsim/scenario/sweep.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {
@@ -89,6 +95,42 @@ void s1(const Options& o, double n) {
               2.0 * flight_s / noisy);
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Sample k as the text path made it: the base's YAML parsed again with the drawn values
+// and the seed as overrides.
+Scenario text_sample(const SweepSpec& spec, const SweepBase& base, const SampleDraw& d) {
+  LoadOptions options;
+  for (std::size_t j = 0; j < spec.vary.size(); ++j) options.overrides.push_back({spec.vary[j].key_path, d.values[j], "bench"});
+  options.overrides.push_back({"seed", std::to_string(d.seed), "bench"});
+  return parse_scenario(base.text, base.scenario.file, options);
+}
+
+void setup(double n) {
+  const SweepSpec spec = load_sweep(asset_path("sweeps/bench/hover.yaml"), {.validate_samples = false});
+  const auto count = static_cast<std::uint64_t>(n);
+  double typed_s = 1e300, text_s = 1e300, flight_s = 1e300;
+  for (int round = 0; round < 5; ++round) {
+    auto start = std::chrono::steady_clock::now();
+    for (std::uint64_t k = 0; k < count; ++k) sample_scenario(spec, draw_sample(spec, k));
+    typed_s = std::min(typed_s, seconds_since(start) / n);
+    start = std::chrono::steady_clock::now();
+    for (std::uint64_t k = 0; k < count; ++k) text_sample(spec, spec.bases[0], draw_sample(spec, k));
+    text_s = std::min(text_s, seconds_since(start) / n);
+    const Scenario one = sample_scenario(spec, draw_sample(spec, static_cast<std::uint64_t>(round)));
+    start = std::chrono::steady_clock::now();
+    run_scenario(one, {});
+    flight_s = std::min(flight_s, seconds_since(start));
+  }
+  std::printf("3. a hover sample's setup, best of 5 rounds of %.0f samples, in this process\n", n);
+  std::printf("   typed (spec copy + set + compile) %7.1f us   %.2f %% of the 10 s flight's %.2f ms (target < 2 %%)\n",
+              1e6 * typed_s, 100.0 * typed_s / flight_s, 1e3 * flight_s);
+  std::printf("   text  (YAML parsed + compile)     %7.1f us   %.2f %% of the flight   text / typed = %.2f\n",
+              1e6 * text_s, 100.0 * text_s / flight_s, text_s / typed_s);
+}
+
 }  // namespace
 }  // namespace quadsim
 
@@ -107,6 +149,7 @@ int main(int argc, char** argv) {
   const double n = o.samples ? double(*o.samples) : 1000.0;
   hover(o, n);
   s1(o, n);
+  setup(std::min(n, 200.0));
   fs::remove_all(o.work);
   return 0;
 }
