@@ -11,11 +11,13 @@
 #include <chrono>
 #include <csignal>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "apps/compare.hpp"
@@ -25,6 +27,7 @@
 #include "apps/suite_outputs.hpp"
 #include "apps/sweep_outputs.hpp"
 #include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/key_tables.hpp"
 #include "quadsim/scenario/input_export.hpp"
 #include "quadsim/scenario/names.hpp"
 #include "quadsim/scenario/run.hpp"
@@ -452,6 +455,49 @@ void add_paper(CLI::App& app, PaperArgs& args) {
       "Exit codes: 0 every specification holds, 1 one does not, 2 bad input, 130 interrupted.");
 }
 
+struct KeysArgs {
+  std::vector<fs::path> check, update;
+};
+
+std::string read_text_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw std::runtime_error(file.string() + ": cannot read it");
+  return text.str();
+}
+
+// Every key table (scenario/key_tables.hpp), or the docs' marked tables checked or
+// brought up to date.
+int keys_command(const KeysArgs& args) {
+  const std::vector<KeyTable> tables = key_tables();
+  if (args.check.empty() && args.update.empty()) {
+    for (const KeyTable& t : tables) std::cout << "### " << t.name << "\n\n" << t.markdown << "\n";
+    return 0;
+  }
+  int stale = 0;
+  for (const fs::path& file : args.check) {
+    const std::string text = read_text_file(file);
+    if (with_key_tables(text, tables) == text) continue;
+    std::cerr << file.string() << ": its key tables differ from the fields' (quadsim keys --update " << file.string()
+              << ")\n";
+    stale = 1;
+  }
+  for (const fs::path& file : args.update) write_text_file(file, with_key_tables(read_text_file(file), tables));
+  return stale;
+}
+
+void add_keys(CLI::App& app, KeysArgs& args) {
+  CLI::App* keys = app.add_subcommand("keys", "Every scenario key: its unit, default, range and meaning (markdown)");
+  keys->add_option("--check", args.check, "Exit 1 if a file's marked key tables differ from the fields'")
+      ->type_name("FILE.md");
+  keys->add_option("--update", args.update, "Rewrite a file's marked key tables from the fields")->type_name("FILE.md");
+  keys->footer(
+      "The tables come from the fields each struct lists (fields/fields.hpp): docs/scenarios.md's and "
+      "docs/controllers.md's are marked <!-- keys: NAME --> ... <!-- /keys -->.\n"
+      "Exit codes: 0 ok, 1 --check found a stale table, 2 bad input.");
+}
+
 }  // namespace
 
 int run_cli(int argc, char** argv) {
@@ -473,6 +519,8 @@ int run_cli(int argc, char** argv) {
   add_sweep(app, sweep_args);
   MergeArgs merge_args;
   add_merge(app, merge_args);
+  KeysArgs keys_args;
+  add_keys(app, keys_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -487,6 +535,7 @@ int run_cli(int argc, char** argv) {
     if (app.got_subcommand("compare")) return compare_subcommand(compare_args);
     if (app.got_subcommand("sweep")) return sweep_command(sweep_args);
     if (app.got_subcommand("merge")) return merge_command(merge_args);
+    if (app.got_subcommand("keys")) return keys_command(keys_args);
     return check_command(check_args);
   } catch (const std::exception& e) {
     // ScenarioError, OutputError, AssetError, a bad camera preset: all bad input.

@@ -118,7 +118,7 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
   const std::string low = (lo_open ? "> " : ">= ") + number_text(lo);
   const std::string high = (hi_open ? "< " : "<= ") + number_text(hi);
-  if (hi == kInf) return lo == -kInf ? "finite" : low;
+  if (hi == kInf) return lo == -kInf ? (finite ? "finite" : "any number") : low;
   if (lo == -kInf) return high;
   return std::string("in ") + (lo_open ? "(" : "[") + number_text(lo) + ", " + number_text(hi) + (hi_open ? ")" : "]");
 }

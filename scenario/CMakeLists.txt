@@ -5,7 +5,7 @@
 # (JSON through nlohmann-json), suites, the backend comparison, the video recorder, and
 # the enum names, and Monte Carlo sweeps.
 quadsim_add_library(scenario
-  error.cpp schema.cpp spec.cpp spec_yaml.cpp compile.cpp controller_registry.cpp builtin_controllers.cpp
+  error.cpp schema.cpp spec.cpp spec_yaml.cpp compile.cpp controller_registry.cpp builtin_controllers.cpp key_tables.cpp
   reference_reader.cpp controller_config.cpp
   csv_table.cpp rule_table.cpp table_files.cpp camera_preset.cpp monitors.cpp telemetry.cpp json_output.cpp summary.cpp run.cpp suite.cpp
   comparison.cpp trajectory.cpp video_recorder.cpp input_export.cpp env.cpp junit.cpp session.cpp shard.cpp sweep.cpp sweep_spec.cpp sweep_report.cpp sweep_merge.cpp)

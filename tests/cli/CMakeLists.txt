@@ -35,6 +35,9 @@ foreach(file ${BAD_INPUTS} ${CLI_DATA}/bad/nonexistent.yaml)
   cli_test(bad_input.${id} ${CLI_TESTS}/bad_input.sh $<TARGET_FILE:quadsim> ${CLI_DATA}/bad ${case})
 endforeach()
 
+# The docs' key tables are made from the fields (quadsim keys).
+cli_test(keys ${CLI_TESTS}/keys.sh $<TARGET_FILE:quadsim> ${PROJECT_SOURCE_DIR}/docs ${CLI_WORK}/keys)
+
 # Sweeps: -j, shards and merge give the same bytes; replay; bad specs get their message.
 cli_test(sweep ${CLI_TESTS}/sweep.sh $<TARGET_FILE:quadsim> ${CLI_DATA} ${CLI_WORK}/sweep)
 file(GLOB BAD_SWEEPS CONFIGURE_DEPENDS ${CLI_DATA}/bad_sweeps/*.yaml)
