@@ -3,8 +3,8 @@
 #include <iomanip>
 
 #include "apps/plot.hpp"
-#include "quadsim/scenario/comparison.hpp"
-#include "quadsim/scenario/names.hpp"
+#include "quadsim/scenario/run/comparison.hpp"
+#include "quadsim/scenario/config/kinds.hpp"
 
 namespace quadsim {
 

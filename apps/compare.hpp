@@ -1,13 +1,13 @@
 #pragma once
-// `quadsim compare`: the scenario layer's backend comparison (scenario/comparison.hpp),
+// `quadsim compare`: the scenario layer's backend comparison (scenario/run/comparison.hpp),
 // its deviation table on the console, and deviation.png.
 
 #include <filesystem>
 #include <optional>
 #include <ostream>
 
-#include "quadsim/scenario/scenario.hpp"
-#include "quadsim/scenario/trajectory.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
+#include "quadsim/scenario/run/trajectory.hpp"
 
 namespace quadsim {
 

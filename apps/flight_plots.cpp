@@ -3,7 +3,7 @@
 #include <cmath>
 #include <optional>
 
-#include "quadsim/scenario/monitors.hpp"
+#include "quadsim/scenario/run/monitors.hpp"
 
 namespace quadsim {
 

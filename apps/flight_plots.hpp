@@ -1,5 +1,5 @@
 #pragma once
-// The plots of one flight, drawn from its trace (scenario/monitors.hpp: every tenth
+// The plots of one flight, drawn from its trace (scenario/run/monitors.hpp: every tenth
 // logged row): reference against actual for the six feedback signals (like the paper's
 // Figs. 7-12), and the rotor speeds.
 
@@ -9,7 +9,7 @@
 
 #include "apps/plot.hpp"
 #include "quadsim/engine/recorder.hpp"
-#include "quadsim/scenario/kinds.hpp"
+#include "quadsim/scenario/config/kinds.hpp"
 
 namespace quadsim {
 

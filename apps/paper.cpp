@@ -11,11 +11,12 @@
 
 #include "apps/flight_plots.hpp"
 #include "quadsim/controllers/fuzzy_controller.hpp"
-#include "quadsim/scenario/config_files.hpp"
-#include "quadsim/scenario/json_output.hpp"
-#include "quadsim/scenario/names.hpp"
-#include "quadsim/scenario/suite.hpp"
-#include "quadsim/scenario/video_recorder.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
+#include "quadsim/scenario/video/camera_preset.hpp"
+#include "quadsim/scenario/run/json_output.hpp"
+#include "quadsim/scenario/config/kinds.hpp"
+#include "quadsim/scenario/batch/suite.hpp"
+#include "quadsim/scenario/video/video_recorder.hpp"
 
 namespace quadsim {
 
@@ -41,7 +42,7 @@ constexpr StudyCase kCases[] = {
     {"S5", "s5_roll", TrackedSignal::phi, false, 11, "phi [rad]"},
     {"S6", "s6_yaw", TrackedSignal::psi, false, 12, "psi [rad]"},
 };
-// The paper's two controllers, by their types' names (scenario/controller_registry.hpp).
+// The paper's two controllers, by their types' names (scenario/config/controller_registry.hpp).
 constexpr std::string_view kControllers[] = {"pd", "fuzzy"};
 
 // S4-S6 are judged over [2 s, 10 s] (docs/controllers.md).

@@ -24,16 +24,18 @@
 #include "apps/flight_plots.hpp"
 #include "apps/paper.hpp"
 #include "apps/progress.hpp"
+#include "apps/shard_source.hpp"
 #include "apps/suite_outputs.hpp"
 #include "apps/sweep_outputs.hpp"
-#include "quadsim/scenario/config_files.hpp"
-#include "quadsim/scenario/key_tables.hpp"
-#include "quadsim/scenario/input_export.hpp"
-#include "quadsim/scenario/names.hpp"
-#include "quadsim/scenario/run.hpp"
-#include "quadsim/scenario/suite.hpp"
-#include "quadsim/scenario/sweep.hpp"
-#include "quadsim/scenario/video_recorder.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
+#include "quadsim/scenario/video/camera_preset.hpp"
+#include "quadsim/scenario/config/key_tables.hpp"
+#include "quadsim/scenario/run/input_export.hpp"
+#include "quadsim/scenario/config/kinds.hpp"
+#include "quadsim/scenario/run/run.hpp"
+#include "quadsim/scenario/batch/suite.hpp"
+#include "quadsim/scenario/batch/sweep.hpp"
+#include "quadsim/scenario/video/video_recorder.hpp"
 
 namespace quadsim {
 
@@ -467,7 +469,7 @@ std::string read_text_file(const fs::path& file) {
   return text.str();
 }
 
-// Every key table (scenario/key_tables.hpp), or the docs' marked tables checked or
+// Every key table (scenario/config/key_tables.hpp), or the docs' marked tables checked or
 // brought up to date.
 int keys_command(const KeysArgs& args) {
   const std::vector<KeyTable> tables = key_tables();

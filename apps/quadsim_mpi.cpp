@@ -29,7 +29,7 @@
 #include "apps/progress.hpp"
 #include "apps/suite_outputs.hpp"
 #include "apps/sweep_outputs.hpp"
-#include "quadsim/scenario/sweep.hpp"
+#include "quadsim/scenario/batch/sweep.hpp"
 #include "quadsim/world/assets.hpp"
 #include "quadsim/world/output_file.hpp"
 

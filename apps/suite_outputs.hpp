@@ -7,8 +7,8 @@
 #include <ostream>
 #include <vector>
 
-#include "quadsim/scenario/shard.hpp"
-#include "quadsim/scenario/suite.hpp"
+#include "quadsim/scenario/batch/shard.hpp"
+#include "quadsim/scenario/batch/suite.hpp"
 
 namespace quadsim {
 

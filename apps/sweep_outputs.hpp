@@ -1,6 +1,6 @@
 #pragma once
 // What `quadsim sweep`, `quadsim merge` and `quadsim-mpi sweep` write and print: the
-// scenario layer's outputs (scenario/sweep.hpp) and the plots (gnuplot, apps/plot.hpp): a
+// scenario layer's outputs (scenario/batch/sweep.hpp) and the plots (gnuplot, apps/plot.hpp): a
 // histogram per metric, and pass and fail over the two varied numbers that best separate
 // them.
 
@@ -10,7 +10,7 @@
 #include <ostream>
 #include <vector>
 
-#include "quadsim/scenario/sweep.hpp"
+#include "quadsim/scenario/batch/sweep.hpp"
 
 namespace quadsim {
 

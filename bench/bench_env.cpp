@@ -7,7 +7,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "quadsim/scenario/env.hpp"
+#include "quadsim/scenario/learn/env.hpp"
 #include "quadsim/world/assets.hpp"
 
 int main(int argc, char** argv) {

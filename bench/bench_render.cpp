@@ -21,7 +21,8 @@
 #include "quadsim/render/mp4_writer.hpp"
 #include "quadsim/render/renderer.hpp"
 #include "quadsim/render/rotor_spin.hpp"
-#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
+#include "quadsim/scenario/video/camera_preset.hpp"
 
 namespace quadsim {
 namespace {

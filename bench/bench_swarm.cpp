@@ -14,7 +14,7 @@
 #include "bench_support.hpp"
 #include "quadsim/engine/input.hpp"
 #include "quadsim/engine/recorder.hpp"
-#include "quadsim/scenario/scenario.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
 
 namespace {
 

@@ -22,8 +22,8 @@
 #include <optional>
 #include <string>
 
-#include "quadsim/scenario/run.hpp"
-#include "quadsim/scenario/sweep.hpp"
+#include "quadsim/scenario/run/run.hpp"
+#include "quadsim/scenario/batch/sweep.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {

@@ -15,7 +15,7 @@ namespace quadsim {
 
 // What the controller believes about the vehicle (may differ from the airframe, e.g.
 // in the mass-error robustness runs). Set from the believed airframe by
-// pd_config_from_design and load_fuzzy_config (scenario/config_files.hpp).
+// pd_config_from_design and load_fuzzy_config (scenario/config/config_files.hpp).
 struct VehicleModel {
   double mass_kg = 0.0;        // m [kg]
   double gravity_m_s2 = 9.81;  // |g| [m/s^2]

@@ -89,7 +89,7 @@ class TrackingAccumulator {
 
 // The step response against a reference whose initial value is the first sample's and
 // whose final value, r_final, is known before the samples come: step_metrics takes the
-// last sample's, a run its reference's final value (scenario/monitors.hpp).
+// last sample's, a run its reference's final value (scenario/run/monitors.hpp).
 class StepAccumulator {
  public:
   explicit StepAccumulator(double r_final, double settling_band = 0.02);

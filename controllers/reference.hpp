@@ -1,7 +1,7 @@
 #pragma once
 // Reference generators: pure functions of time t [s] that give the set point
 // (controllers/interface.hpp Reference). Scenario files describe them
-// (scenario/config_files.hpp reads them).
+// (scenario/config/config_files.hpp reads them).
 
 #include <Eigen/Core>
 #include <string>

@@ -1,5 +1,5 @@
 // quadsim's Python module (docs/python.md): scenarios loaded and validated as the command
-// line loads them, and a Sim that steps the same tick (scenario/session.hpp), with state,
+// line loads them, and a Sim that steps the same tick (scenario/run/session.hpp), with state,
 // sensors and telemetry as NumPy arrays. Errors keep their messages: a bad scenario raises
 // quadsim.ScenarioError with the command line's "file:line:column: message"; a wrong
 // action raises ValueError naming the shape expected.
@@ -16,11 +16,12 @@
 
 #include "bindings.hpp"
 #include "quadsim/fields/config_error.hpp"
-#include "quadsim/scenario/config_files.hpp"
-#include "quadsim/scenario/env.hpp"
-#include "quadsim/scenario/video_recorder.hpp"
-#include "quadsim/scenario/names.hpp"
-#include "quadsim/scenario/session.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
+#include "quadsim/scenario/video/camera_preset.hpp"
+#include "quadsim/scenario/learn/env.hpp"
+#include "quadsim/scenario/video/video_recorder.hpp"
+#include "quadsim/scenario/config/kinds.hpp"
+#include "quadsim/scenario/run/session.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace py = pybind11;

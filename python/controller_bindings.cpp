@@ -1,5 +1,5 @@
 // Controllers written in Python (docs/python.md, "Your own controller"), registered as
-// controller types the way a C++ one is (scenario/controller_registry.hpp), and the runs,
+// controller types the way a C++ one is (scenario/config/controller_registry.hpp), and the runs,
 // suites and sweeps that fly them. The library's worker threads run with the GIL released;
 // a Python controller takes it on every control tick, so its runs stay parallel between
 // its calls and give the same bytes for any thread count (each run has its own object).
@@ -13,9 +13,9 @@
 #include <map>
 
 #include "bindings.hpp"
-#include "quadsim/scenario/run.hpp"
-#include "quadsim/scenario/suite.hpp"
-#include "quadsim/scenario/sweep.hpp"
+#include "quadsim/scenario/run/run.hpp"
+#include "quadsim/scenario/batch/suite.hpp"
+#include "quadsim/scenario/batch/sweep.hpp"
 
 namespace py = pybind11;
 

@@ -1,4 +1,4 @@
-// quadsim.Spec: a scenario as data (scenario/spec.hpp) from Python: read, edited by key
+// quadsim.Spec: a scenario as data (scenario/config/spec.hpp) from Python: read, edited by key
 // path with typed values (no YAML text), written as YAML, compiled into a Scenario.
 
 #include <pybind11/numpy.h>
@@ -8,7 +8,7 @@
 #include <map>
 
 #include "bindings.hpp"
-#include "quadsim/scenario/scenario.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
 
 namespace py = pybind11;
 

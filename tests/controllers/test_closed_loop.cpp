@@ -12,7 +12,7 @@
 #include "quadsim/controllers/fuzzy_controller.hpp"
 #include "quadsim/controllers/metrics.hpp"
 #include "quadsim/controllers/pd.hpp"
-#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim::testing {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "quadsim/controllers/fuzzy_controller.hpp"
-#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {

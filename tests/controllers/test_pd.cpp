@@ -12,7 +12,7 @@
 #include "quadsim/controllers/cascade.hpp"
 #include "quadsim/controllers/pd.hpp"
 #include "quadsim/models/hover_linear.hpp"
-#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {

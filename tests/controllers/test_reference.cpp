@@ -7,7 +7,7 @@
 #include <string>
 
 #include "quadsim/controllers/reference.hpp"
-#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
 
 namespace quadsim {
 namespace {

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <string>
 
-#include "quadsim/scenario/scenario.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
 #include "quadsim/world/assets.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

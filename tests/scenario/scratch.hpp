@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "quadsim/scenario/scenario.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
 
 namespace quadsim::test {
 

@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "quadsim/scenario/config_files.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
+#include "quadsim/scenario/video/camera_preset.hpp"
 #include "quadsim/world/assets.hpp"
 #include "scratch.hpp"
 

@@ -1,11 +1,11 @@
-// The learning environments' C++ core (scenario/env.hpp), also under the sanitizers: an
+// The learning environments' C++ core (scenario/learn/env.hpp), also under the sanitizers: an
 // episode truncates at the scenario's duration, a crash terminates with the penalty,
 // actions are clipped to the documented bounds, and a VecEnv's results are a sequential
 // Env's for 1, 2 and 3 worker threads, auto-resets included.
 
 #include <gtest/gtest.h>
 
-#include "quadsim/scenario/env.hpp"
+#include "quadsim/scenario/learn/env.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {

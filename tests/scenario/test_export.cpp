@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "quadsim/scenario/config_files.hpp"
-#include "quadsim/scenario/input_export.hpp"
-#include "quadsim/scenario/run.hpp"
+#include "quadsim/scenario/config/config_files.hpp"
+#include "quadsim/scenario/run/input_export.hpp"
+#include "quadsim/scenario/run/run.hpp"
 #include "quadsim/world/assets.hpp"
 #include "scratch.hpp"
 

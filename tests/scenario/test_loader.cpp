@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "quadsim/scenario/scenario.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
 
 namespace quadsim {
 namespace {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "quadsim/controllers/metrics.hpp"
-#include "quadsim/scenario/monitors.hpp"
-#include "quadsim/scenario/run.hpp"
-#include "quadsim/scenario/thinned.hpp"
+#include "quadsim/scenario/run/monitors.hpp"
+#include "quadsim/scenario/run/run.hpp"
+#include "quadsim/scenario/run/thinned.hpp"
 
 namespace quadsim {
 namespace {

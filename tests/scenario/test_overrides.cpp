@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "quadsim/scenario/scenario.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
 
 namespace quadsim {
 namespace {

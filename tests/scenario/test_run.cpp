@@ -11,8 +11,8 @@
 #include <fstream>
 #include <new>
 
-#include "quadsim/scenario/run.hpp"
-#include "quadsim/scenario/telemetry.hpp"
+#include "quadsim/scenario/run/run.hpp"
+#include "quadsim/scenario/run/telemetry.hpp"
 #include "scratch.hpp"
 
 // The heap in use, counted by every operator new and delete of this test program (the

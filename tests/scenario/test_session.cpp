@@ -6,8 +6,8 @@
 
 #include <cstring>
 
-#include "quadsim/scenario/run.hpp"
-#include "quadsim/scenario/session.hpp"
+#include "quadsim/scenario/run/run.hpp"
+#include "quadsim/scenario/run/session.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {

@@ -12,10 +12,11 @@
 #include <map>
 
 #include "quadsim/engine/random.hpp"
-#include "quadsim/scenario/detail/csv_table.hpp"
-#include "quadsim/scenario/run.hpp"
-#include "quadsim/scenario/sweep.hpp"
+#include "quadsim/scenario/config/detail/csv_table.hpp"
+#include "quadsim/scenario/run/run.hpp"
+#include "quadsim/scenario/batch/sweep.hpp"
 #include "quadsim/world/assets.hpp"
+#include "apps/shard_source.hpp"
 #include "scratch.hpp"
 
 namespace quadsim {

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "quadsim/scenario/run.hpp"
+#include "quadsim/scenario/run/run.hpp"
 #include "scratch.hpp"
 
 namespace quadsim {

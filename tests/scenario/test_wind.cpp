@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "quadsim/models/ground_effect.hpp"
-#include "quadsim/scenario/run.hpp"
+#include "quadsim/scenario/run/run.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {

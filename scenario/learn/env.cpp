@@ -1,0 +1,288 @@
+#include "quadsim/scenario/learn/env.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "quadsim/engine/random.hpp"
+#include "quadsim/models/airframe.hpp"
+#include "quadsim/models/rigid_body.hpp"
+#include "quadsim/scenario/run/detail/parallel.hpp"
+#include "quadsim/scenario/config/detail/text.hpp"
+#include "quadsim/scenario/run/monitors.hpp"
+#include "quadsim/scenario/config/kinds.hpp"
+
+namespace quadsim {
+
+namespace {
+
+constexpr double kCrashPenalty = 10.0;  // subtracted from the reward of a step that ends the episode
+
+const AirframeParams& airframe(const SimModel& model) { return model.config.vehicles.front().airframe; }
+
+// The set point vehicle 0 tracks: its pilot's reference, or holding its start.
+ReferenceFn reference_of(const Scenario& s) {
+  for (InputSource& input : make_inputs(s)) {
+    if (auto* loop = std::get_if<ClosedLoop>(&input)) return loop->reference;
+    break;
+  }
+  const Reference hold = initial_reference(s, 0);
+  return [hold](double) { return hold; };
+}
+
+void check(const EnvOptions& o) {
+  if (o.ticks_per_step < 1) throw std::invalid_argument("ticks_per_step must be >= 1");
+  if (!(o.start_dispersion_m >= 0.0)) throw std::invalid_argument("start_dispersion_m must be >= 0");
+  if (!(o.arena_m > 0.0)) throw std::invalid_argument("arena_m must be > 0");
+  if (!(o.crash_speed_m_s >= 0.0)) throw std::invalid_argument("crash_speed_m_s must be >= 0");
+  if (!(o.rate_time_constant_s > 0.0)) throw std::invalid_argument("rate_time_constant_s must be > 0");
+  if (!(o.max_rate_rad_s > 0.0)) throw std::invalid_argument("max_rate_rad_s must be > 0");
+}
+
+double wrapped(double angle_rad) { return std::remainder(angle_rad, 2.0 * std::numbers::pi); }
+
+}  // namespace
+
+ActionMode action_mode_named(std::string_view name) {
+  if (const std::optional<ActionMode> mode = parse_name<ActionMode>(name)) return *mode;
+  const auto& names = EnumNames<ActionMode>::names;
+  throw std::invalid_argument("action must be one of " + schema::join({names.begin(), names.end()}) + ", got '" +
+                              std::string(name) + "'");
+}
+
+ActionBounds action_bounds(const SimModel& model, const EnvOptions& options) {
+  const AirframeParams& a = airframe(model);
+  const double w_max = a.motor.w_max_rad_s;
+  const double f_max = a.thrust_coeff_N_s2 * w_max * w_max;  // one rotor's thrust at full speed [N]
+  switch (options.action) {
+    case ActionMode::rotor_speeds:
+      return {{0, 0, 0, 0}, {w_max, w_max, w_max, w_max}};
+    case ActionMode::thrust_rates: {
+      const double r = options.max_rate_rad_s;
+      return {{0, -r, -r, -r}, {4.0 * f_max, r, r, r}};
+    }
+    case ActionMode::control: {
+      // Roll and pitch: one pair of rotors at full speed against the other stopped (l f_max);
+      // yaw: two rotors' drag torque at full speed.
+      const double tau = a.arm_length_m * f_max, tau_psi = 2.0 * a.drag_torque_coeff_Nm_s2 * w_max * w_max;
+      return {{0, -tau, -tau, -tau_psi}, {4.0 * f_max, tau, tau, tau_psi}};
+    }
+    case ActionMode::pilot:
+      return {};  // nothing to command: every action clips to zeros
+  }
+  return {};
+}
+
+Env::Env(Scenario scenario, EnvOptions options)
+    : session_(std::move(scenario), false),
+      options_(options),
+      bounds_(action_bounds(session_.model(), options)),
+      reference_(reference_of(session_.scenario())),
+      hover_rad_s_(hover_rotor_speed_rad_s(airframe(session_.model()), session_.model().config.world.g_W_m_s2.norm())),
+      seed_(session_.model().config.seed) {
+  check(options_);
+}
+
+Observation Env::reset(std::optional<std::uint64_t> seed) {
+  seed_ = seed ? *seed : splitmix64(seed_, 1);
+  InitialCondition start = session_.model().config.vehicles.front().initial;
+  NormalRng dispersion(splitmix64(seed_, 0));
+  start.state.p_W += options_.start_dispersion_m * dispersion.vector3();
+  std::vector<InitialCondition> initial;
+  for (const VehicleConfig& v : session_.model().config.vehicles) initial.push_back(v.initial);
+  initial.front() = start;
+  session_.reset(seed_, std::move(initial));
+  return observe();
+}
+
+// One physics tick with the action; thrust and rates through the body-rate loop
+// tau = I (w_des - w_B) / T_rate + w_B x I w_B (Euler's equations, the loop first order).
+void Env::tick(const Action& a) {
+  switch (options_.action) {
+    case ActionMode::rotor_speeds:
+      session_.step_rotor_speeds(0, RotorVector(a[0], a[1], a[2], a[3]));
+      return;
+    case ActionMode::control:
+      session_.step_control(0, ControlInput(a[0], a[1], a[2], a[3]));
+      return;
+    case ActionMode::thrust_rates: {
+      const Eigen::Vector3d I = airframe(session_.model()).inertia_kg_m2;
+      const Eigen::Vector3d w = session_.data().state.front().w_B;
+      const Eigen::Vector3d w_des(a[1], a[2], a[3]);
+      const Eigen::Vector3d tau =
+          I.cwiseProduct(w_des - w) / options_.rate_time_constant_s + w.cross(I.cwiseProduct(w));
+      session_.step_control(0, ControlInput(a[0], tau.x(), tau.y(), tau.z()));
+      return;
+    }
+    case ActionMode::pilot:
+      session_.step();
+      return;
+  }
+}
+
+Observation Env::observe() const {
+  const SimData& d = session_.data();
+  const RigidBodyState& x = d.state.front();
+  const Reference r = reference_(d.t_s);
+  const Eigen::Vector3d e = x.p_W - r.p_W;
+  return {e.x(), e.y(), e.z(), x.v_W.x(), x.v_W.y(), x.v_W.z(), x.q_WB.w(), x.q_WB.x(), x.q_WB.y(), x.q_WB.z(),
+          x.w_B.x(), x.w_B.y(), x.w_B.z(), d.w_rad_s.front()[0] / hover_rad_s_, d.w_rad_s.front()[1] / hover_rad_s_,
+          d.w_rad_s.front()[2] / hover_rad_s_, d.w_rad_s.front()[3] / hover_rad_s_};
+}
+
+StepResult Env::step(const Action& action, Observation& observation) {
+  Action a;
+  for (std::size_t i = 0; i < kActionSize; ++i) {
+    if (!std::isfinite(action[i])) throw std::invalid_argument("the action must be finite");
+    a[i] = std::clamp(action[i], bounds_.low[i], bounds_.high[i]);
+  }
+  bool crashed = false;
+  for (int k = 0; k < options_.ticks_per_step && !session_.stopped(); ++k) {
+    tick(a);
+    for (const ContactEvent& c : session_.data().contacts) {
+      crashed = crashed || c.relative_speed_m_s >= options_.crash_speed_m_s;
+    }
+  }
+  const SimData& d = session_.data();
+  const RigidBodyState& x = d.state.front();
+  const Reference r = reference_(d.t_s);
+  const double e_m = (x.p_W - r.p_W).norm();
+  const double psi_rad = euler_from_rotation(x.q_WB.toRotationMatrix()).z();
+  const double e_psi = std::abs(wrapped(psi_rad - psi_reference_rad(r)));
+  StepResult out;
+  const double dt_s = options_.ticks_per_step * session_.model().dt_s;
+  out.reward = -dt_s * (e_m + 0.1 * x.v_W.norm() + 0.05 * x.w_B.norm() + 0.3 * e_psi);
+  out.terminated = crashed || e_m > options_.arena_m || d.status.reason == StopReason::diverged;
+  if (out.terminated) out.reward -= kCrashPenalty;
+  out.truncated = !out.terminated && d.t_s >= session_.scenario().duration_s - 0.5 * session_.model().dt_s;
+  observation = observe();
+  return out;
+}
+
+// --- VecEnv --------------------------------------------------------------------------------
+
+VecEnv::VecEnv(const Scenario& scenario, const EnvOptions& options, std::size_t n, int threads)
+    : VecEnv(std::vector<Scenario>(n, scenario), options, threads) {}
+
+VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads)
+    : envs_(scenarios.size()),
+      actions_(scenarios.size() * kActionSize, 0.0),
+      observations_(scenarios.size() * kObservationSize, 0.0),
+      final_observations_(scenarios.size() * kObservationSize, 0.0),
+      rewards_(scenarios.size(), 0.0),
+      terminated_(scenarios.size(), 0),
+      truncated_(scenarios.size(), 0),
+      threads_(std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(scenarios.size(), 1)))),
+      cursors_(static_cast<std::size_t>(threads_)) {
+  if (scenarios.empty()) throw std::invalid_argument("a VecEnv needs n >= 1 environments");
+  // Building an env (its world) takes milliseconds: on the workers too.
+  detail::for_each_index(envs_.size(), threads_,
+                         [&](std::uint64_t i) { envs_[i] = std::make_unique<Env>(scenarios[i], options); });
+  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
+}
+
+VecEnv::~VecEnv() {
+  {
+    const std::lock_guard lock(mutex_);
+    quit_.store(true);
+  }
+  start_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void VecEnv::reset(std::uint64_t seed) {
+  for (std::size_t i = 0; i < envs_.size(); ++i) {
+    const Observation o = envs_[i]->reset(seed + i);
+    std::copy(o.begin(), o.end(), observations_.begin() + static_cast<std::ptrdiff_t>(i * kObservationSize));
+  }
+}
+
+void VecEnv::step_env(std::size_t i) {
+  Action a;
+  std::copy_n(actions_.begin() + static_cast<std::ptrdiff_t>(i * kActionSize), kActionSize, a.begin());
+  Observation o;
+  const StepResult r = envs_[i]->step(a, o);
+  rewards_[i] = r.reward;
+  terminated_[i] = r.terminated;
+  truncated_[i] = r.truncated;
+  auto row = [&](std::vector<double>& buffer) { return buffer.begin() + static_cast<std::ptrdiff_t>(i * kObservationSize); };
+  if (r.terminated || r.truncated) {
+    std::copy(o.begin(), o.end(), row(final_observations_));
+    o = envs_[i]->reset();
+  }
+  std::copy(o.begin(), o.end(), row(observations_));
+}
+
+// Waits until ready(): spinning first, then asleep on `signal`. A step of 64 envs takes
+// about half a millisecond on two threads, and waking a thread through the kernel costs
+// tens of microseconds on a virtual machine, a tenth of the step: steps come back to back
+// in training, so the spin catches the next one; a caller busy for longer between steps
+// (a policy's inference) costs the workers a spin of kSpin, then they sleep.
+template <class Ready>
+void VecEnv::await(std::condition_variable& signal, Ready ready) {
+  constexpr auto kSpin = std::chrono::microseconds(200);
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() > until) {
+      std::unique_lock lock(mutex_);
+      signal.wait(lock, ready);
+      return;
+    }
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();  // a spinning core's hint, leaving the pipeline to its sibling
+#endif
+  }
+}
+
+// Thread t steps its own share first, envs t, t + threads, ..., so that an env's world
+// stays in one core's cache from step to step; then it takes what is left of the other
+// shares, one env at a time: the cores of a shared machine differ in speed, and the
+// faster would otherwise wait for the slower. Each env is taken once, through its share's
+// cursor; its step depends on its own state alone, not on the thread that takes it.
+void VecEnv::step_share(int thread) {
+  const auto n = static_cast<std::size_t>(threads_);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::size_t share = (static_cast<std::size_t>(thread) + s) % n;
+    std::atomic<std::size_t>& cursor = cursors_[share].next;
+    for (std::size_t i = share + n * cursor.fetch_add(1); i < envs_.size(); i = share + n * cursor.fetch_add(1)) {
+      step_env(i);
+    }
+  }
+}
+
+void VecEnv::work(int thread) {
+  std::uint64_t seen = 0;
+  while (true) {
+    await(start_, [&] { return quit_.load() || generation_.load() != seen; });
+    if (quit_.load()) return;
+    seen = generation_.load();
+    step_share(thread);
+    if (busy_.fetch_sub(1) == 1) {
+      const std::lock_guard lock(mutex_);  // the caller is waiting, or will see busy_ == 0
+      finished_.notify_one();
+    }
+  }
+}
+
+void VecEnv::run_all() {
+  for (Cursor& c : cursors_) c.next.store(0);
+  busy_.store(threads_ - 1);
+  {
+    const std::lock_guard lock(mutex_);
+    generation_.fetch_add(1);
+  }
+  start_.notify_all();
+  step_share(0);
+  await(finished_, [&] { return busy_.load() == 0; });
+}
+
+void VecEnv::step() {
+  for (double a : actions_) {
+    if (!std::isfinite(a)) throw std::invalid_argument("the actions must be finite");
+  }
+  run_all();
+}
+
+}  // namespace quadsim

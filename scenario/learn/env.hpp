@@ -1,0 +1,149 @@
+#pragma once
+// Learning environments over a scenario (docs/python.md): vehicle 0 flown by the caller's
+// actions, held for a control period of physics ticks, against the set point of the
+// scenario's reference; the observation, the reward and the episode's end as documented
+// there. A VecEnv steps n of them on worker threads into buffers it owns, auto-resetting
+// as Stable-Baselines3's VecEnv does. Pure C++: the Python module wraps it with the GIL
+// released.
+
+#include <array>
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "quadsim/scenario/run/session.hpp"
+
+namespace quadsim {
+
+// What an environment's action holds: rotor speed commands [rad/s]; collective thrust [N]
+// and body rates [rad/s]; the control vector U; or nothing, the scenario's own controller
+// flying (to evaluate a scenario's controller, or its gains).
+enum class ActionMode { rotor_speeds, thrust_rates, control, pilot };
+template <>
+struct EnumNames<ActionMode> {
+  static constexpr std::array<std::string_view, 4> names{"rotor_speeds", "thrust_rates", "control", "pilot"};
+};
+
+struct EnvOptions {
+  ActionMode action = ActionMode::rotor_speeds;
+  int ticks_per_step = 10;              // physics ticks per environment step (1 kHz physics, 100 Hz control)
+  double start_dispersion_m = 0.0;      // std of the start position about the scenario's, per axis [m]
+  double arena_m = 5.0;                 // the episode ends beyond this distance from the set point [m]
+  // A contact ends the episode as a crash when its relative speed is at least this [m/s]:
+  // 0, any contact; above 0, a vehicle may rest on the ground (a start on the ground).
+  double crash_speed_m_s = 0.0;
+  double rate_time_constant_s = 0.05;   // thrust_rates: the body-rate loop's time constant [s]
+  double max_rate_rad_s = 6.0;          // thrust_rates: the body rates an action may ask for [rad/s]
+};
+
+// Position error to the set point (3) [m], velocity (3) [m/s], q_WB (w, x, y, z) (4), body
+// rates (3) [rad/s], rotor speeds over the hover speed (4) [-].
+inline constexpr std::size_t kObservationSize = 17;
+inline constexpr std::size_t kActionSize = 4;
+using Observation = std::array<double, kObservationSize>;
+using Action = std::array<double, kActionSize>;
+
+// The mode called `name`; throws std::invalid_argument naming the modes for another.
+ActionMode action_mode_named(std::string_view name);
+
+struct ActionBounds {
+  Action low, high;
+};
+// The Box of each mode, from vehicle 0's airframe (docs/python.md).
+ActionBounds action_bounds(const SimModel& model, const EnvOptions& options);
+
+struct StepResult {
+  double reward = 0.0;
+  bool terminated = false;  // crashed (a contact at crash_speed_m_s or more), left the arena, or diverged
+  bool truncated = false;   // reached the scenario's duration
+};
+
+class Env {
+ public:
+  // Throws std::invalid_argument for options out of range.
+  Env(Scenario scenario, EnvOptions options);
+
+  // A new episode: with a seed, that episode's; without, the next of the last seed's
+  // stream (splitmix64(last, 1)). The seed draws the start's dispersion and seeds the
+  // sensors and turbulence.
+  Observation reset(std::optional<std::uint64_t> seed = std::nullopt);
+  // One control period. The action is clipped to action_bounds(); it must be finite.
+  StepResult step(const Action& action, Observation& observation);
+
+  const Session& session() const { return session_; }
+  const EnvOptions& options() const { return options_; }
+  std::uint64_t episode_seed() const { return seed_; }
+
+ private:
+  void tick(const Action& action);
+  Observation observe() const;
+
+  Session session_;
+  EnvOptions options_;
+  ActionBounds bounds_;
+  ReferenceFn reference_;
+  double hover_rad_s_ = 0.0;
+  std::uint64_t seed_ = 1;
+};
+
+// n environments stepped together on `threads` workers (the caller's thread among them):
+// n of one scenario, or one per scenario given (a gain or a plant per env). Env i gets
+// the actions' row i and writes row i of the outputs. Results do not depend on the thread
+// count: an env's step depends on its own state alone, whichever thread takes it, and env
+// i's episodes are those of an Env reset with seed + i, then without a seed.
+class VecEnv {
+ public:
+  VecEnv(const Scenario& scenario, const EnvOptions& options, std::size_t n, int threads);
+  // Throws std::invalid_argument for no scenarios.
+  VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads);
+  ~VecEnv();
+  VecEnv(const VecEnv&) = delete;
+  VecEnv& operator=(const VecEnv&) = delete;
+
+  void reset(std::uint64_t seed);  // every env; observations written
+  // Every env steps on its row of actions(); an env whose episode ended writes its last
+  // observation to final_observations(), sets done(), and is reset (observations() then
+  // holds the new episode's first). Throws std::invalid_argument for a non-finite action.
+  void step();
+
+  std::size_t size() const { return envs_.size(); }
+  const Env& env(std::size_t i) const { return *envs_[i]; }
+  // Row-major n x kActionSize, n x kObservationSize, n.
+  std::vector<double>& actions() { return actions_; }
+  std::vector<double>& observations() { return observations_; }
+  std::vector<double>& final_observations() { return final_observations_; }
+  std::vector<double>& rewards() { return rewards_; }
+  std::vector<std::uint8_t>& terminated() { return terminated_; }
+  std::vector<std::uint8_t>& truncated() { return truncated_; }
+
+ private:
+  void step_env(std::size_t i);
+  void step_share(int thread);  // its own share, then what is left of the others'
+  void work(int thread);
+  void run_all();  // every worker's share, once
+  template <class Ready>
+  void await(std::condition_variable& signal, Ready ready);
+
+  std::vector<std::unique_ptr<Env>> envs_;
+  std::vector<double> actions_, observations_, final_observations_, rewards_;
+  std::vector<std::uint8_t> terminated_, truncated_;
+  int threads_;
+  struct alignas(64) Cursor {  // a cache line each: the threads take from them at once
+    std::atomic<std::size_t> next{0};  // how many of the share's envs are taken this generation
+  };
+  std::vector<Cursor> cursors_;  // per thread's share
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;  // with the two signals, for a wait past the spin
+  std::condition_variable start_, finished_;
+  std::atomic<std::uint64_t> generation_{0};  // steps started; changed under the mutex
+  std::atomic<int> busy_{0};                  // workers still stepping this generation
+  std::atomic<bool> quit_{false};             // changed under the mutex
+};
+
+}  // namespace quadsim

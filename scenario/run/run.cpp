@@ -1,0 +1,137 @@
+#include "quadsim/scenario/run/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+
+#include "quadsim/engine/input.hpp"
+#include "quadsim/scenario/run/telemetry.hpp"
+
+namespace quadsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// About this many progress reports (and telemetry flushes) per run, and at least one
+// every this many ticks (a few milliseconds of wall time), however long the run.
+constexpr std::int64_t kChunksPerRun = 200;
+constexpr std::int64_t kMaxChunkTicks = 16384;
+
+// One telemetry file per vehicle (telemetry_file_name), or none without an output directory.
+std::vector<std::unique_ptr<TelemetryWriter>> open_telemetry(const SimModel& m, const std::optional<fs::path>& out_dir) {
+  std::vector<std::unique_ptr<TelemetryWriter>> writers;
+  if (!out_dir) return writers;
+  create_output_directory(*out_dir);
+  try {
+    for (int v = 0; v < m.vehicle_count(); ++v) {
+      writers.push_back(std::make_unique<TelemetryWriter>(*out_dir / telemetry_file_name(m, v), v));
+    }
+  } catch (const OutputError& e) {
+    throw OutputError(std::string(e.what()) + " (is the output directory writable?)");
+  }
+  return writers;
+}
+
+Outcome outcome_of(const RunStatus& status, const std::vector<ExpectationResult>& results) {
+  if (status.reason == StopReason::stop_requested) return Outcome::interrupted;
+  if (status.reason == StopReason::diverged) return Outcome::diverged;
+  const bool all_passed = std::all_of(results.begin(), results.end(), [](const auto& r) { return r.passed; });
+  return all_passed ? Outcome::ok : Outcome::failed_expectations;
+}
+
+// The run's observers, attached for its lifetime.
+struct Watchers {
+  ExpectationMonitor expectations;
+  FlightMetrics metrics;
+  ContactLog contacts;
+  Trace trace;
+  std::vector<std::unique_ptr<TelemetryWriter>> telemetry;
+  std::unique_ptr<Recorder> recorder;
+
+  Watchers(const Scenario& s, const RunRequest& request)
+      : expectations(s), metrics(s), trace(s.model->vehicle_count()), telemetry(open_telemetry(*s.model, request.out_dir)) {
+    std::vector<RowSink*> sinks{&expectations, &metrics};
+    if (request.trace) sinks.push_back(&trace);
+    for (auto& writer : telemetry) sinks.push_back(writer.get());
+    sinks.insert(sinks.end(), request.row_sinks.begin(), request.row_sinks.end());
+    recorder = std::make_unique<Recorder>(s.telemetry_decimation, std::move(sinks));
+  }
+};
+
+// Steps to the end in chunks, reporting progress and flushing the telemetry between them.
+void run_chunked(const Scenario& s, SimData& data, std::vector<InputSource>& inputs, const RunRequest& request,
+                 std::span<const std::unique_ptr<TelemetryWriter>> telemetry) {
+  const SimModel& m = *s.model;
+  const std::int64_t total_ticks = ticks_in(m, s.duration_s);
+  const std::int64_t chunk_ticks = std::clamp<std::int64_t>(total_ticks / kChunksPerRun, 1, kMaxChunkTicks);
+  for (std::int64_t tick = std::min(chunk_ticks, total_ticks);; tick = std::min(tick + chunk_ticks, total_ticks)) {
+    run(m, data, inputs, {static_cast<double>(tick) * m.dt_s, request.stop_flag});
+    for (const auto& writer : telemetry) writer->flush();
+    if (request.on_progress) request.on_progress(data.t_s);
+    if (data.status.reason != StopReason::duration || tick >= total_ticks) return;
+  }
+}
+
+}  // namespace
+
+int exit_code(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::ok:
+      return 0;
+    case Outcome::failed_expectations:
+      return 1;
+    case Outcome::diverged:
+      return 3;
+    case Outcome::interrupted:
+      return 130;
+  }
+  return 1;
+}
+
+RunReport run_scenario(const Scenario& s, const RunRequest& request) {
+  const SimModel& m = *s.model;
+  SimData data(m);
+  std::vector<InputSource> inputs = make_inputs(s);
+  // The row logged at t = 0 precedes the first control tick; give it the t = 0 set point.
+  for (int v = 0; v < m.vehicle_count(); ++v) data.reference[static_cast<std::size_t>(v)] = initial_reference(s, v);
+  Watchers w(s, request);
+  attach(m, data, *w.recorder);
+  attach(m, data, w.expectations);
+  attach(m, data, w.contacts);
+  for (Observer* o : request.observers) attach(m, data, *o);
+
+  const auto start = std::chrono::steady_clock::now();
+  run_chunked(s, data, inputs, request, w.telemetry);
+  for (const auto& writer : w.telemetry) writer->finish();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  RunReport r;
+  r.name = s.name;
+  r.file = s.file;
+  r.backend = m.config.backend;
+  r.seed = m.config.seed;
+  r.status = data.status;
+  // An interrupted or diverged run has no end to judge.
+  const bool finished = data.status.reason == StopReason::duration || data.status.reason == StopReason::contact;
+  if (finished) r.expectations = w.expectations.results();
+  r.outcome = outcome_of(data.status, r.expectations);
+  r.contacts = w.contacts.events();
+  r.contacts_dropped = w.contacts.dropped();
+  for (int v = 0; v < m.vehicle_count(); ++v) {
+    const auto i = static_cast<std::size_t>(v);
+    const std::span<const LogRow> trace = w.trace.rows(v);
+    r.vehicles.push_back({m.config.vehicles[i].name, vehicle_file_suffix(m, v), telemetry_file_name(m, v),
+                          s.pilots[i].controller,
+                          m.vehicles[i].radius_m,
+                          w.metrics.results(v), std::vector<LogRow>(trace.begin(), trace.end())});
+  }
+  r.duration_s = s.duration_s;
+  r.sim_time_s = data.t_s;
+  r.wall_time_s = wall_s;
+  r.real_time_factor = wall_s > 0.0 ? data.t_s / wall_s : 0.0;
+  if (request.out_dir) write_summary_json(r, *request.out_dir / "summary.json");
+  return r;
+}
+
+}  // namespace quadsim

@@ -1,0 +1,74 @@
+#pragma once
+// One scenario, start to finish, with no console output: the model's data and the
+// pilots' inputs, a recorder whose sinks stream the telemetry and judge the expectations
+// as the run goes, then the report. Memory stays bounded whatever the duration.
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadsim/scenario/run/monitors.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
+#include "quadsim/world/output_file.hpp"
+
+namespace quadsim {
+
+// How a run ended.
+enum class Outcome { ok, failed_expectations, diverged, interrupted };
+template <>
+struct EnumNames<Outcome> {
+  static constexpr std::array<std::string_view, 4> names{"ok", "failed_expectations", "diverged", "interrupted"};
+};
+
+// 0 ok, 1 failed expectations, 3 diverged, 130 interrupted (2, bad input, never gets here).
+int exit_code(Outcome outcome);
+
+struct RunRequest {
+  std::optional<std::filesystem::path> out_dir;  // telemetry.csv and summary.json go here
+  const std::atomic<bool>* stop_flag = nullptr;  // set from SIGINT
+  std::function<void(double t_s)> on_progress;   // now and then, with the sim time [s]
+  std::vector<Observer*> observers;              // also attached for the run (e.g. a VideoRecorder)
+  std::vector<RowSink*> row_sinks;               // also see every logged row
+  bool trace = false;                            // keep RunReport's decimated rows for plots
+};
+
+struct VehicleReport {
+  std::string name;
+  std::string file_suffix;     // "" or "_NAME" before its output files' extensions (vehicle_file_suffix)
+  std::string telemetry_file;  // its file's name in the output directory (telemetry_file_name)
+  std::string controller;      // its type's name ("pd")
+  double radius_m = 0.0;               // bounding sphere about the centre of mass [m]
+  std::vector<SignalMetrics> metrics;  // over the whole run
+  std::vector<LogRow> trace;           // every 10th logged row, thinned for long runs (RunRequest::trace)
+};
+
+struct RunReport {
+  std::string name;
+  std::filesystem::path file;
+  Backend backend = Backend::bullet;
+  std::uint64_t seed = 1;
+  Outcome outcome = Outcome::ok;
+  RunStatus status;
+  std::vector<ExpectationResult> expectations;  // empty unless the run reached its end
+  std::vector<ContactEvent> contacts;           // begin and end events
+  std::size_t contacts_dropped = 0;             // beyond ContactLog's limit
+  std::vector<VehicleReport> vehicles;
+  double duration_s = 0.0;        // requested [s]
+  double sim_time_s = 0.0;        // reached [s]
+  double wall_time_s = 0.0;       // [s]
+  double real_time_factor = 0.0;  // sim time / wall time [-]
+};
+
+// Throws OutputError if out_dir cannot be written (before running).
+RunReport run_scenario(const Scenario& scenario, const RunRequest& request);
+
+// summary.json: status, collisions, metrics, expectations, timing; with several vehicles,
+// each vehicle's and the contacts between them (docs/scenarios.md). The text, and the
+// file (throws OutputError).
+std::string summary_json(const RunReport& report);
+void write_summary_json(const RunReport& report, const std::filesystem::path& file);
+
+}  // namespace quadsim

@@ -1,0 +1,68 @@
+#pragma once
+// A scenario flown step by step, for callers that drive the tick themselves (the Python
+// module's Sim, a learning loop): the scenario's model and data, its pilots' inputs, and
+// the rows the command line's telemetry.csv would hold, kept in memory. A closed-loop
+// step() is the tick `quadsim run` takes, so a session stepped to the scenario's duration
+// logs the rows of its telemetry.csv, bit for bit. Open-loop steps write the caller's
+// rotor speeds or control vector instead of the pilot's.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "quadsim/engine/recorder.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
+#include "quadsim/scenario/run/telemetry.hpp"
+
+namespace quadsim {
+
+class Session {
+ public:
+  // The most rows kept per vehicle: a session refuses to record more (about 2 GiB of
+  // rows); record = false keeps none.
+  static constexpr std::size_t kMaxRows = std::size_t{1} << 23;
+
+  explicit Session(Scenario scenario, bool record = true);
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  ~Session();
+
+  // Back to t = 0 (engine reset: nothing rebuilt), fresh pilots, the rows cleared.
+  // Throws ConfigError for a non-finite initial condition or a wrong count.
+  void reset(std::optional<std::uint64_t> seed = std::nullopt, std::vector<InitialCondition> initial = {});
+
+  // One tick with every vehicle flown by its pilot.
+  void step();
+  // One tick with vehicle v's command given: rotor speeds [rad/s] or U [N, N m, N m, N m];
+  // the others fly by their pilots.
+  void step_rotor_speeds(int vehicle, const RotorVector& w_cmd_rad_s);
+  void step_control(int vehicle, const ControlInput& U);
+  // Closed-loop ticks for duration_s of sim time, or until the run stops (a divergence,
+  // a contact stop).
+  void run(double duration_s);
+
+  const Scenario& scenario() const { return scenario_; }
+  const SimModel& model() const { return *scenario_.model; }
+  const SimData& data() const { return data_; }
+  // A divergence or a contact stop: act() does nothing until reset.
+  bool stopped() const {
+    return data_.status.reason == StopReason::diverged || data_.status.reason == StopReason::contact;
+  }
+  // The rows logged since the reset, per vehicle, at the scenario's telemetry decimation.
+  const std::vector<TelemetryValues>& rows(int vehicle = 0) const { return rows_[static_cast<std::size_t>(vehicle)]; }
+
+ private:
+  class Rows;  // the row sink
+  void begin();
+  template <class Write>
+  void step_with(int vehicle, Write&& write);
+
+  Scenario scenario_;
+  SimData data_;
+  std::vector<InputSource> inputs_;
+  std::vector<std::vector<TelemetryValues>> rows_;
+  std::unique_ptr<Rows> sink_;
+  std::unique_ptr<Recorder> recorder_;
+};
+
+}  // namespace quadsim

@@ -1,0 +1,128 @@
+#include "quadsim/scenario/run/telemetry.hpp"
+
+#include <array>
+#include <charconv>
+
+#include "quadsim/scenario/run/monitors.hpp"
+
+namespace quadsim {
+
+namespace {
+
+// Flush to the file when the buffered text reaches this size [bytes].
+constexpr std::size_t kFlushBytes = 1 << 16;
+
+}  // namespace
+
+std::string vehicle_file_suffix(const SimModel& model, int vehicle) {
+  if (model.vehicle_count() == 1) return "";
+  return "_" + model.config.vehicles[static_cast<std::size_t>(vehicle)].name;
+}
+
+std::string telemetry_file_name(const SimModel& model, int vehicle) {
+  return "telemetry" + vehicle_file_suffix(model, vehicle) + ".csv";
+}
+
+const char* telemetry_columns() {
+  return "t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,w1,w2,w3,w4,U1,U2,U3,U4,w1_cmd,w2_cmd,w3_cmd,w4_cmd,"
+         "x_ref,y_ref,z_ref,phi_ref,theta_ref,psi_ref,phi_cmd,theta_cmd,psi_cmd,contact";
+}
+
+void append_number(std::string& out, double v) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
+  out.append(buffer.data(), result.ptr);
+}
+
+TelemetryValues telemetry_values(const LogRow& row) {
+  TelemetryValues out{};
+  std::size_t i = 0;
+  const auto put = [&](double v) { out[i++] = v; };
+  const auto put_all = [&](const auto& v) {
+    for (Eigen::Index k = 0; k < v.size(); ++k) put(v[k]);
+  };
+  put(row.t_s);
+  put_all(row.state.p_W);
+  put_all(row.state.v_W);
+  put_all(row.eta);
+  put_all(row.state.w_B);
+  put_all(row.w_rad_s);
+  put_all(row.U);
+  put_all(row.w_cmd_rad_s);
+  put_all(row.reference.p_W);
+  put(row.reference.eta_d.x());
+  put(row.reference.eta_d.y());
+  put(psi_reference_rad(row.reference));
+  put_all(row.commanded.eta_rad);
+  put(row.in_contact ? 1.0 : 0.0);
+  return out;
+}
+
+void append_telemetry_row(std::string& line, const LogRow& row) {
+  const TelemetryValues values = telemetry_values(row);
+  for (std::size_t i = 0; i + 1 < values.size(); ++i) {
+    append_number(line, values[i]);
+    line += ',';
+  }
+  line += values.back() != 0.0 ? "1\n" : "0\n";  // contact, as 0 or 1
+}
+
+CsvFile::CsvFile(std::filesystem::path file, const std::string& header) : file_(std::move(file)) {
+  out_.open(file_.temp_path(), std::ios::binary | std::ios::trunc);
+  if (!out_) throw OutputError("cannot write " + file_.final_path().string());
+  out_ << header << '\n';
+  out_.flush();
+}
+
+CsvFile::~CsvFile() {
+  if (!out_.is_open()) return;
+  // Not finished (an exception unwound the run): keep what was written, complete lines.
+  flush();
+  out_.close();
+  try {
+    file_.commit();
+  } catch (const OutputError&) {
+    // A destructor cannot report it; the temporary is gone.
+  }
+}
+
+void CsvFile::append(const std::string& lines) {
+  buffer_ += lines;
+  if (buffer_.size() >= kFlushBytes) flush();
+}
+
+void CsvFile::append_row(std::initializer_list<double> values) {
+  bool first = true;
+  for (double v : values) {
+    if (!first) buffer_ += ',';
+    append_number(buffer_, v);
+    first = false;
+  }
+  buffer_ += '\n';
+  if (buffer_.size() >= kFlushBytes) flush();
+}
+
+void CsvFile::flush() {
+  out_ << buffer_;
+  out_.flush();
+  buffer_.clear();
+}
+
+void CsvFile::finish() {
+  flush();
+  out_.close();
+  if (out_.fail()) throw OutputError("cannot write " + file_.final_path().string());
+  file_.commit();
+}
+
+TelemetryWriter::TelemetryWriter(std::filesystem::path file, int vehicle)
+    : csv_(std::move(file), telemetry_columns()), vehicle_(vehicle) {}
+
+void TelemetryWriter::on_row(int vehicle, const LogRow& row) {
+  if (vehicle != vehicle_) return;
+  line_.clear();
+  append_telemetry_row(line_, row);
+  csv_.append(line_);
+}
+
+}  // namespace quadsim
