@@ -6,6 +6,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 # Position-independent: the libraries also go into shared objects (a Python module).
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# compile_commands.json: the layer check (tests/cli/layers.py) preprocesses each file with
+# its own command.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

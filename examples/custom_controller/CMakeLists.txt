@@ -10,4 +10,5 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(quadsim 0.2 REQUIRED)
 add_executable(custom_controller custom_controller.cpp pid.cpp)
-target_link_libraries(custom_controller PRIVATE quadsim::quadsim)
+# Suites and JUnit (quadsim::batch): no renderer linked.
+target_link_libraries(custom_controller PRIVATE quadsim::batch)

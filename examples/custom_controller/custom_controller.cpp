@@ -9,7 +9,7 @@
 
 #include <cstdio>
 #include <cstring>
-#include <quadsim/quadsim.hpp>
+#include <quadsim/scenario/batch/suite.hpp>
 #include <string>
 #include <vector>
 

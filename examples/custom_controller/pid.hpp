@@ -6,7 +6,7 @@
 // file:line:column messages.
 
 #include <optional>
-#include <quadsim/quadsim.hpp>
+#include <quadsim/scenario/config/controller_registry.hpp>
 
 namespace example {
 

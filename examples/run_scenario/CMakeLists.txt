@@ -8,4 +8,6 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(quadsim 0.2 REQUIRED)
 add_executable(run_scenario run_scenario.cpp)
-target_link_libraries(run_scenario PRIVATE quadsim::quadsim)
+# Loading and running scenarios, no renderer: quadsim::run links no OSMesa, FFmpeg or
+# FreeType (tests/cli/examples.sh checks what the program loads).
+target_link_libraries(run_scenario PRIVATE quadsim::run)

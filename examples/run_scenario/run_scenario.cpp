@@ -5,7 +5,8 @@
 //   exit code: 0 every expectation holds, 1 one does not, 2 a bad file.
 
 #include <cstdio>
-#include <quadsim/quadsim.hpp>
+#include <quadsim/scenario/run/run.hpp>
+#include <quadsim/world/assets.hpp>
 
 int main(int argc, char** argv) {
   using namespace quadsim;

@@ -85,7 +85,15 @@ cli_test(examples ${CLI_TESTS}/examples.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_
 if(QUADSIM_BENCH)
   cli_test(bench_options ${CLI_TESTS}/bench_options.sh ${CMAKE_BINARY_DIR}/bench)
 endif()
-cli_test(layers ${CLI_TESTS}/layers.sh ${PROJECT_SOURCE_DIR})
+# The layers' include rules from the preprocessor's view of every file (layers.py), and
+# each kind of violation planted in a tree of links must fail it (layers_planted.py).
+if(NOT Python3_EXECUTABLE)
+  find_program(Python3_EXECUTABLE python3 REQUIRED)
+endif()
+add_test(NAME cli.layers COMMAND ${Python3_EXECUTABLE} ${CLI_TESTS}/layers.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME cli.layers_planted COMMAND ${Python3_EXECUTABLE} ${CLI_TESTS}/layers_planted.py ${PROJECT_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR} ${CLI_WORK}/layers_planted)
+set_tests_properties(cli.layers cli.layers_planted PROPERTIES TIMEOUT 300)
 cli_test(option_errors ${CLI_TESTS}/option_errors.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/option_errors ${CLI_DATA}/cli)
 
 # The paper's study and the flight video (ffprobe from Debian's ffmpeg decodes it).

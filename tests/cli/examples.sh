@@ -2,7 +2,8 @@
 # examples.sh BUILD_DIR EXAMPLES_DIR WORK_DIR CXX_FLAGS
 # Installs the build into WORK_DIR/prefix, builds each consumer example in EXAMPLES_DIR as a
 # standalone CMake project against it (find_package(quadsim)), and runs them: the hover
-# example must hold its set point, run_scenario must pass the installed hover scenario
+# example must hold its set point, run_scenario and custom_controller must load no
+# rendering library (OSMesa, FFmpeg, FreeType, libpng), run_scenario must pass the installed hover scenario
 # and report a bad file as bad input, and custom_controller must fly every shipped
 # collision scenario and its own windy gap with its PID, passing, with JUnit, and report
 # its own parameters' errors at their lines.
@@ -18,6 +19,11 @@ for example in hover run_scenario custom_controller; do
   cmake -S "$examples/$example" -B "$work/$example" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_FLAGS="$flags" > "$work/$example.configure.log" 2>&1 || { cat "$work/$example.configure.log"; fail "configuring $example"; }
   cmake --build "$work/$example" -j 2 > "$work/$example.build.log" 2>&1 || { cat "$work/$example.build.log"; fail "building $example"; }
+done
+# Loading and running scenarios (quadsim::run) and suites (quadsim::batch) bring no renderer.
+for program in run_scenario/run_scenario custom_controller/custom_controller; do
+  render_libs=$(ldd "$work/$program" | grep -Eo 'lib(OSMesa|GL|avcodec|avformat|avutil|swscale|freetype|png16)\.so[.0-9]*' | sort -u)
+  [ -z "$render_libs" ] || fail "$program links rendering libraries: $render_libs"
 done
 # Run from elsewhere: the assets are found through the installed package, not the source tree.
 cd "$work" || fail "no $work"
