@@ -11,10 +11,10 @@ namespace {
 
 class AnalyticalBackend final : public PhysicsBackend {
  public:
-  explicit AnalyticalBackend(const SimModel& model) : g_W_(model.config.world.g_W_m_s2), ground_(model.config.world.ground) {
-    for (const VehicleConfig& v : model.config.vehicles) {
-      airframes_.push_back(v.airframe);
-      states_.push_back(v.initial.state);
+  explicit AnalyticalBackend(const PhysicsSetup& setup) : g_W_(setup.g_W_m_s2), ground_(setup.ground) {
+    for (const PhysicsVehicle& v : setup.vehicles) {
+      airframes_.push_back(*v.airframe);
+      states_.push_back(v.initial);
     }
   }
 
@@ -48,8 +48,8 @@ class AnalyticalBackend final : public PhysicsBackend {
 
 }  // namespace
 
-std::unique_ptr<PhysicsBackend> make_analytical_backend(const SimModel& model) {
-  return std::make_unique<AnalyticalBackend>(model);
+std::unique_ptr<PhysicsBackend> make_analytical_backend(const PhysicsSetup& setup) {
+  return std::make_unique<AnalyticalBackend>(setup);
 }
 
 }  // namespace quadsim

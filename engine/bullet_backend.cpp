@@ -81,14 +81,6 @@ std::unique_ptr<btTriangleMesh> triangle_mesh(const MeshAsset& asset) {
   return mesh;
 }
 
-// The third column of the rotation by angle_rad about the unit axis n (Rodrigues), with
-// Eigen's AngleAxis::toRotationMatrix arithmetic, so that it is that column bit for bit.
-Eigen::Vector3d rotated_unit_z(double angle_rad, const Eigen::Vector3d& n) {
-  const double s = std::sin(angle_rad), c = std::cos(angle_rad);
-  const Eigen::Vector3d cos1_n = (1.0 - c) * n;
-  return {cos1_n.x() * n.z() + s * n.y(), cos1_n.y() * n.z() - s * n.x(), cos1_n.z() * n.z() + c};
-}
-
 // A ray that hits everything but one body: the sensing vehicle's own.
 struct RayExcept final : btCollisionWorld::ClosestRayResultCallback {
   RayExcept(const btVector3& from, const btVector3& to, const btCollisionObject* self)
@@ -103,7 +95,7 @@ struct RayExcept final : btCollisionWorld::ClosestRayResultCallback {
 
 class BulletBackend final : public PhysicsBackend {
  public:
-  explicit BulletBackend(const SimModel& model);
+  explicit BulletBackend(const PhysicsSetup& setup);
   ~BulletBackend() override;
   BulletBackend(const BulletBackend&) = delete;
   BulletBackend& operator=(const BulletBackend&) = delete;
@@ -134,8 +126,6 @@ class BulletBackend final : public PhysicsBackend {
 
   static void pre_tick(btDynamicsWorld* world, btScalar dt_s);
   void apply_wrench(Vehicle& v, double dt_s) const;
-  Eigen::Vector3d rotor_momentum_torque_W(const Vehicle& v, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_B,
-                                          const BodyWrench& wrench, double dt_s) const;
   void add_static(btCollisionShape* shape, const btTransform& X_WO, const Material& material, int id);
   std::unique_ptr<btRigidBody> vehicle_body(int vehicle, const RigidBodyState& s) const;
   void add_all();
@@ -166,24 +156,23 @@ class BulletBackend final : public PhysicsBackend {
   std::vector<PointRank> best_;          // parallel to touching_
 };
 
-BulletBackend::BulletBackend(const SimModel& model) : assets_(model.collision) {
-  const SimConfig& c = model.config;
-  configure_world(world_, to_bt(c.world.g_W_m_s2));
+BulletBackend::BulletBackend(const PhysicsSetup& setup) : assets_(setup.collision) {
+  configure_world(world_, to_bt(setup.g_W_m_s2));
   world_.setInternalTickCallback(&BulletBackend::pre_tick, this, /*isPreTick=*/true);
-  if (assets_->ground) add_static(assets_->ground.get(), btTransform::getIdentity(), c.world.ground.material, 0);
-  for (std::size_t i = 0; i < c.world.obstacles.size(); ++i) {
-    const Obstacle& o = c.world.obstacles[i];
+  if (assets_->ground) add_static(assets_->ground.get(), btTransform::getIdentity(), setup.ground.material, 0);
+  for (std::size_t i = 0; i < setup.obstacles.size(); ++i) {
+    const Obstacle& o = setup.obstacles[i];
     add_static(assets_->obstacles[i].get(), to_bt(o.q_WO, o.p_W_m), o.material, static_cast<int>(i) + 1);
   }
-  for (int v = 0; v < model.vehicle_count(); ++v) {
-    const VehicleConfig& vc = c.vehicles[static_cast<std::size_t>(v)];
+  for (std::size_t v = 0; v < setup.vehicles.size(); ++v) {
+    const PhysicsVehicle& pv = setup.vehicles[v];
     Vehicle& vehicle = vehicles_.emplace_back();
-    vehicle.airframe = vc.airframe;
-    vehicle.airframe_without_rotor_inertia = vc.airframe;
+    vehicle.airframe = *pv.airframe;
+    vehicle.airframe_without_rotor_inertia = *pv.airframe;
     vehicle.airframe_without_rotor_inertia.rotor_inertia_kg_m2 = 0.0;
-    vehicle.material = vc.vehicle.material;
-    vehicle.body_id = model.vehicle_body_id(v);
-    vehicle.body = vehicle_body(v, vc.initial.state);
+    vehicle.material = pv.material;
+    vehicle.body_id = setup.vehicle_body_id(static_cast<int>(v));
+    vehicle.body = vehicle_body(static_cast<int>(v), pv.initial);
   }
   for (Vehicle& v : vehicles_) world_.addRigidBody(v.body.get());
 }
@@ -290,41 +279,15 @@ void BulletBackend::apply_wrench(Vehicle& v, double dt_s) const {
   // Thrust, drag and the rotors' drag torque: the force model without rotor inertia.
   const BodyWrench wrench = body_wrench(v.airframe_without_rotor_inertia, R_WB, v_W, w_B, rotors,
                                         v.air.at(to_eigen(X_WB.getOrigin()), substep_offset_s_));
-  const Eigen::Vector3d tau_W_Nm = R_WB * wrench.tau_B_Nm + rotor_momentum_torque_W(v, R_WB, w_B, wrench, dt_s);
+  // The rotors' terms as the exact reaction to their momentum's change over the step
+  // (models/force_model.hpp): body plus rotor momentum is conserved step by step.
+  const Eigen::Vector3d tau_W_Nm = R_WB * wrench.tau_B_Nm + rotor_momentum_torque_W(v.airframe, R_WB, w_B, wrench.tau_B_Nm, rotors, dt_s);
   // Bullet clears forces only once per stepSimulation: start each internal step from
   // gravity alone, so that the wrench is never accumulated twice.
   body.clearForces();
   body.applyGravity();
   body.applyCentralForce(to_bt(wrench.f_W_N));
   body.applyTorque(to_bt(tau_W_Nm));  // Bullet torques are in W
-}
-
-Eigen::Vector3d BulletBackend::rotor_momentum_torque_W(const Vehicle& v, const Eigen::Matrix3d& R_WB,
-                                                       const Eigen::Vector3d& w_B, const BodyWrench& wrench,
-                                                       double dt_s) const {
-  // The force model's rotor terms -w_B x (h e_z) - (dh/dt) e_z are the reaction to the
-  // change of the rotors' angular momentum h z_B in W. Applied at the step's start they
-  // would be explicit Euler on a rotation, which pumps |L| at first order (0.3 % over 5 s
-  // at 1 kHz). Instead the body gets exactly the opposite of that change over the step,
-  //   tau_W dt = -(h(t+dt) R_WB(t+dt) - h(t) R_WB(t)) e_z,
-  // with R_WB(t+dt) = R_WB exp(w_B(t+dt) dt) as Bullet will integrate it, and w_B(t+dt)
-  // from one explicit step of I w' = tau_B - w x (I w + h e_z) - h' e_z. As dt -> 0 this
-  // is the force model's torque; per step it conserves body + rotor momentum.
-  const RotorState now = rotors_at(v.rotors, substep_offset_s_);
-  const double h0 = rotor_angular_momentum(v.airframe, now.w_rad_s);
-  const double h1 = rotor_angular_momentum(v.airframe, now.w_rad_s + now.wdot_rad_s2 * dt_s);
-  const Eigen::Vector3d& I = v.airframe.inertia_kg_m2;
-  const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d tau_B = wrench.tau_B_Nm - w_B.cross(h0 * e_z) - (h1 - h0) / dt_s * e_z;
-  const Eigen::Vector3d w1_B = w_B + dt_s * (tau_B - w_B.cross(I.cwiseProduct(w_B))).cwiseQuotient(I);
-  const double w1_rad_s = w1_B.norm();
-  const double angle_rad = w1_rad_s * dt_s;
-  // Only z_B(t+dt) = R_WB exp(w1_B dt) e_z is needed, not the whole rotation.
-  const Eigen::Vector3d dR_z = angle_rad > 0.0 ? rotated_unit_z(angle_rad, w1_B / w1_rad_s) : Eigen::Vector3d::UnitZ();
-  // Named rather than inlined: Eigen would fold h1 into the product, (h1 R_WB) dR_z,
-  // which rounds differently from the whole-rotation form, (R_WB dR).col(2).
-  const Eigen::Vector3d z1_W = R_WB * dR_z;
-  return -(h1 * z1_W - h0 * R_WB.col(2)) / dt_s;
 }
 
 void BulletBackend::step(std::span<const RotorState> rotors, std::span<const AirOverStep> air, double dt_s) {
@@ -438,20 +401,18 @@ std::shared_ptr<const VehicleShape> cached_vehicle_shape(const std::shared_ptr<c
 
 }  // namespace
 
-std::shared_ptr<const CollisionAssets> make_collision_assets(const SimModel& model) {
+std::shared_ptr<const CollisionAssets> make_collision_assets(const PhysicsSetup& setup) {
   auto assets = std::make_shared<CollisionAssets>();
-  const SimConfig& c = model.config;
   double reach_m = 0.0;
-  for (int v = 0; v < model.vehicle_count(); ++v) {
-    const auto i = static_cast<std::size_t>(v);
-    assets->vehicles.push_back(cached_vehicle_shape(model.vehicles[i].mesh, c.vehicles[i].vehicle.collision_margin_m));
+  for (const PhysicsVehicle& v : setup.vehicles) {
+    assets->vehicles.push_back(cached_vehicle_shape(v.mesh, v.collision_margin_m));
     reach_m = std::max(reach_m, ground_reach_m(*assets->vehicles.back()->compound));
   }
-  if (c.world.ground.enabled) assets->ground = std::make_unique<GroundShape>(c.world.ground, reach_m);
-  for (std::size_t i = 0; i < c.world.obstacles.size(); ++i) {
-    std::unique_ptr<btCollisionShape> shape = primitive_shape(c.world.obstacles[i].shape);
+  if (setup.ground.enabled) assets->ground = std::make_unique<GroundShape>(setup.ground, reach_m);
+  for (std::size_t i = 0; i < setup.obstacles.size(); ++i) {
+    std::unique_ptr<btCollisionShape> shape = primitive_shape(setup.obstacles[i].shape);
     if (!shape) {
-      assets->triangle_meshes.push_back(triangle_mesh(*model.obstacle_meshes[i]));
+      assets->triangle_meshes.push_back(triangle_mesh(*setup.obstacle_meshes[i]));
       shape = std::make_unique<btBvhTriangleMeshShape>(assets->triangle_meshes.back().get(),
                                                        /*useQuantizedAabbCompression=*/true);
     }
@@ -460,15 +421,15 @@ std::shared_ptr<const CollisionAssets> make_collision_assets(const SimModel& mod
   return assets;
 }
 
-std::optional<std::pair<int, int>> first_overlapping_vehicles(const SimModel& model) {
-  const std::shared_ptr<const CollisionAssets> assets = model.collision ? model.collision : make_collision_assets(model);
+std::optional<std::pair<int, int>> first_overlapping_vehicles(const PhysicsSetup& setup) {
+  const std::shared_ptr<const CollisionAssets> assets = setup.collision ? setup.collision : make_collision_assets(setup);
   btDefaultCollisionConfiguration config(collision_pools());
   btCollisionDispatcher dispatcher(&config);
   btDbvtBroadphase broadphase;
   btCollisionWorld world(&dispatcher, &broadphase, &config);
   std::vector<std::unique_ptr<btCollisionObject>> objects;
-  for (int v = 0; v < model.vehicle_count(); ++v) {
-    const RigidBodyState& s = model.config.vehicles[static_cast<std::size_t>(v)].initial.state;
+  for (int v = 0; v < static_cast<int>(setup.vehicles.size()); ++v) {
+    const RigidBodyState& s = setup.vehicles[static_cast<std::size_t>(v)].initial;
     auto& object = objects.emplace_back(std::make_unique<btCollisionObject>());
     object->setCollisionShape(assets->vehicles[static_cast<std::size_t>(v)]->compound.get());
     object->setWorldTransform(to_bt(s.q_WB, s.p_W));
@@ -489,8 +450,8 @@ std::optional<std::pair<int, int>> first_overlapping_vehicles(const SimModel& mo
   return first;
 }
 
-std::unique_ptr<PhysicsBackend> make_bullet_backend(const SimModel& model) {
-  return std::make_unique<BulletBackend>(model);
+std::unique_ptr<PhysicsBackend> make_bullet_backend(const PhysicsSetup& setup) {
+  return std::make_unique<BulletBackend>(setup);
 }
 
 }  // namespace quadsim

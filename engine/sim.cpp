@@ -120,9 +120,28 @@ void validate_config(const SimConfig& c) {
   checked(FieldPath() / "world" / "ground_effect", [&] { validate(c.ground_effect); });
 }
 
+// The backend's view of the model: the world and each vehicle as a body.
+PhysicsSetup physics_setup(const SimModel& m) {
+  PhysicsSetup setup;
+  setup.g_W_m_s2 = m.config.world.g_W_m_s2;
+  setup.ground = m.config.world.ground;
+  setup.obstacles = m.config.world.obstacles;
+  setup.obstacle_meshes = m.obstacle_meshes;
+  for (std::size_t v = 0; v < m.vehicles.size(); ++v) {
+    const VehicleConfig& vc = m.config.vehicles[v];
+    setup.vehicles.push_back({.airframe = &vc.airframe,
+                              .material = vc.vehicle.material,
+                              .initial = vc.initial.state,
+                              .mesh = m.vehicles[v].mesh,
+                              .collision_margin_m = vc.vehicle.collision_margin_m});
+  }
+  setup.collision = m.collision;
+  return setup;
+}
+
 // Vehicles that start inside each other are not a start.
 void require_vehicles_apart(const SimModel& m) {
-  const auto overlap = first_overlapping_vehicles(m);
+  const auto overlap = first_overlapping_vehicles(physics_setup(m));
   if (!overlap) return;
   const FieldPath a = (FieldPath() / "vehicles")[static_cast<std::size_t>(overlap->first)];
   const FieldPath b = (FieldPath() / "vehicles")[static_cast<std::size_t>(overlap->second)];
@@ -179,7 +198,8 @@ VehicleConstants vehicle_constants(const SimConfig& c, std::size_t v, double dt_
 }
 
 std::unique_ptr<PhysicsBackend> make_backend(const SimModel& m) {
-  return m.config.backend == Backend::bullet ? make_bullet_backend(m) : make_analytical_backend(m);
+  const PhysicsSetup setup = physics_setup(m);
+  return m.config.backend == Backend::bullet ? make_bullet_backend(setup) : make_analytical_backend(setup);
 }
 
 const std::string& part_name(const SimModel& m, int vehicle, int part) {
@@ -451,7 +471,7 @@ SimModel make_model(const SimConfig& config) {
   }
   if (config.backend == Backend::bullet) {
     if (config.world.ground.enabled) validate_ground_extent(m);
-    m.collision = make_collision_assets(m);
+    m.collision = make_collision_assets(physics_setup(m));
   }
   if (m.vehicle_count() > 1) require_vehicles_apart(m);
   return m;

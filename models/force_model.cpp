@@ -1,5 +1,7 @@
 #include "quadsim/models/force_model.hpp"
 
+#include <cmath>
+
 namespace quadsim {
 
 namespace {
@@ -24,6 +26,14 @@ BodyFrameWrench rotor_drag_B(const AirframeParams& p, const Eigen::Vector3d& v_a
     out.tau_B_Nm += r_B.cross(f_B);
   }
   return out;
+}
+
+// The third column of the rotation by angle_rad about the unit axis n (Rodrigues), with
+// Eigen's AngleAxis::toRotationMatrix arithmetic, so that it is that column bit for bit.
+Eigen::Vector3d rotated_unit_z(double angle_rad, const Eigen::Vector3d& n) {
+  const double s = std::sin(angle_rad), c = std::cos(angle_rad);
+  const Eigen::Vector3d cos1_n = (1.0 - c) * n;
+  return {cos1_n.x() * n.z() + s * n.y(), cos1_n.y() * n.z() - s * n.x(), cos1_n.z() * n.z() + c};
 }
 
 }  // namespace
@@ -57,6 +67,25 @@ BodyWrench body_wrench(const AirframeParams& p, const Eigen::Matrix3d& R_WB, con
     out.tau_B_Nm += drag.tau_B_Nm;
   }
   return out;
+}
+
+Eigen::Vector3d rotor_momentum_torque_W(const AirframeParams& p, const Eigen::Matrix3d& R_WB,
+                                        const Eigen::Vector3d& w_B, const Eigen::Vector3d& tau_B_Nm,
+                                        const RotorState& rotors, double dt_s) {
+  const double h0 = rotor_angular_momentum(p, rotors.w_rad_s);
+  const double h1 = rotor_angular_momentum(p, rotors.w_rad_s + rotors.wdot_rad_s2 * dt_s);
+  const Eigen::Vector3d& I = p.inertia_kg_m2;
+  const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d tau_B = tau_B_Nm - w_B.cross(h0 * e_z) - (h1 - h0) / dt_s * e_z;
+  const Eigen::Vector3d w1_B = w_B + dt_s * (tau_B - w_B.cross(I.cwiseProduct(w_B))).cwiseQuotient(I);
+  const double w1_rad_s = w1_B.norm();
+  const double angle_rad = w1_rad_s * dt_s;
+  // Only z_B(t+dt) = R_WB exp(w1_B dt) e_z is needed, not the whole rotation.
+  const Eigen::Vector3d dR_z = angle_rad > 0.0 ? rotated_unit_z(angle_rad, w1_B / w1_rad_s) : Eigen::Vector3d::UnitZ();
+  // Named rather than inlined: Eigen would fold h1 into the product, (h1 R_WB) dR_z,
+  // which rounds differently from the whole-rotation form, (R_WB dR).col(2).
+  const Eigen::Vector3d z1_W = R_WB * dR_z;
+  return -(h1 * z1_W - h0 * R_WB.col(2)) / dt_s;
 }
 
 }  // namespace quadsim

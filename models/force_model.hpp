@@ -65,4 +65,17 @@ double rotor_angular_momentum(const AirframeParams& params, const RotorVector& w
 BodyWrench body_wrench(const AirframeParams& params, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& v_W,
                        const Eigen::Vector3d& w_B, const RotorState& rotors, const AirAtBody& air);
 
+// The rotors' terms of body_wrench, -w_B x (h e_z) - (dh/dt) e_z, as the exact reaction
+// over one step of dt_s [s] to the change of the rotors' angular momentum h z_B in W, for
+// an integrator that rotates the body by exp(w_B(t+dt) dt) (Bullet). Applied at the
+// step's start they would be explicit Euler on a rotation, which pumps |L| at first order
+// (0.3 % over 5 s at 1 kHz). Instead the body gets exactly the opposite of that change,
+//   tau_W dt = -(h(t+dt) R_WB(t+dt) - h(t) R_WB(t)) e_z,
+// with w_B(t+dt) from one explicit step of I w' = tau_B - w x (I w + h e_z) - h' e_z,
+// tau_B_Nm the rest of the body torque. As dt -> 0 it is body_wrench's rotor torque
+// (first order); per step it conserves body plus rotor momentum. [N m, W]
+Eigen::Vector3d rotor_momentum_torque_W(const AirframeParams& params, const Eigen::Matrix3d& R_WB,
+                                        const Eigen::Vector3d& w_B, const Eigen::Vector3d& tau_B_Nm,
+                                        const RotorState& rotors, double dt_s);
+
 }  // namespace quadsim

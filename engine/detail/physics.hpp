@@ -1,6 +1,7 @@
 #pragma once
-// Engine-internal: the interface both integrators implement. Bullet-free, so that sim.cpp
-// is the same tick for either backend.
+// Engine-internal: the interface both integrators implement, and what they are built from.
+// Bullet-free, so that sim.cpp is the same tick for either backend; it knows nothing of the
+// tick (rates, sensors, commands): sim.cpp hands it a PhysicsSetup.
 
 #include <Eigen/Core>
 #include <memory>
@@ -9,15 +10,43 @@
 #include <vector>
 #include <utility>
 
-#include "quadsim/engine/sim.hpp"
+#include "quadsim/models/airframe.hpp"
 #include "quadsim/models/force_model.hpp"
+#include "quadsim/models/rigid_body.hpp"
+#include "quadsim/world/mesh.hpp"
+#include "quadsim/world/scene.hpp"
 
 namespace quadsim {
+
+struct CollisionAssets;  // the static world's Bullet shapes (bullet_shapes.hpp)
+
+// One vehicle as a body: what a backend needs of it.
+struct PhysicsVehicle {
+  const AirframeParams* airframe = nullptr;  // mass, inertia, rotors: the force model's parameters
+  Material material;
+  RigidBodyState initial;                    // its pose and motion at the start
+  std::shared_ptr<const MeshAsset> mesh;     // its collision geometry in the body frame (Bullet only)
+  double collision_margin_m = 0.0;           // [m]
+};
+
+// What a backend is built from: a view of the model (physics_setup in sim.cpp), valid while
+// the backend is constructed; a backend copies what it keeps.
+struct PhysicsSetup {
+  Eigen::Vector3d g_W_m_s2 = Eigen::Vector3d::Zero();
+  GroundDesc ground;
+  std::span<const Obstacle> obstacles;
+  std::span<const std::shared_ptr<const MeshAsset>> obstacle_meshes;  // per obstacle; null for primitives
+  std::vector<PhysicsVehicle> vehicles;
+  std::shared_ptr<const CollisionAssets> collision;  // built by make_collision_assets (Bullet only)
+
+  // The body ids of SimModel: 0 the ground, 1..n the obstacles, then the vehicles.
+  int vehicle_body_id(int vehicle) const { return 1 + static_cast<int>(obstacles.size()) + vehicle; }
+};
 
 // One vehicle/other-body pair touching during the last step (see ContactEvent).
 struct ContactSample {
   int vehicle = 0;
-  int other_id = 0;     // SimModel::body_name; a vehicle's id is above `vehicle`'s
+  int other_id = 0;     // PhysicsSetup::vehicle_body_id's ids; a vehicle's is above `vehicle`'s
   int part = -1;        // index into the vehicle's mesh parts
   int other_part = -1;  // index into the other vehicle's mesh parts; -1 for the ground and obstacles
   Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();
@@ -49,16 +78,16 @@ class PhysicsBackend {
                                                        double reach_m) const = 0;
 };
 
-std::unique_ptr<PhysicsBackend> make_bullet_backend(const SimModel& model);
-std::unique_ptr<PhysicsBackend> make_analytical_backend(const SimModel& model);
+std::unique_ptr<PhysicsBackend> make_bullet_backend(const PhysicsSetup& setup);
+std::unique_ptr<PhysicsBackend> make_analytical_backend(const PhysicsSetup& setup);
 
-// The static world's Bullet shapes, built once per model (make_collision_assets, in
-// bullet_backend.cpp) and shared by every SimData's world.
-std::shared_ptr<const CollisionAssets> make_collision_assets(const SimModel& model);
+// The static world's Bullet shapes, built once per model (in bullet_backend.cpp) and
+// shared by every SimData's world.
+std::shared_ptr<const CollisionAssets> make_collision_assets(const PhysicsSetup& setup);
 
 // The first pair of vehicles (i < j, in that order) whose collision shapes overlap at
 // their initial poses, by Bullet's narrowphase (either backend: the analytical one has
 // no contacts, but vehicles inside each other are still not a start).
-std::optional<std::pair<int, int>> first_overlapping_vehicles(const SimModel& model);
+std::optional<std::pair<int, int>> first_overlapping_vehicles(const PhysicsSetup& setup);
 
 }  // namespace quadsim
