@@ -5,6 +5,7 @@
 #include "apps/plot.hpp"
 #include "quadsim/scenario/run/comparison.hpp"
 #include "quadsim/scenario/config/kinds.hpp"
+#include "quadsim/scenario/run/exit_codes.hpp"
 
 namespace quadsim {
 
@@ -62,9 +63,9 @@ int compare_command(const Scenario& scenario, const std::filesystem::path& out_d
   if (c.at_dt.vehicle_contact) out << c.at_dt.bullet_status.detail << " (t = " << c.at_dt.bullet_status.t_s << " s)\n";
   if (c.diverged()) {
     out << "a backend diverged: " << c.at_dt.bullet_status.detail << " / " << c.at_dt.analytical_status.detail << '\n';
-    return 3;
+    return code(ExitCode::diverged);
   }
-  return 0;
+  return code(ExitCode::ok);
 }
 
 int compare_against_command(const Scenario& scenario, const Trajectory& trajectory,
@@ -77,14 +78,14 @@ int compare_against_command(const Scenario& scenario, const Trajectory& trajecto
   out << "wrote in " << out_dir.string() << ": deviation.csv," << (plots ? " deviation.png," : "") << " compare.json\n";
   if (c.status.reason == StopReason::diverged) {
     out << "diverged: " << c.status.detail << '\n';
-    return 3;
+    return code(ExitCode::diverged);
   }
   const double max_m = c.vehicle.rows.front().at_dt.max;  // position
   if (tolerance_m && max_m > *tolerance_m) {
     out << "the position deviation " << max_m << " m exceeds the tolerance " << *tolerance_m << " m\n";
-    return 1;
+    return code(ExitCode::failed);
   }
-  return 0;
+  return code(ExitCode::ok);
 }
 
 }  // namespace quadsim

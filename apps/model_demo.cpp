@@ -13,6 +13,7 @@
 #include "quadsim/models/newton_euler.hpp"
 #include "quadsim/models/quasi_lpv.hpp"
 #include "quadsim/models/rk4.hpp"
+#include "quadsim/scenario/run/exit_codes.hpp"
 
 namespace {
 
@@ -50,7 +51,7 @@ int run(const std::filesystem::path& out_dir) {
   std::ofstream csv(csv_path);
   if (!csv) {
     std::cerr << "quadsim-models: cannot write " << csv_path.string() << "\n";
-    return 2;
+    return quadsim::code(quadsim::ExitCode::bad_input);
   }
   csv << "t,x_ne,y_ne,z_ne,phi_ne,theta_ne,psi_ne,dev_el,dev_linear,dev_lpv\n";
   double worst[3] = {0, 0, 0};

@@ -25,7 +25,8 @@ struct PaperOptions {
 };
 
 // Runs the study and writes its outputs; `log` gets one line per stage and the claims.
-// Returns 0 when every specification holds, 1 when one does not, 130 if interrupted.
+// Returns ExitCode::ok when every specification holds, failed when one does not,
+// interrupted if interrupted (scenario/run/exit_codes.hpp).
 // Throws ScenarioError for a bad scenario file and OutputError / PlotError / RenderError
 // for outputs that cannot be written.
 int run_paper_study(const PaperOptions& options, std::ostream& log);

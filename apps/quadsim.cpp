@@ -4,7 +4,7 @@
 // `paper` is the paper's study. Everything
 // but the console lives in the libraries below apps/.
 //
-// Exit codes: 0 ok, 1 failed expectations, 2 bad input, 3 diverged, 130 interrupted.
+// Exit codes: scenario/run/exit_codes.hpp, one table for every command.
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -42,8 +42,6 @@ namespace quadsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr int kBadInput = 2;
 
 // Set by SIGINT; the engine polls it and stops at the end of the tick. A second SIGINT
 // gets the default action (terminate) in case something does not poll.
@@ -230,16 +228,16 @@ int check_command(const CheckArgs& args) {
   const std::vector<fs::path> all = collect_scenario_files(args.paths);
   if (all.empty()) {
     std::cerr << "no scenario files (*.yaml, *.yml) found\n";
-    return kBadInput;
+    return code(ExitCode::bad_input);
   }
   const Shard shard = choose_shard(args.shard);
   const std::vector<fs::path> files = shard_files(all, shard);
   if (files.empty()) {
     if (!args.quiet) std::cout << "shard " << shard.describe() << ": none of the " << all.size() << " scenarios\n";
-    return 0;
+    return code(ExitCode::ok);
   }
   const auto scenarios = load_suite(files, args.options.load_options(), args.out_dir.has_value());
-  if (!scenarios) return kBadInput;
+  if (!scenarios) return code(ExitCode::bad_input);
   if (args.junit) write_junit(*args.junit, {});  // fails now, not after the runs, if unwritable
   const std::vector<SuiteEntry> entries =
       run_suite(*scenarios, {args.jobs, args.out_dir, &g_stop_requested, false, {}});
@@ -261,7 +259,7 @@ int write_sample_scenario(const SweepSpec& spec, std::uint64_t k, const fs::path
   write_text_file(file, "# Sample " + std::to_string(k) + " of the sweep " + spec.file.string() + "\n" +
                             sample_scenario_yaml(spec, k));
   std::cout << "sample " << k << " written to " << file.string() << '\n';
-  return 0;
+  return code(ExitCode::ok);
 }
 
 int sweep_command(const SweepArgs& args) {
@@ -283,7 +281,7 @@ int sweep_command(const SweepArgs& args) {
   const std::vector<SampleResult> results = run_sweep(spec, options);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   bar.finish();
-  const int code = sweep_exit_code(spec, results, shard);
+  const int result = sweep_exit_code(spec, results, shard);
   if (shard.count > 1) {
     write_samples_csv(spec, results, out_dir / "samples.csv");
     write_shard_manifest(spec, shard, results, out_dir / "shard.json");
@@ -296,8 +294,8 @@ int sweep_command(const SweepArgs& args) {
     write_sweep_outputs(spec, results, out_dir, !run.no_plots);
     if (!run.quiet) print_sweep(std::cout, spec, results, wall_s, out_dir, !run.no_plots);
   }
-  if (code == 130) std::cerr << spec.name << ": interrupted; the outputs hold the samples run so far\n";
-  return code;
+  if (!shard_complete(results, shard)) std::cerr << spec.name << ": interrupted; the outputs hold the samples run so far\n";
+  return result;
 }
 
 int merge_command(const MergeArgs& args) {
@@ -327,9 +325,9 @@ void add_run(CLI::App& app, RunArgs& args) {
                   "Write the rotor speeds reached at every tick as an open-loop table: FILE.csv (t,w1..w4), or "
                   "FILE.yaml, a scenario that replays them (docs/compare.md)")
       ->type_name("FILE");
-  run->footer(
-      "Exit codes: 0 ok, 1 failed expectations, 2 bad input, 3 diverged, 130 interrupted (Ctrl-C; the telemetry "
-      "written so far is complete).");
+  run->footer(exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input, ExitCode::diverged,
+                               ExitCode::interrupted},
+                              "failed expectations"));
 }
 
 void add_jobs_option(CLI::App& app, int& jobs, const std::string& what) {
@@ -357,8 +355,9 @@ void add_check(CLI::App& app, CheckArgs& args) {
   check->add_flag("-q,--quiet", args.quiet, "No table; errors still go to stderr");
   check->footer(
       "Prints one line per scenario, sorted by path. Results do not depend on -j. With --shard I/N (or a Slurm "
-      "array or Kubernetes Indexed Job's variables), runs the k-th file if k mod N = I.\n"
-      "Exit codes: 0 all passed, 1 any failed or diverged, 2 any bad input (nothing runs), 130 interrupted.");
+      "array or Kubernetes Indexed Job's variables), runs the k-th file if k mod N = I.\n" +
+      exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input, ExitCode::interrupted},
+                      "any failed or diverged"));
 }
 
 void add_sweep(CLI::App& app, SweepArgs& args) {
@@ -376,9 +375,9 @@ void add_sweep(CLI::App& app, SweepArgs& args) {
       "Validates every sample first, then writes DIR/samples.csv, DIR/summary.json, DIR/report.md, DIR/junit.xml and "
       "DIR/plots/. The outputs do not depend on -j.\n"
       "With --shard I/N (or a Slurm array or Kubernetes Indexed Job's variables), runs samples k with k mod N = I "
-      "and writes DIR/samples.csv and DIR/shard.json, for 'quadsim merge'.\n"
-      "Exit codes: 0 done (and min_pass_rate met), 1 the pass rate's 95 % lower bound is below min_pass_rate, 2 bad "
-      "input (nothing runs), 130 interrupted (the outputs hold the samples run).");
+      "and writes DIR/samples.csv and DIR/shard.json, for 'quadsim merge'.\n" +
+      exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input, ExitCode::interrupted},
+                      "the pass rate's 95 % lower bound is below min_pass_rate"));
 }
 
 void add_merge(CLI::App& app, MergeArgs& args) {
@@ -391,9 +390,9 @@ void add_merge(CLI::App& app, MergeArgs& args) {
   merge->add_flag("-q,--quiet", args.quiet, "No summary; errors still go to stderr");
   merge->footer(
       "Writes the bytes 'quadsim sweep' writes unsharded. Refuses shards of different specs or builds, a shard "
-      "missing, twice or incomplete.\n"
-      "Exit codes: 0 merged (and min_pass_rate met), 1 the pass rate's lower bound is below min_pass_rate, 2 the "
-      "shards do not make one sweep.");
+      "missing, twice or incomplete.\n" +
+      exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input},
+                      "the pass rate's 95 % lower bound is below min_pass_rate"));
 }
 
 int compare_subcommand(const CompareArgs& args) {
@@ -430,8 +429,9 @@ void add_compare(CLI::App& app, CompareArgs& args) {
       "writes DIR/deviation.csv, DIR/compare.json and DIR/deviation.png. Start in the air: the analytical "
       "backend has no ground.\n"
       "With --against TRAJ.csv, the scenario flies on its own backend and is compared with the trajectory, "
-      "interpolated onto its logged ticks (linear, slerp for the attitude), at dt and dt/2.\n"
-      "Exit codes: 0 ok, 1 the --tolerance is exceeded, 2 bad input, 3 a backend diverged.");
+      "interpolated onto its logged ticks (linear, slerp for the attitude), at dt and dt/2.\n" +
+      exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input, ExitCode::diverged},
+                      "the --tolerance is exceeded"));
 }
 
 int paper_command(const PaperArgs& args) {
@@ -453,8 +453,9 @@ void add_paper(CLI::App& app, PaperArgs& args) {
   paper->add_flag("--no-plots", args.no_plots, "Skip the PNG figures (gnuplot)");
   paper->footer(
       "Writes DIR/report.md, DIR/report.json, DIR/plots/*.png (Figs. 7-12 and rotor speeds) and every run's "
-      "telemetry and summary under DIR/runs/.\n"
-      "Exit codes: 0 every specification holds, 1 one does not, 2 bad input, 130 interrupted.");
+      "telemetry and summary under DIR/runs/.\n" +
+      exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input, ExitCode::interrupted},
+                      "a specification does not hold"));
 }
 
 struct KeysArgs {
@@ -475,18 +476,18 @@ int keys_command(const KeysArgs& args) {
   const std::vector<KeyTable> tables = key_tables();
   if (args.check.empty() && args.update.empty()) {
     for (const KeyTable& t : tables) std::cout << "### " << t.name << "\n\n" << t.markdown << "\n";
-    return 0;
+    return code(ExitCode::ok);
   }
-  int stale = 0;
+  bool stale = false;
   for (const fs::path& file : args.check) {
     const std::string text = read_text_file(file);
     if (with_key_tables(text, tables) == text) continue;
     std::cerr << file.string() << ": its key tables differ from the fields' (quadsim keys --update " << file.string()
               << ")\n";
-    stale = 1;
+    stale = true;
   }
   for (const fs::path& file : args.update) write_text_file(file, with_key_tables(read_text_file(file), tables));
-  return stale;
+  return code(stale ? ExitCode::failed : ExitCode::ok);
 }
 
 void add_keys(CLI::App& app, KeysArgs& args) {
@@ -496,8 +497,8 @@ void add_keys(CLI::App& app, KeysArgs& args) {
   keys->add_option("--update", args.update, "Rewrite a file's marked key tables from the fields")->type_name("FILE.md");
   keys->footer(
       "The tables come from the fields each struct lists (fields/fields.hpp): docs/scenarios.md's and "
-      "docs/controllers.md's are marked <!-- keys: NAME --> ... <!-- /keys -->.\n"
-      "Exit codes: 0 ok, 1 --check found a stale table, 2 bad input.");
+      "docs/controllers.md's are marked <!-- keys: NAME --> ... <!-- /keys -->.\n" +
+      exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input}, "--check found a stale table"));
 }
 
 }  // namespace
@@ -526,8 +527,8 @@ int run_cli(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kBadInput;
+    const int printed = app.exit(e);  // 0 for --help
+    return printed == 0 ? code(ExitCode::ok) : code(ExitCode::bad_input);
   }
   std::signal(SIGINT, on_sigint);
   try {
@@ -542,7 +543,7 @@ int run_cli(int argc, char** argv) {
   } catch (const std::exception& e) {
     // ScenarioError, OutputError, AssetError, a bad camera preset: all bad input.
     std::cerr << e.what() << '\n';
-    return kBadInput;
+    return code(ExitCode::bad_input);
   }
 }
 

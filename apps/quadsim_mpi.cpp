@@ -42,8 +42,6 @@ namespace fs = std::filesystem;
 constexpr int kRoot = 0;
 constexpr int kTagResult = 1;  // a rank to the root: its last result (index -1: none yet) and a request for work
 constexpr int kTagWork = 2;    // the root to a rank: an item index, or -1: no more
-constexpr int kBadInput = 2;
-
 using Bytes = std::vector<char>;
 
 // --- bytes: fixed-size values and strings, in order ----------------------------------------
@@ -269,7 +267,7 @@ int sweep(const SweepRunArgs& args) {
   RootSweep root;
   if (w.rank == kRoot) set_up_sweep(args, root);
   const std::string agreed = agree(w.rank, root.spec ? root.spec->fingerprint : "");
-  if (agreed.empty()) return kBadInput;
+  if (agreed.empty()) return code(ExitCode::bad_input);
   const SweepSpec spec = w.rank == kRoot ? std::move(*root.spec) : load_on_worker(args, w.rank, agreed);
   SweepRunOptions options;
   if (args.telemetry) options.telemetry_dir = args.out_dir_for(spec) / "samples";
@@ -280,7 +278,7 @@ int sweep(const SweepRunArgs& args) {
   };
   if (w.rank != kRoot) {
     serve(run);
-    return 0;
+    return code(ExitCode::ok);
   }
   ProgressBar bar(spec.name, double(spec.sample_count()), !args.quiet, "samples");
   Dispatch dispatch(spec.sample_count(), run, &root.log, "sample");
@@ -361,7 +359,7 @@ int check(const CheckArgs& args) {
     if (scenarios && args.junit) write_junit(*args.junit, {});  // fails now, not after the runs, if unwritable
   }
   const std::string agreed = agree(w.rank, scenarios ? files_fingerprint(*scenarios) : "");
-  if (agreed.empty()) return kBadInput;
+  if (agreed.empty()) return code(ExitCode::bad_input);
   if (w.rank != kRoot) {
     scenarios = load_suite(files, {}, false);
     if (!scenarios || files_fingerprint(*scenarios) != agreed) {
@@ -373,7 +371,7 @@ int check(const CheckArgs& args) {
   };
   if (w.rank != kRoot) {
     serve(run);
-    return 0;
+    return code(ExitCode::ok);
   }
   ProgressBar bar("check", double(files.size()), !args.quiet, "scenarios");
   Dispatch dispatch(files.size(), run, nullptr, "scenario");
@@ -414,9 +412,8 @@ int run_cli(int argc, char** argv, int rank) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (rank != kRoot) return e.get_exit_code() == 0 ? 0 : kBadInput;
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kBadInput;
+    const bool help = rank == kRoot ? app.exit(e) == 0 : e.get_exit_code() == 0;  // rank 0 prints
+    return code(help ? ExitCode::ok : ExitCode::bad_input);
   }
   try {
     if (assets) set_asset_root(*assets);
@@ -425,7 +422,7 @@ int run_cli(int argc, char** argv, int rank) {
     throw;
   } catch (const std::exception& e) {
     std::cerr << e.what() << '\n';  // on the root: every other rank has been told to stop
-    return kBadInput;
+    return code(ExitCode::bad_input);
   }
 }
 
@@ -439,12 +436,12 @@ int main(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   try {
-    const int code = quadsim::run_cli(argc, argv, rank);
+    const int result = quadsim::run_cli(argc, argv, rank);
     MPI_Finalize();
-    return code;
+    return result;
   } catch (const quadsim::LoneFailure& e) {
     std::cerr << e.what() << '\n';
-    MPI_Abort(MPI_COMM_WORLD, 2);  // the others wait for this rank
-    return 2;
+    MPI_Abort(MPI_COMM_WORLD, quadsim::code(quadsim::ExitCode::bad_input));  // the others wait for this rank
+    return quadsim::code(quadsim::ExitCode::bad_input);
   }
 }

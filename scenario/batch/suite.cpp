@@ -107,13 +107,13 @@ void write_junit(const fs::path& file, const std::vector<SuiteEntry>& entries) {
 }
 
 int suite_exit_code(const std::vector<SuiteEntry>& entries) {
-  int code = 0;
+  ExitCode result = ExitCode::ok;
   for (const SuiteEntry& e : entries) {
-    if (!e.report) return 2;
-    if (e.report->outcome == Outcome::interrupted) code = 130;
-    if (code == 0 && e.report->outcome != Outcome::ok) code = 1;
+    if (!e.report) return code(ExitCode::bad_input);
+    if (e.report->outcome == Outcome::interrupted) result = ExitCode::interrupted;
+    if (result == ExitCode::ok && e.report->outcome != Outcome::ok) result = ExitCode::failed;
   }
-  return code;
+  return code(result);
 }
 
 }  // namespace quadsim

@@ -48,7 +48,8 @@ std::string first_problem(const SuiteEntry& entry);
 // divergence, an interruption, or a run that could not start. Throws OutputError.
 void write_junit(const std::filesystem::path& file, const std::vector<SuiteEntry>& entries);
 
-// 0 all passed, 2 any could not start, 130 any interrupted, else 1 if any failed or diverged.
+// exit_codes.hpp: bad input if any could not start, interrupted if any was, else failed
+// if any failed or diverged, else ok.
 int suite_exit_code(const std::vector<SuiteEntry>& entries);
 
 }  // namespace quadsim

@@ -192,8 +192,11 @@ void write_sweep_report(const SweepSpec& spec, const std::vector<SampleResult>& 
 void write_sweep_junit(const SweepSpec& spec, const std::vector<SampleResult>& results,
                        const std::filesystem::path& file);
 
-// 130 if a sample of the shard did not run (interrupted); for the whole sweep, 1 if the
-// pass rate's Wilson lower bound is below min_pass_rate; else 0.
+// Whether every sample the shard owns ran (not interrupted).
+bool shard_complete(const std::vector<SampleResult>& results, const Shard& shard = {});
+
+// exit_codes.hpp: interrupted if the shard is not complete; for the whole sweep, failed if
+// the pass rate's Wilson lower bound is below min_pass_rate; else ok.
 int sweep_exit_code(const SweepSpec& spec, const std::vector<SampleResult>& results, const Shard& shard = {});
 
 // What identifies the build that ran a sweep (version, commit at configure time, compiler,

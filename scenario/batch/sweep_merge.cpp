@@ -35,7 +35,7 @@ void write_shard_manifest(const SweepSpec& spec, const Shard& shard, const std::
                    {"shard", shard.index},
                    {"shards", shard.count},
                    {"samples_run", ran},
-                   {"complete", sweep_exit_code(spec, results, shard) != 130}},
+                   {"complete", shard_complete(results, shard)}},
                   file);
 }
 

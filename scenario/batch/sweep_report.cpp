@@ -165,7 +165,7 @@ Json summary_json(const SweepSpec& spec, const std::vector<SampleResult>& result
   j["vary"] = vary;
   j["pass"] = rate_json(all);
   j["min_pass_rate"] = spec.min_pass_rate ? Json(*spec.min_pass_rate) : Json(nullptr);
-  j["requirement_met"] = sweep_exit_code(spec, results) == 0;
+  j["requirement_met"] = sweep_exit_code(spec, results) == code(ExitCode::ok);
   Json outcomes = Json::object();
   for (std::string_view name : EnumNames<Outcome>::names) outcomes[std::string(name)] = 0;
   for (const SampleResult& s : results) {
@@ -232,7 +232,7 @@ void write_report_body(std::ostream& out, const SweepSpec& spec, const std::vect
   for (const Group& g : groups(spec, results)) out << "| " << g.by << " = " << g.value << " | " << rate_text(g.rate) << " |\n";
   if (spec.min_pass_rate) {
     out << "\nRequired: the interval's lower bound >= " << fixed(100.0 * *spec.min_pass_rate, 4) << " %: "
-        << (sweep_exit_code(spec, results) == 0 ? "met" : "NOT met") << ".\n";
+        << (sweep_exit_code(spec, results) == code(ExitCode::ok) ? "met" : "NOT met") << ".\n";
   }
   out << "\n## Expectations\n\nA failure rate is the probability that the expectation fails: for `no_collision`, "
          "the collision probability.\n\n"
@@ -416,12 +416,19 @@ void write_sweep_junit(const SweepSpec& spec, const std::vector<SampleResult>& r
   detail::write_junit_file(file, "quadsim sweep " + spec.name, cases);
 }
 
-int sweep_exit_code(const SweepSpec& spec, const std::vector<SampleResult>& results, const Shard& shard) {
+bool shard_complete(const std::vector<SampleResult>& results, const Shard& shard) {
   for (std::uint64_t k = 0; k < results.size(); ++k) {
-    if (shard.owns(k) && !results[k].ran) return 130;
+    if (shard.owns(k) && !results[k].ran) return false;
   }
-  if (shard.count == 1 && spec.min_pass_rate && overall(results).interval().low < *spec.min_pass_rate) return 1;
-  return 0;
+  return true;
+}
+
+int sweep_exit_code(const SweepSpec& spec, const std::vector<SampleResult>& results, const Shard& shard) {
+  if (!shard_complete(results, shard)) return code(ExitCode::interrupted);
+  if (shard.count == 1 && spec.min_pass_rate && overall(results).interval().low < *spec.min_pass_rate) {
+    return code(ExitCode::failed);
+  }
+  return code(ExitCode::ok);
 }
 
 }  // namespace quadsim

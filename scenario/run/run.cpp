@@ -78,15 +78,15 @@ void run_chunked(const Scenario& s, SimData& data, std::vector<InputSource>& inp
 int exit_code(Outcome outcome) {
   switch (outcome) {
     case Outcome::ok:
-      return 0;
+      return code(ExitCode::ok);
     case Outcome::failed_expectations:
-      return 1;
+      return code(ExitCode::failed);
     case Outcome::diverged:
-      return 3;
+      return code(ExitCode::diverged);
     case Outcome::interrupted:
-      return 130;
+      return code(ExitCode::interrupted);
   }
-  return 1;
+  return code(ExitCode::failed);
 }
 
 RunReport run_scenario(const Scenario& s, const RunRequest& request) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "quadsim/scenario/run/exit_codes.hpp"
 #include "quadsim/scenario/run/monitors.hpp"
 #include "quadsim/scenario/config/scenario.hpp"
 #include "quadsim/world/output_file.hpp"
@@ -23,7 +24,8 @@ struct EnumNames<Outcome> {
   static constexpr std::array<std::string_view, 4> names{"ok", "failed_expectations", "diverged", "interrupted"};
 };
 
-// 0 ok, 1 failed expectations, 3 diverged, 130 interrupted (2, bad input, never gets here).
+// The run's exit code (exit_codes.hpp): ok, failed (an expectation), diverged or
+// interrupted; bad input never gets this far.
 int exit_code(Outcome outcome);
 
 struct RunRequest {

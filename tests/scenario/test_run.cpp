@@ -55,6 +55,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
+TEST(ExitCodes, AreTheDocumentedNumbersAndTheirHelpLine) {
+  EXPECT_EQ(exit_code(Outcome::ok), 0);
+  EXPECT_EQ(exit_code(Outcome::failed_expectations), 1);
+  EXPECT_EQ(code(ExitCode::bad_input), 2);
+  EXPECT_EQ(exit_code(Outcome::diverged), 3);
+  EXPECT_EQ(exit_code(Outcome::interrupted), 130);
+  EXPECT_EQ(exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::diverged}, "a tolerance is exceeded"),
+            "Exit codes: 0 ok, 1 a tolerance is exceeded, 3 diverged.");
+}
+
 TEST(Run, TelemetryIsTheRecordedRowsStreamed) {
   const Scenario s = load_scenario(asset_path("scenarios/hover_noisy.yaml"));
   RowBuffer rows;

@@ -330,6 +330,8 @@ TEST(Shard, ShardsRunEachSampleOnceAndMergeIntoTheWholeRunsBytes) {
     const Shard shard{i, 5};
     const std::vector<SampleResult> part = run_sweep(spec, {1, nullptr, std::nullopt, {}, shard});
     for (std::uint64_t k = 0; k < part.size(); ++k) EXPECT_EQ(part[k].ran, shard.owns(k)) << k;
+    EXPECT_TRUE(shard_complete(part, shard));
+    EXPECT_EQ(sweep_exit_code(spec, part, shard), code(ExitCode::ok));
     shards.push_back(dir / std::to_string(i));
     fs::create_directories(shards.back());
     write_samples_csv(spec, part, shards.back() / "samples.csv");
@@ -340,6 +342,18 @@ TEST(Shard, ShardsRunEachSampleOnceAndMergeIntoTheWholeRunsBytes) {
   EXPECT_EQ(test::read_file(dir / "whole.csv"), test::read_file(dir / "merged.csv"));
   std::ofstream(shards[3] / "samples.csv", std::ios::app) << "3,1,0,0,pd,ok,1\n";
   EXPECT_THROW(merge_shards(shards), MergeError);
+}
+
+TEST(Shard, IsCompleteWhenEverySampleItOwnsRanAndInterruptedOtherwise) {
+  const SweepSpec spec = load_sweep(kSpec);
+  const Shard first{0, 5}, second{1, 5};  // sample 5 is the first shard's, not the second's
+  std::vector<SampleResult> part = run_sweep(spec, {1, nullptr, std::nullopt, {}, first});
+  part[5].ran = false;
+  EXPECT_FALSE(shard_complete(part, first));
+  EXPECT_EQ(sweep_exit_code(spec, part, first), 130);
+  std::vector<SampleResult> other = run_sweep(spec, {1, nullptr, std::nullopt, {}, second});
+  EXPECT_TRUE(shard_complete(other, second));
+  EXPECT_FALSE(shard_complete(other, first));  // the first shard's samples did not run here
 }
 
 TEST(CsvTable, ReadsQuotedFieldsWithCommasAndQuotes) {
