@@ -13,7 +13,7 @@ transforms are applied):
   tests/data/meshes/{empty.obj,corrupt.stl,no_vertices.gltf}  bad meshes for error tests
 
 assets/meshes/README.md documents the geometry; keep the constants below in sync with it
-and with tests/engine/test_mesh.cpp.
+and with tests/world/test_mesh.cpp.
 """
 
 import base64

@@ -475,7 +475,7 @@ std::string read_text_file(const fs::path& file) {
 int keys_command(const KeysArgs& args) {
   const std::vector<KeyTable> tables = key_tables();
   if (args.check.empty() && args.update.empty()) {
-    for (const KeyTable& t : tables) std::cout << "### " << t.name << "\n\n" << t.markdown << "\n";
+    for (const KeyTable& t : tables) std::cout << "### " << t.name << "\n\n" << t.markdown() << "\n";
     return code(ExitCode::ok);
   }
   bool stale = false;

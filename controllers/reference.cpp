@@ -48,32 +48,32 @@ struct ReferenceVisitor {
       const Waypoint& a = w.waypoints[i];
       const Waypoint& b = w.waypoints[i + 1];
       const double t_leave = t_seg + a.dwell_s;
-      if (t < t_leave) return position_reference(a.p_W, a.psi_rad);
-      const double travel_s = w.travel_speed_m_s > 0.0 ? (b.p_W - a.p_W).norm() / w.travel_speed_m_s : 0.0;
+      if (t < t_leave) return position_reference(a.p_W_m, a.psi_rad);
+      const double travel_s = w.travel_speed_m_s > 0.0 ? (b.p_W_m - a.p_W_m).norm() / w.travel_speed_m_s : 0.0;
       if (t < t_leave + travel_s) {
         const double f = (t - t_leave) / travel_s;
-        return position_reference(a.p_W + f * (b.p_W - a.p_W), a.psi_rad + f * (b.psi_rad - a.psi_rad));
+        return position_reference(a.p_W_m + f * (b.p_W_m - a.p_W_m), a.psi_rad + f * (b.psi_rad - a.psi_rad));
       }
       t_seg = t_leave + travel_s;
     }
-    return position_reference(w.waypoints.back().p_W, w.waypoints.back().psi_rad);
+    return position_reference(w.waypoints.back().p_W_m, w.waypoints.back().psi_rad);
   }
 
   Reference operator()(const CircleReference& c) const {
-    return (*this)(HelixReference{c.center_W, c.radius_m, c.angular_rate_rad_s, c.phase_rad, 0.0, c.t_start_s, c.psi_rad});
+    return (*this)(HelixReference{c.center_W_m, c.radius_m, c.angular_rate_rad_s, c.phase_rad, 0.0, c.t_start_s, c.psi_rad});
   }
 
   Reference operator()(const HelixReference& h) const {
     const double s = std::max(t - h.t_start_s, 0.0);
     const double a = h.phase_rad + h.angular_rate_rad_s * s;
     const Eigen::Vector3d offset(h.radius_m * std::cos(a), h.radius_m * std::sin(a), h.climb_rate_m_s * s);
-    return position_reference(h.center_W + offset, h.psi_rad);
+    return position_reference(h.center_W_m + offset, h.psi_rad);
   }
 
   Reference operator()(const FigureEightReference& f) const {
     const double wt = f.angular_rate_rad_s * std::max(t - f.t_start_s, 0.0);
     const double a = f.half_width_m;
-    return position_reference(f.center_W + Eigen::Vector3d(a * std::sin(wt), 0.5 * a * std::sin(2.0 * wt), 0.0),
+    return position_reference(f.center_W_m + Eigen::Vector3d(a * std::sin(wt), 0.5 * a * std::sin(2.0 * wt), 0.0),
                               f.psi_rad);
   }
 };
@@ -115,7 +115,7 @@ void describe(Binder& b, AxisReference& a) {
 }
 
 void describe(Binder& b, Waypoint& w) {
-  b(w.p_W, {"p_W", "m", kAny, "", Presence::required});
+  b(w.p_W_m, {"p_W_m", "m", kAny, "", Presence::required});
   b(w.psi_rad, {"psi_rad", "rad"});
   b(w.dwell_s, {"dwell_s", "s", kNonNegative, "how long it is held", Presence::required});
 }
@@ -130,7 +130,7 @@ namespace {
 
 template <class Round>
 void describe_round(Binder& b, Round& r) {
-  b(r.center_W, {"center_W", "m", kAny, "", Presence::required});
+  b(r.center_W_m, {"center_W_m", "m", kAny, "", Presence::required});
   b(r.radius_m, {"radius_m", "m", kPositive, "", Presence::required});
   b(r.angular_rate_rad_s, {"angular_rate_rad_s", "rad/s", kAny, "", Presence::required});
   b(r.phase_rad, {"phase_rad", "rad"});
@@ -148,7 +148,7 @@ void describe(Binder& b, HelixReference& h) {
 }
 
 void describe(Binder& b, FigureEightReference& f) {
-  b(f.center_W, {"center_W", "m", kAny, "", Presence::required});
+  b(f.center_W_m, {"center_W_m", "m", kAny, "", Presence::required});
   b(f.half_width_m, {"half_width_m", "m", kPositive, "", Presence::required});
   b(f.angular_rate_rad_s, {"angular_rate_rad_s", "rad/s", kAny, "", Presence::required});
   b(f.t_start_s, {"t_start_s", "s"});

@@ -54,9 +54,9 @@ struct AxisReference {
 };
 
 struct Waypoint {
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // [m]
-  double psi_rad = 0.0;                           // [rad]
-  double dwell_s = 0.0;                           // time held at this point [s]
+  Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();  // [m]
+  double psi_rad = 0.0;                             // [rad]
+  double dwell_s = 0.0;                             // time held at this point [s]
 };
 
 // Holds each waypoint for its dwell time, then travels in a straight line to the next at
@@ -70,7 +70,7 @@ struct WaypointReference {
 // p_W(t) = center + radius (cos a, sin a, 0) with a = phase + angular_rate (t - t_start),
 // from t_start on; before it, held at the start point.
 struct CircleReference {
-  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d center_W_m = Eigen::Vector3d::Zero();  // [m]
   double radius_m = 1.0;
   double angular_rate_rad_s = 0.5;
   double phase_rad = 0.0;
@@ -80,7 +80,7 @@ struct CircleReference {
 
 // A circle that climbs: p_W(t) = circle + (0, 0, climb_rate (t - t_start)).
 struct HelixReference {
-  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d center_W_m = Eigen::Vector3d::Zero();  // [m]
   double radius_m = 1.0;
   double angular_rate_rad_s = 0.5;
   double phase_rad = 0.0;
@@ -92,7 +92,7 @@ struct HelixReference {
 // Lemniscate of Gerono in the horizontal plane, from t_start on (held before):
 //   p_W = center + (a sin(w s), (a/2) sin(2 w s), 0),  s = t - t_start,  a = half_width.
 struct FigureEightReference {
-  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d center_W_m = Eigen::Vector3d::Zero();  // [m]
   double half_width_m = 1.0;
   double angular_rate_rad_s = 0.5;
   double t_start_s = 0.0;

@@ -77,8 +77,8 @@ void validate_initial(const InitialCondition& ic) {
       s.q_WB.norm() == 0.0) {
     throw ConfigError(FieldPath() / "initial" / "state", "must be finite, with a non-zero quaternion");
   }
-  if (!ic.w_rad_s.allFinite() || (ic.w_rad_s.array() < 0.0).any()) {
-    throw ConfigError(FieldPath() / "initial" / "w_rad_s", "must be finite, >= 0");
+  if (!ic.rotor_speeds_rad_s.allFinite() || (ic.rotor_speeds_rad_s.array() < 0.0).any()) {
+    throw ConfigError(FieldPath() / "initial" / "rotor_speeds_rad_s", "must be finite, >= 0");
   }
 }
 
@@ -321,7 +321,7 @@ void blow_wakes(const SimModel& m, SimData& d) {
   }
   for (std::size_t v = 0; v < n; ++v) {
     for (std::size_t source = 0; source < n; ++source) {
-      if (source != v) d.air[v].held.wind_W += wake_velocity_W(m.config.downwash, d.wakes[source], d.state[v].p_W);
+      if (source != v) d.air[v].held.wind_W_m_s += wake_velocity_W(m.config.downwash, d.wakes[source], d.state[v].p_W);
     }
   }
 }
@@ -359,11 +359,11 @@ void update_air(const SimModel& m, SimData& d) {
     AirAtBody& held = d.air[v].held;
     if (c.wind.turbulence.enabled) {
       TurbulenceState& t = d.turbulence[v];
-      held.wind_W += sample_turbulence_W(c.wind, t.filters, d.state[v].p_W, d.state[v].v_W, d.t_s, m.dt_s,
+      held.wind_W_m_s += sample_turbulence_W(c.wind, t.filters, d.state[v].p_W, d.state[v].v_W, d.t_s, m.dt_s,
                                          five_deviates(t.rng));
     }
     if (c.ground_effect.enabled) held.thrust_ratio = ground_effect_ratios(m, d, static_cast<int>(v));
-    d.wind_W_m_s[v] = d.air[v].at(d.state[v].p_W, 0.0).wind_W;
+    d.wind_W_m_s[v] = d.air[v].at(d.state[v].p_W, 0.0).wind_W_m_s;
   }
 }
 
@@ -416,7 +416,7 @@ void restart(const SimModel& m, SimData& d, const std::vector<InitialCondition>&
   const std::size_t n = initial.size();
   d.a_W_m_s2.assign(n, Eigen::Vector3d::Zero());
   d.w_rad_s.clear();
-  for (const InitialCondition& ic : initial) d.w_rad_s.push_back(ic.w_rad_s);
+  for (const InitialCondition& ic : initial) d.w_rad_s.push_back(ic.rotor_speeds_rad_s);
   d.w_cmd_rad_s = d.w_rad_s;
   d.command.assign(n, CommandKind::rotor_speeds);
   d.U.assign(n, ControlInput::Zero());

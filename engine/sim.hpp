@@ -60,7 +60,7 @@ void describe(Binder& b, DivergenceLimits& l);
 
 struct InitialCondition {
   RigidBodyState state;                       // at t = 0
-  RotorVector w_rad_s = RotorVector::Zero();  // rotor speeds at t = 0 [rad/s]
+  RotorVector rotor_speeds_rad_s = RotorVector::Zero();  // at t = 0 [rad/s]
 };
 
 // One vehicle: its airframe, its body (mesh, contact material), its sensors and its start.

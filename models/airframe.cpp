@@ -20,8 +20,8 @@ void describe(Binder& b, AirframeParams& a) {
   b(a.rotor_inertia_kg_m2, {"rotor_inertia_kg_m2", "kg m^2", kNonNegative, "I_m, one rotor about its axis"});
   b(a.rotor_radius_m, {"rotor_radius_m", "m", kPositive, "R: the downwash, the ground effect"});
   b(a.rotor_height_m, {"rotor_height_m", "m", kAny, "the rotor discs' centres above the centre of mass, along z_B"});
-  b(a.rotor_drag_coeff_kg, {"rotor_drag_coeff_kg", "N / (rad/s m/s)", kNonNegative,
-                            "k_d of the rotor drag (docs/model.md; 0: none)"});
+  b(a.rotor_drag_coeff_kg_rad, {"rotor_drag_coeff_kg_rad", "kg/rad", kNonNegative,
+                                "k_d of the rotor drag, N per (rad/s x m/s) (docs/model.md; 0: none)"});
   b(a.inertia_kg_m2, {"inertia_kg_m2", "kg m^2", kPositive, "diag(Ixx, Iyy, Izz); each <= the sum of the other two"});
   b(a.linear_drag_kg_s, {"linear_drag_kg_s", "kg/s", kNonNegative, "D_x, D_y, D_z, on the air-relative velocity"});
   b(a.motor, {"motor", "", kAny, "the motors (all four alike)"});

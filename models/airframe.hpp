@@ -28,8 +28,8 @@ struct AirframeParams {
   double rotor_radius_m = 0.12;                                 // R, the rotor discs of the default mesh [m]
   double rotor_height_m = 0.035;                                // the rotor discs' height above the centre of mass, along z_B [m]
   // k_d: rotor i's in-plane drag f_i = -k_d w_i v_perp,i (the blade flapping and induced
-  // drag of RotorS and RotorPy); 0, the default, leaves it out [N / (rad/s m/s) = kg]
-  double rotor_drag_coeff_kg = 0.0;
+  // drag of RotorS and RotorPy); 0, the default, leaves it out [N / (rad/s m/s) = kg/rad]
+  double rotor_drag_coeff_kg_rad = 0.0;
   Eigen::Vector3d inertia_kg_m2{4.856e-3, 4.856e-3, 8.801e-3};  // diag(Ixx, Iyy, Izz) [kg m^2]
   Eigen::Vector3d linear_drag_kg_s{0.25, 0.25, 0.25};           // D_x, D_y, D_z, inertial frame [kg/s]
   MotorParams motor;

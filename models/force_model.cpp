@@ -21,7 +21,7 @@ BodyFrameWrench rotor_drag_B(const AirframeParams& p, const Eigen::Vector3d& v_a
     const Eigen::Vector3d r_B = rotor_position_B_m(p, i + 1);
     Eigen::Vector3d v_hub_B = v_air_B + w_B.cross(r_B);
     v_hub_B.z() = 0.0;  // the in-plane part
-    const Eigen::Vector3d f_B = -p.rotor_drag_coeff_kg * w_rad_s[i] * v_hub_B;
+    const Eigen::Vector3d f_B = -p.rotor_drag_coeff_kg_rad * w_rad_s[i] * v_hub_B;
     out.f_B_N += f_B;
     out.tau_B_Nm += r_B.cross(f_B);
   }
@@ -53,7 +53,7 @@ BodyWrench body_wrench(const AirframeParams& p, const Eigen::Matrix3d& R_WB, con
   const double hdot = rotor_angular_momentum(p, rotors.wdot_rad_s2);
 
   BodyWrench out;
-  const Eigen::Vector3d v_air_W = v_W - air.wind_W;
+  const Eigen::Vector3d v_air_W = v_W - air.wind_W_m_s;
   out.f_W_N = R_WB.col(2) * thrust_N - p.linear_drag_kg_s.cwiseProduct(v_air_W);
   out.tau_B_Nm.x() = kl * (t2[3] - t2[1]);
   out.tau_B_Nm.y() = kl * (t2[2] - t2[0]);
@@ -61,7 +61,7 @@ BodyWrench body_wrench(const AirframeParams& p, const Eigen::Matrix3d& R_WB, con
   // -w_B x (h e_z) = (-q h, p h, 0).
   out.tau_B_Nm.x() -= w_B.y() * h;
   out.tau_B_Nm.y() += w_B.x() * h;
-  if (p.rotor_drag_coeff_kg > 0.0) {
+  if (p.rotor_drag_coeff_kg_rad > 0.0) {
     const BodyFrameWrench drag = rotor_drag_B(p, R_WB.transpose() * v_air_W, w_B, rotors.w_rad_s);
     out.f_W_N += R_WB * drag.f_B_N;
     out.tau_B_Nm += drag.tau_B_Nm;

@@ -26,7 +26,7 @@ struct BodyWrench {
 
 // The air around a vehicle, as the force model sees it.
 struct AirAtBody {
-  Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();  // the air's velocity at the centre of mass [m/s]
+  Eigen::Vector3d wind_W_m_s = Eigen::Vector3d::Zero();  // the air's velocity at the centre of mass [m/s]
   RotorVector thrust_ratio = RotorVector::Ones();     // ground effect, T_IGE / T_OGE per rotor [-]
 };
 
@@ -40,7 +40,7 @@ struct AirOverStep {
 
   AirAtBody at(const Eigen::Vector3d& p_W_m, double offset_s) const {
     if (field == nullptr) return held;
-    return {held.wind_W + wind_field_W(*field, p_W_m, t0_s + offset_s), held.thrust_ratio};
+    return {held.wind_W_m_s + wind_field_W(*field, p_W_m, t0_s + offset_s), held.thrust_ratio};
   }
 };
 
@@ -57,10 +57,10 @@ double rotor_angular_momentum(const AirframeParams& params, const RotorVector& w
 //   roll, pitch  tau_x = l (T_4 - T_2), tau_y = l (T_3 - T_1)       Eq. (9), E7
 //   yaw          sum -spin_i b w_i^2  - dh/dt                       Eq. (7), (9)
 //   precession   -w_B x (h e_z)                                     E3
-//   drag         -D (v_W - wind_W), inertial frame                  Eq. (31), E6
+//   drag         -D (v_W - wind_W_m_s), inertial frame                Eq. (31), E6
 //   rotor drag   f_i = -k_d w_i v_perp,i at hub r_i, torque r_i x f_i (RotorS, RotorPy)
 // where v_perp,i is the in-plane part of the air-relative hub velocity
-// R_WB^T (v_W - wind_W) + w_B x r_i. The paper's model is still air, no ground effect
+// R_WB^T (v_W - wind_W_m_s) + w_B x r_i. The paper's model is still air, no ground effect
 // and k_d = 0: AirAtBody{}.
 BodyWrench body_wrench(const AirframeParams& params, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& v_W,
                        const Eigen::Vector3d& w_B, const RotorState& rotors, const AirAtBody& air);

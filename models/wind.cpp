@@ -66,7 +66,7 @@ void validate_shear(const WindShear& s) {
 
 void validate_table(const std::vector<WindRow>& table) {
   for (std::size_t i = 0; i < table.size(); ++i) {
-    const FieldPath at = (FieldPath() / "table")[i];
+    const FieldPath at = (FieldPath() / "table_W_m_s")[i];
     if (!std::isfinite(table[i].t_s) || !table[i].w_W_m_s.allFinite()) throw ConfigError(at, "must be finite");
     if (i > 0 && !(table[i].t_s > table[i - 1].t_s)) throw ConfigError(at, "must come after the row before: times increase");
   }
@@ -120,7 +120,7 @@ double w20_m_s(TurbulenceIntensity intensity) {
 }
 
 bool WindParams::any() const {
-  return !mean_W_m_s.isZero(0.0) || !table.empty() || !gusts.empty() || (turbulence.enabled && turbulence.w20_m_s > 0.0);
+  return !mean_W_m_s.isZero(0.0) || !table_W_m_s.empty() || !gusts.empty() || (turbulence.enabled && turbulence.w20_m_s > 0.0);
 }
 
 Eigen::Vector3d mean_wind_W(const WindParams& p, double z_W_m) {
@@ -151,7 +151,7 @@ Eigen::Vector3d gust_wind_W(const std::vector<DiscreteGust>& gusts, double t_s) 
 }
 
 Eigen::Vector3d steady_wind_W(const WindParams& p, const Eigen::Vector3d& p_W_m, double t_s) {
-  return mean_wind_W(p, p_W_m.z()) + table_wind_W(p.table, t_s);
+  return mean_wind_W(p, p_W_m.z()) + table_wind_W(p.table_W_m_s, t_s);
 }
 
 Eigen::Vector3d wind_field_W(const WindParams& p, const Eigen::Vector3d& p_W_m, double t_s) {
@@ -242,7 +242,7 @@ void describe(Binder& b, DrydenParams& d) {
 void validate(const WindParams& p) {
   if (!p.mean_W_m_s.allFinite()) throw ConfigError(FieldPath() / "mean_W_m_s", "must be finite");
   checked(FieldPath() / "shear", [&] { validate_shear(p.shear); });
-  validate_table(p.table);
+  validate_table(p.table_W_m_s);
   for (std::size_t i = 0; i < p.gusts.size(); ++i) checked((FieldPath() / "gusts")[i], [&] { check_fields(p.gusts[i]); });
   checked(FieldPath() / "turbulence", [&] { check_fields(p.turbulence); });
 }

@@ -2,7 +2,7 @@
 // Wind: the air's velocity field w_W(p, t) in the world frame [m/s], as pure functions
 // (docs/model.md, "Wind"). Four parts add up:
 //   mean       a constant vector, scaled with height by a power or logarithmic shear law;
-//   table      a time series t, wx, wy, wz, linear between rows;
+//   table      a time series (table_W_m_s) t, wx, wy, wz, linear between rows;
 //   gusts      MIL-F-8785C discrete 1 - cos gusts, per axis;
 //   turbulence Dryden, MIL-F-8785C / MIL-HDBK-1797 low-altitude form: forming filters
 //              driven by Gaussian noise, one state per vehicle. The filters are pure
@@ -71,7 +71,7 @@ struct DrydenParams {
 struct WindParams {
   Eigen::Vector3d mean_W_m_s = Eigen::Vector3d::Zero();  // at the shear's reference height [m/s]
   WindShear shear;
-  std::vector<WindRow> table;  // times strictly increasing; empty: none
+  std::vector<WindRow> table_W_m_s;  // times strictly increasing; empty: none
   std::vector<DiscreteGust> gusts;
   DrydenParams turbulence;
   double ground_height_m = 0.0;  // the height the shear and the turbulence's altitude count from [m]

@@ -74,7 +74,7 @@ InitialCondition initial_from(const py::dict& state, InitialCondition ic) {
     if (k == "p_W_m") ic.state.p_W = action(value, 3, "state['p_W_m']");
     else if (k == "v_W_m_s") ic.state.v_W = action(value, 3, "state['v_W_m_s']");
     else if (k == "w_B_rad_s") ic.state.w_B = action(value, 3, "state['w_B_rad_s']");
-    else if (k == "w_rad_s") ic.w_rad_s = action(value, 4, "state['w_rad_s']");
+    else if (k == "w_rad_s") ic.rotor_speeds_rad_s = action(value, 4, "state['w_rad_s']");
     else if (k == "q_WB") {
       const Eigen::VectorXd q = action(value, 4, "state['q_WB']");
       ic.state.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();

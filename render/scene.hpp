@@ -15,7 +15,7 @@
 
 namespace quadsim {
 
-// An obstacle as the world describes it (engine/scene.hpp: shape, pose, name), with the
+// An obstacle as the world describes it (world/scene.hpp: shape, pose, name), with the
 // colour it is drawn in. Primitives take the colour; meshes keep their own materials.
 struct SceneObstacle {
   Obstacle obstacle;

@@ -1,6 +1,6 @@
 # Takagi-Sugeno fuzzy controller (controllers/fuzzy_controller.hpp), Section 2.3.
 # Per channel:
-#   rules   a CSV rule table, relative to this file (format: controllers/rule_table.hpp);
+#   rules   a CSV rule table, relative to this file (its format: docs/controllers.md);
 #   error   the first input, e = set point - measurement;
 #   rate    the second input, the feedback signal's measured rate (v_W, or eta');
 #           each input is a seven-term triangular partition NB..PB with shoulders on the

@@ -17,7 +17,7 @@ int main() {
   vehicle.initial.state.p_W = {0.3, -0.2, 1.0};  // start off the set point
   vehicle.sensors.noise = true;                   // noisy pose sensor and IMU, seeded
   vehicle.measurement = MeasurementSource::sensors;
-  vehicle.initial.w_rad_s.setConstant(hover_rotor_speed_rad_s(vehicle.airframe, 9.81));
+  vehicle.initial.rotor_speeds_rad_s.setConstant(hover_rotor_speed_rad_s(vehicle.airframe, 9.81));
 
   const SimModel model = make_model(config);  // validated once, meshes loaded once
   SimData data(model);

@@ -116,9 +116,9 @@ InitialCondition initial_condition(const VehicleSpec& v, const ControllerDesign&
   ic.state.w_B = i.w_B_rad_s;
   const std::optional<RotorVector> table = design.initial_rotor_speeds_rad_s();
   if (!i.hover) {
-    ic.w_rad_s = i.rotor_speeds_rad_s;
+    ic.rotor_speeds_rad_s = i.rotor_speeds_rad_s;
   } else {
-    ic.w_rad_s = table ? *table : RotorVector::Constant(hover_rotor_speed_rad_s(v.airframe.params, g_m_s2));
+    ic.rotor_speeds_rad_s = table ? *table : RotorVector::Constant(hover_rotor_speed_rad_s(v.airframe.params, g_m_s2));
   }
   return ic;
 }
@@ -137,7 +137,7 @@ WindParams wind(const WindSpec& w) {
   WindParams out;
   out.mean_W_m_s = w.mean_W_m_s;
   out.shear = w.shear;
-  for (const std::vector<double>& r : w.table.rows) out.table.push_back({r[0], Eigen::Vector3d(r[1], r[2], r[3])});
+  for (const std::vector<double>& r : w.table_W_m_s.rows) out.table_W_m_s.push_back({r[0], Eigen::Vector3d(r[1], r[2], r[3])});
   out.gusts = w.gusts;
   if (w.turbulence) {
     const TurbulenceSpec& t = *w.turbulence;
@@ -177,17 +177,14 @@ SimConfig sim_config(const ScenarioSpec& s, const std::vector<Pilot>& pilots) {
 }
 
 // The engine names a vehicle's fields "vehicles[i].<field>", as a file that lists its
-// vehicles does; a one-vehicle file has them at its root. The initial rotor speeds are
-// the engine's InitialCondition::w_rad_s.
+// vehicles does; a one-vehicle file has them at its root. Below that, the engine's names
+// are the keys.
 FieldPath spec_field(const ScenarioSpec& s, const FieldPath& engine_field) {
   std::vector<FieldPath::Part> parts = engine_field.parts();
   FieldPath out;
   std::size_t first = 0;
   if (!s.listed && parts.size() >= 2 && parts[0].key == "vehicles" && parts[1].is_index()) first = 2;
-  for (std::size_t i = first; i < parts.size(); ++i) {
-    const bool rotor_speeds = parts[i].key == "w_rad_s" && i > 0 && parts[i - 1].key == "initial";
-    out = parts[i].is_index() ? out[parts[i].index] : out / (rotor_speeds ? "rotor_speeds_rad_s" : parts[i].key);
-  }
+  for (std::size_t i = first; i < parts.size(); ++i) out = parts[i].is_index() ? out[parts[i].index] : out / parts[i].key;
   return out;
 }
 

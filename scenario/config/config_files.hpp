@@ -41,7 +41,7 @@ FuzzyConfig load_fuzzy_config(const std::filesystem::path& file, const AirframeP
 std::vector<FuzzyRule> load_rule_table(const std::filesystem::path& file, const FuzzyInput& error_input,
                                        const FuzzyInput& rate_input);
 
-// A table of timed rows as CSV (a wind table, world.wind.table.file; a rotor-speed table,
+// A table of timed rows as CSV (a wind table, world.wind.table_W_m_s.file; a rotor-speed table,
 // an open_loop controller's, and what `quadsim run --export-inputs` writes):
 //   # comment lines and blank lines are ignored
 //   t,wx,wy,wz                         <- the header, as given

@@ -140,7 +140,7 @@ const Field* named(const Fields& fields, std::string_view key) {
 }
 
 // The rows of a mapping: its fields as shown, their defaults from its default instance.
-void rows(const GroupRef& g, const std::string& prefix, bool flatten, std::string& out) {
+void rows(const GroupRef& g, const std::string& prefix, bool flatten, std::vector<KeyRow>& out) {
   const DefaultGroup d = g.defaults ? g.defaults() : DefaultGroup{};
   const Fields defaults = d.group.fields ? d.group.fields() : Fields{};
   for (const Field& f : g.fields()) {
@@ -151,17 +151,15 @@ void rows(const GroupRef& g, const std::string& prefix, bool flatten, std::strin
       continue;
     }
     const Field* shown = named(defaults, f.info.key);
-    out += "| " + code(key) + " | " + cell(std::string(f.info.unit.empty() ? "" : f.info.unit)) + " | " +
-           cell(default_of(shown ? *shown : f)) + " | " + cell(range_of(f)) + " | " + cell(std::string(f.info.doc)) +
-           " |\n";
+    out.push_back({key, std::string(f.info.unit), default_of(shown ? *shown : f), range_of(f), std::string(f.info.doc)});
   }
 }
 
-std::string table(const Section& s) {
+std::vector<KeyRow> table(const Section& s) {
   ScenarioSpec spec;
   spec.file = asset_path("scenarios/keys.yaml");
   if (s.prepare) s.prepare(spec);
-  std::string out = "| key | unit | default | range | meaning |\n|---|---|---|---|---|\n";
+  std::vector<KeyRow> out;
   GroupRef root = scenario_group(spec);
   if (s.path.empty()) {
     rows(root, "", s.flatten, out);
@@ -224,7 +222,7 @@ std::vector<Section> sections() {
     out.push_back({std::string("reference ") + type, "reference", set({{"reference.type", std::string(type)}}), false});
   }
   out.push_back({"waypoint", "reference.waypoints[0]",
-                 given("reference", "{type: waypoints, waypoints: [{p_W: [0, 0, 0], dwell_s: 0}]}")});
+                 given("reference", "{type: waypoints, waypoints: [{p_W_m: [0, 0, 0], dwell_s: 0}]}")});
   for (const char* signal : {"step", "sine", "ramp"}) {
     out.push_back({std::string("signal ") + signal, "reference.z",
                    set({{"reference.type", std::string("axes")}, {"reference.z.type", std::string(signal)}})});
@@ -246,6 +244,15 @@ std::vector<Section> sections() {
 
 }  // namespace
 
+std::string KeyTable::markdown() const {
+  std::string out = "| key | unit | default | range | meaning |\n|---|---|---|---|---|\n";
+  for (const KeyRow& r : rows) {
+    out += "| " + code(r.key) + " | " + cell(r.unit) + " | " + cell(r.default_value) + " | " + cell(r.range) + " | " +
+           cell(r.meaning) + " |\n";
+  }
+  return out;
+}
+
 std::vector<KeyTable> key_tables() {
   std::vector<KeyTable> out;
   for (const Section& s : sections()) out.push_back({s.name, table(s)});
@@ -265,7 +272,7 @@ std::string with_key_tables(const std::string& text, const std::vector<KeyTable>
     const std::string name = text.substr(begin + open.size(), name_end - begin - open.size());
     const auto table = std::find_if(tables.begin(), tables.end(), [&](const KeyTable& t) { return t.name == name; });
     if (table == tables.end()) throw std::invalid_argument("no key table named '" + name + "'");
-    out += text.substr(at, name_end + 4 - at) + "\n" + table->markdown;
+    out += text.substr(at, name_end + 4 - at) + "\n" + table->markdown();
     at = end;
   }
   return out + text.substr(at);

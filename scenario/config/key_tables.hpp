@@ -15,9 +15,15 @@
 
 namespace quadsim {
 
+struct KeyRow {
+  std::string key;  // dotted below the section's mapping: "motor.w_max_rad_s"
+  std::string unit, default_value, range, meaning;
+};
+
 struct KeyTable {
-  std::string name;      // the marker's name: "airframe", "controller pd", "expectation metric"
-  std::string markdown;  // the table, a line per key, ending in a newline
+  std::string name;  // the marker's name: "airframe", "controller pd", "expectation metric"
+  std::vector<KeyRow> rows;
+  std::string markdown() const;  // the table, a line per key, ending in a newline
 };
 
 // Every section, in the docs' order (the controller types of the default registry).

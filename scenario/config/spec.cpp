@@ -203,7 +203,7 @@ void describe(Binder& b, TurbulenceSpec& t) {
 void describe(Binder& b, WindSpec& w) {
   b(w.mean_W_m_s, {"mean_W_m_s", "m/s", kAny, "the mean wind, world frame; with `shear`, at the reference height"});
   b(w.shear, {"shear", "", kAny, "how the mean scales with the height above the ground"});
-  b(w.table, {"table", "m/s", kAny, "rows [t_s, wx, wy, wz] added to the mean, linear between rows, or {file: CSV}"}, 4,
+  b(w.table_W_m_s, {"table_W_m_s", "m/s", kAny, "rows [t_s, wx, wy, wz] added to the mean, linear between rows, or {file: CSV}"}, 4,
     "t,wx,wy,wz");
   b(w.gusts, {"gusts", "", kAny, "MIL-F-8785C discrete 1 - cos gusts, added up"});
   b(w.turbulence, {"turbulence", "", kAny, "Dryden turbulence, MIL-F-8785C low altitude, seeded by `seed`"});

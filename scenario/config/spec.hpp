@@ -165,7 +165,7 @@ struct TurbulenceSpec {
 struct WindSpec {
   Eigen::Vector3d mean_W_m_s = Eigen::Vector3d::Zero();
   WindShear shear;
-  TimedTable table;  // [t_s, wx, wy, wz]
+  TimedTable table_W_m_s;  // [t_s, wx, wy, wz]
   std::vector<DiscreteGust> gusts;
   std::optional<TurbulenceSpec> turbulence;
 };

@@ -87,11 +87,13 @@ if(QUADSIM_BENCH)
 endif()
 # The layers' include rules from the preprocessor's view of every file (layers.py), and
 # each kind of violation planted in a tree of links must fail it (layers_planted.py).
-if(NOT Python3_EXECUTABLE)
-  find_program(Python3_EXECUTABLE python3 REQUIRED)
+if(QUADSIM_PYTHON_DIR)
+  set(LAYERS_PYTHON ${QUADSIM_PYTHON})  # the module's interpreter
+else()
+  find_program(LAYERS_PYTHON python3 REQUIRED)
 endif()
-add_test(NAME cli.layers COMMAND ${Python3_EXECUTABLE} ${CLI_TESTS}/layers.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-add_test(NAME cli.layers_planted COMMAND ${Python3_EXECUTABLE} ${CLI_TESTS}/layers_planted.py ${PROJECT_SOURCE_DIR}
+add_test(NAME cli.layers COMMAND ${LAYERS_PYTHON} ${CLI_TESTS}/layers.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME cli.layers_planted COMMAND ${LAYERS_PYTHON} ${CLI_TESTS}/layers_planted.py ${PROJECT_SOURCE_DIR}
          ${CMAKE_BINARY_DIR} ${CLI_WORK}/layers_planted)
 set_tests_properties(cli.layers cli.layers_planted PROPERTIES TIMEOUT 300)
 cli_test(option_errors ${CLI_TESTS}/option_errors.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/option_errors ${CLI_DATA}/cli)

@@ -63,7 +63,7 @@ TEST(References, HelixAndCircle) {
 
 TEST(References, FigureEightIsAGeronoLemniscate) {
   FigureEightReference f;
-  f.center_W = {0, 0, 2};
+  f.center_W_m = {0, 0, 2};
   f.half_width_m = 3.0;
   f.angular_rate_rad_s = 0.5;
   const double t = 2.0, wt = 1.0;
@@ -85,13 +85,13 @@ TEST(References, ParsedFromYaml) {
   EXPECT_TRUE(reference_at(s4, 0.3).attitude_direct);
   EXPECT_DOUBLE_EQ(reference_at(s4, 0.3).eta_d.y(), std::sin(0.3));
   const ReferenceSpec h = parse_reference(
-      "type: helix\ncenter_W: [0, 0, 1]\nradius_m: 2\nangular_rate_rad_s: 1\nclimb_rate_m_s: 0.5\n", "h");
+      "type: helix\ncenter_W_m: [0, 0, 1]\nradius_m: 2\nangular_rate_rad_s: 1\nclimb_rate_m_s: 0.5\n", "h");
   EXPECT_TRUE(reference_at(h, 0.0).p_W.isApprox(Eigen::Vector3d(2, 0, 1)));
   const ReferenceSpec w = parse_reference(
-      "type: waypoints\nwaypoints:\n  - {p_W: [0, 0, 1], dwell_s: 1}\n  - {p_W: [1, 0, 1], dwell_s: 1}\n", "w");
+      "type: waypoints\nwaypoints:\n  - {p_W_m: [0, 0, 1], dwell_s: 1}\n  - {p_W_m: [1, 0, 1], dwell_s: 1}\n", "w");
   EXPECT_EQ(reference_at(w, 1.5).p_W, Eigen::Vector3d(1, 0, 1));
   const ReferenceSpec f =
-      parse_reference("type: figure_eight\ncenter_W: [0, 0, 1]\nhalf_width_m: 2\nangular_rate_rad_s: 1\n", "f");
+      parse_reference("type: figure_eight\ncenter_W_m: [0, 0, 1]\nhalf_width_m: 2\nangular_rate_rad_s: 1\n", "f");
   EXPECT_DOUBLE_EQ(reference_at(f, 1.0).p_W.x(), 2.0 * std::sin(1.0));
 }
 

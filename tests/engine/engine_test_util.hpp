@@ -45,7 +45,7 @@ inline SimConfig config_at(const Eigen::Vector3d& p_W, Backend backend = Backend
 // Rotors spinning at, and commanded to, the hover speed.
 inline RotorSpeedTable hover_input(SimConfig& c) {
   const RotorVector w = RotorVector::Constant(hover_speed_rad_s(c));
-  vehicle(c).initial.w_rad_s = w;
+  vehicle(c).initial.rotor_speeds_rad_s = w;
   return RotorSpeedTable({{0.0, w}});
 }
 

@@ -15,7 +15,7 @@ using test::config_at;
 using test::run_for;
 
 TEST(BulletWorld, RunsInDoublePrecision) {
-  // Bullet's btScalar is checked by static_assert in engine/bullet_convert.hpp; here, a
+  // Bullet's btScalar is checked by static_assert in engine/detail/bullet_convert.hpp; here, a
   // run resolves a position change far below float's resolution at 1 km.
   SimConfig c = config_at({1000.0, 0.0, 10.0});
   c.world.g_W_m_s2.setZero();
@@ -115,11 +115,11 @@ TEST(BulletWorld, RotorGyroscopicTermConservesTotalAngularMomentum) {
   test::vehicle(c).airframe.drag_torque_coeff_Nm_s2 = 0.0;
   test::vehicle(c).airframe.linear_drag_kg_s.setZero();
   test::vehicle(c).initial.state.w_B = {1.0, -0.6, 0.4};
-  test::vehicle(c).initial.w_rad_s = {300.0, 100.0, 300.0, 100.0};
+  test::vehicle(c).initial.rotor_speeds_rad_s = {300.0, 100.0, 300.0, 100.0};
   // h changes by up to 40 %, so -dh/dt e_z acts too; body rates stay below ~1.5 rad/s,
   // where Bullet's own implicit w x (I w) step dissipates little (it removes a fraction
   // of order |w|^2 dt t of |L|: 5e-3 at 6 rad/s over 5 s).
-  InputSource input = RotorSpeedTable({{0.0, test::vehicle(c).initial.w_rad_s},
+  InputSource input = RotorSpeedTable({{0.0, test::vehicle(c).initial.rotor_speeds_rad_s},
                                        {1.5, {400.0, 150.0, 400.0, 150.0}},
                                        {3.0, {250.0, 150.0, 250.0, 150.0}},
                                        {5.0, {300.0, 100.0, 300.0, 100.0}}});

@@ -49,7 +49,7 @@ Compared compare_at(const RigidBodyState& s0, double physics_rate_hz) {
   SimConfig c;
   c.physics_rate_hz = physics_rate_hz;
   test::vehicle(c).initial.state = s0;
-  test::vehicle(c).initial.w_rad_s.setConstant(test::hover_speed_rad_s(c));
+  test::vehicle(c).initial.rotor_speeds_rad_s.setConstant(test::hover_speed_rad_s(c));
   const RotorSpeedTable input = modest_input(test::hover_speed_rad_s(c));
   const SimModel bullet = make_model(c);
   c.backend = Backend::analytical;

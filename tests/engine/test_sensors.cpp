@@ -152,7 +152,7 @@ std::uint64_t closed_loop_hash(std::uint64_t seed) {
   test::vehicle(c).sensors.noise = true;
   test::vehicle(c).measurement = MeasurementSource::sensors;
   test::vehicle(c).initial.state.q_WB = quaternion_from_euler({0.1, -0.05, 0.2});
-  test::vehicle(c).initial.w_rad_s.setConstant(test::hover_speed_rad_s(c));
+  test::vehicle(c).initial.rotor_speeds_rad_s.setConstant(test::hover_speed_rad_s(c));
   InputSource input = ClosedLoop{[](double t) {
                                    return Reference{.p_W = {0.0, 0.0, 1.0 + 0.2 * t}};
                                  },

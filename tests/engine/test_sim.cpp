@@ -128,7 +128,7 @@ TEST(RotorSpeedTable, InterpolatesLinearlyAndHoldsOutside) {
 TEST(SimLoop, ControllerRunsAtTheControlRateAndLogIsDecimated) {
   SimConfig c = test::config_at({0.0, 0.0, 2.0});
   c.control_rate_hz = 250.0;
-  test::vehicle(c).initial.w_rad_s.setConstant(test::hover_speed_rad_s(c));
+  test::vehicle(c).initial.rotor_speeds_rad_s.setConstant(test::hover_speed_rad_s(c));
   int calls = 0;
   double seen_dt_s = 0.0;
   const double hover_N = test::vehicle(c).airframe.mass_kg * 9.81;

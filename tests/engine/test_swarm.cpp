@@ -23,7 +23,7 @@ VehicleConfig named(const std::string& name, const Eigen::Vector3d& p_W) {
 void hover_all(SimConfig& c) {
   for (VehicleConfig& v : c.vehicles) {
     v.airframe.motor.time_constant_s = 0.0;
-    v.initial.w_rad_s = RotorVector::Constant(hover_rotor_speed_rad_s(v.airframe, -c.world.g_W_m_s2.z()));
+    v.initial.rotor_speeds_rad_s = RotorVector::Constant(hover_rotor_speed_rad_s(v.airframe, -c.world.g_W_m_s2.z()));
   }
 }
 
@@ -127,7 +127,7 @@ std::vector<LogRow> first_vehicle_log(const SimConfig& c) {
   Recorder recorder(1, {&rows});
   attach(m, d, recorder);
   std::vector<InputSource> inputs;
-  for (const VehicleConfig& v : c.vehicles) inputs.emplace_back(RotorSpeedTable({{0.0, v.initial.w_rad_s}}));
+  for (const VehicleConfig& v : c.vehicles) inputs.emplace_back(RotorSpeedTable({{0.0, v.initial.rotor_speeds_rad_s}}));
   run(m, d, inputs, {.duration_s = 2.0});
   const std::span<const LogRow> log = rows.rows(0);
   return {log.begin(), log.end()};

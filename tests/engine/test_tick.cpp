@@ -251,7 +251,7 @@ void expect_table_followed_exactly(double physics_rate_hz) {
   AirframeParams& a = test::vehicle(c).airframe;
   a.motor.time_constant_s = 0.0;
   const RotorSpeedTable table = zigzag(test::hover_speed_rad_s(c));
-  test::vehicle(c).initial.w_rad_s = table.at(0.0);
+  test::vehicle(c).initial.rotor_speeds_rad_s = table.at(0.0);
   const auto r = test::run_for(c, table, 2.0);
 
   // The rotor speeds are the table's at every logged instant.

@@ -17,7 +17,7 @@ SimConfig drifting(Backend backend, const Eigen::Vector3d& v0_W) {
   SimConfig c = test::config_at({0.0, 0.0, 50.0}, backend);
   c.world.g_W_m_s2 = Eigen::Vector3d::Zero();
   test::vehicle(c).initial.state.v_W = v0_W;
-  test::vehicle(c).initial.w_rad_s = RotorVector::Zero();
+  test::vehicle(c).initial.rotor_speeds_rad_s = RotorVector::Zero();
   return c;
 }
 
@@ -53,7 +53,7 @@ TEST(Wind, TerminalVelocityIsTheClosedFormOnBothBackends) {
 TEST(Wind, AnalyticalBackendSamplesTheFieldAtItsStages) {
   SimConfig c = drifting(Backend::analytical, Eigen::Vector3d::Zero());
   const Eigen::Vector3d a_W(2.0, 0.0, -1.0);
-  c.wind.table = {{0.0, Eigen::Vector3d::Zero()}, {10.0, 10.0 * a_W}};
+  c.wind.table_W_m_s = {{0.0, Eigen::Vector3d::Zero()}, {10.0, 10.0 * a_W}};
   const test::Run r = test::run_for(c, test::motors_off(), 2.0, 50);
   const double rate = test::vehicle(c).airframe.linear_drag_kg_s.x() / test::vehicle(c).airframe.mass_kg;
   for (const LogRow& row : r.log) {
@@ -106,7 +106,7 @@ TEST(GroundEffect, SeesTheGroundOnBothBackendsAndThePlatformOnBullet) {
       v.initial.state.p_W.z() = z_over_R * R - v.airframe.rotor_height_m;
       const double ratio = ground_effect_ratio(c.ground_effect, R, z_over_R * R);
       const RotorVector w = RotorVector::Constant(test::hover_speed_rad_s(c) / std::sqrt(ratio));
-      v.initial.w_rad_s = w;
+      v.initial.rotor_speeds_rad_s = w;
       const test::Run r = test::run_for(c, RotorSpeedTable({{0.0, w}}), 0.05);
       EXPECT_NEAR(r.log.back().state.v_W.z(), 0.0, 1e-9) << "z/R = " << z_over_R;
       EXPECT_NEAR(r.data.air[0].held.thrust_ratio[0], ratio, 1e-12);

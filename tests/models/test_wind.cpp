@@ -154,13 +154,13 @@ TEST(GroundEffect, IsCheesemanBennettCappedAndContinuous) {
 
 TEST(RotorDrag, IsTheHandComputedWrench) {
   AirframeParams p;
-  p.rotor_drag_coeff_kg = 2e-4;
+  p.rotor_drag_coeff_kg_rad = 2e-4;
   p.rotor_inertia_kg_m2 = 0.0;
   RotorState rotors;
   rotors.w_rad_s = RotorVector::Constant(500.0);
   const Eigen::Vector3d v_W(3.0, -1.0, 2.0), wind_W(1.0, 1.0, 0.0);
   const BodyWrench with = body_wrench(p, Eigen::Matrix3d::Identity(), v_W, Eigen::Vector3d::Zero(), rotors, {wind_W});
-  p.rotor_drag_coeff_kg = 0.0;
+  p.rotor_drag_coeff_kg_rad = 0.0;
   const BodyWrench without = body_wrench(p, Eigen::Matrix3d::Identity(), v_W, Eigen::Vector3d::Zero(), rotors, {wind_W});
   // Each rotor: -k_d w (2, -2, 0) (the in-plane air-relative velocity), at (.., .., h).
   const Eigen::Vector3d f_each(-2e-4 * 500.0 * 2.0, 2e-4 * 500.0 * 2.0, 0.0);
@@ -168,10 +168,10 @@ TEST(RotorDrag, IsTheHandComputedWrench) {
   const Eigen::Vector3d tau = Eigen::Vector3d(0.0, 0.0, 4.0 * p.rotor_height_m).cross(f_each);
   EXPECT_NEAR((with.tau_B_Nm - without.tau_B_Nm - tau).norm(), 0.0, 1e-15) << "the drag acts above the centre of mass";
   // Yawing at r: each hub moves at r l tangentially, and is dragged back, -4 k_d w l^2 r.
-  p.rotor_drag_coeff_kg = 2e-4;
+  p.rotor_drag_coeff_kg_rad = 2e-4;
   const Eigen::Vector3d w_B(0.0, 0.0, 2.0);
   const BodyWrench yawing = body_wrench(p, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), w_B, rotors, {});
-  p.rotor_drag_coeff_kg = 0.0;
+  p.rotor_drag_coeff_kg_rad = 0.0;
   const BodyWrench plain = body_wrench(p, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), w_B, rotors, {});
   EXPECT_NEAR(yawing.tau_B_Nm.z() - plain.tau_B_Nm.z(), -4.0 * 2e-4 * 500.0 * p.arm_length_m * p.arm_length_m * 2.0,
               1e-15);

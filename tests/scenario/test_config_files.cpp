@@ -85,7 +85,7 @@ TEST(ReferenceFile, ErrorsNameSourceLineAndColumn) {
   EXPECT_EQ(error_of([] { parse_reference("type: axes\nz: {type: jump, t_s: 1}\n", "scenario.yaml"); }),
             "scenario.yaml:2:11: 'z.type' must be one of 'step', 'sine', 'ramp', got 'jump'; did you mean 'ramp'?");
   EXPECT_EQ(error_of([] { parse_reference("type: circle\nradius_m: 2\n", "c.yaml"); }),
-            "c.yaml:1:1: missing key 'center_W'");
+            "c.yaml:1:1: missing key 'center_W_m'");
   EXPECT_EQ(
       error_of([] { parse_reference("type: axes\nz: {type: ramp, t_start_s: 2, t_end_s: 1, final: 1}\n", "r.yaml"); }),
       "r.yaml:2:40: 'z.t_end_s' must be > 2 (got 1)");

@@ -32,7 +32,7 @@ TEST(Loader, ReadsAShippedScenario) {
   ASSERT_EQ(s.expectations.size(), 1u);
   EXPECT_EQ(std::get<CollidesWith>(s.expectations[0].kind).part, "rotor_4");
   // Rotors start at hover speed unless the file says otherwise.
-  EXPECT_NEAR(c.vehicles[0].initial.w_rad_s[0], hover_rotor_speed_rad_s(c.vehicles[0].airframe, 9.81), 1e-9);
+  EXPECT_NEAR(c.vehicles[0].initial.rotor_speeds_rad_s[0], hover_rotor_speed_rad_s(c.vehicles[0].airframe, 9.81), 1e-9);
   EXPECT_EQ(s.model->vehicles[0].mesh->parts.size(), 17u) << "the vehicle mesh, loaded with the model";
 }
 
@@ -48,7 +48,7 @@ TEST(Loader, OpenLoopRotorsStartAtTheTablesFirstSpeeds) {
   const Scenario s = parse_scenario(
       "controller: {type: open_loop, rotor_speeds_rad_s: [[0, 500, 510, 520, 530], [1, 600, 600, 600, 600]]}\n",
       "table.yaml");
-  EXPECT_EQ(s.model->config.vehicles[0].initial.w_rad_s, RotorVector(500, 510, 520, 530));
+  EXPECT_EQ(s.model->config.vehicles[0].initial.rotor_speeds_rad_s, RotorVector(500, 510, 520, 530));
   EXPECT_EQ(initial_reference(s, 0).p_W, Eigen::Vector3d::Zero()) << "open loop: no set point";
 }
 

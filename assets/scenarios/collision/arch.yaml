@@ -14,8 +14,8 @@ reference:
   type: waypoints
   travel_speed_m_s: 0.8
   waypoints:
-    - {p_W: [0, -2, 0.4], dwell_s: 0.5}
-    - {p_W: [0, 2, 0.4], dwell_s: 0}
+    - {p_W_m: [0, -2, 0.4], dwell_s: 0.5}
+    - {p_W_m: [0, 2, 0.4], dwell_s: 0}
 expectations:
   - no_collision: true
   - final_position: {p_W_m: [0, 2, 0.4], tolerance_m: 0.1}

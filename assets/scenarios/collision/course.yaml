@@ -18,14 +18,14 @@ reference:
   type: waypoints
   travel_speed_m_s: 0.6
   waypoints:
-    - {p_W: [0, 0, 1], dwell_s: 0.5}
-    - {p_W: [1.5, -0.5, 1], dwell_s: 0.5}
-    - {p_W: [3.0, 0.5, 1], dwell_s: 0.5}
-    - {p_W: [4.5, -0.5, 1], dwell_s: 0.5}
-    - {p_W: [6.0, 0, 1.8], dwell_s: 0.5}
-    - {p_W: [7.2, 0.8, 1.2], dwell_s: 0.5}
-    - {p_W: [7.2, 3.0, 1.2], dwell_s: 0.5}
-    - {p_W: [5.0, 3.0, 1.2], dwell_s: 2}
+    - {p_W_m: [0, 0, 1], dwell_s: 0.5}
+    - {p_W_m: [1.5, -0.5, 1], dwell_s: 0.5}
+    - {p_W_m: [3.0, 0.5, 1], dwell_s: 0.5}
+    - {p_W_m: [4.5, -0.5, 1], dwell_s: 0.5}
+    - {p_W_m: [6.0, 0, 1.8], dwell_s: 0.5}
+    - {p_W_m: [7.2, 0.8, 1.2], dwell_s: 0.5}
+    - {p_W_m: [7.2, 3.0, 1.2], dwell_s: 0.5}
+    - {p_W_m: [5.0, 3.0, 1.2], dwell_s: 2}
 expectations:
   - no_collision: true
   - min_clearance: {min_m: 0.2}

@@ -14,9 +14,9 @@ reference:
   type: waypoints
   travel_speed_m_s: 0.5
   waypoints:
-    - {p_W: [0, 0, 1.2], dwell_s: 0.5}
-    - {p_W: [1.5, 0, 1.2], dwell_s: 2.0}
-    - {p_W: [1.5, 0, 0.5], dwell_s: 0}
+    - {p_W_m: [0, 0, 1.2], dwell_s: 0.5}
+    - {p_W_m: [1.5, 0, 1.2], dwell_s: 2.0}
+    - {p_W_m: [1.5, 0, 0.5], dwell_s: 0}
 expectations:
   - collides_with: platform
   - no_collision: {ignore: [platform]}

@@ -13,7 +13,7 @@ reference:
   type: waypoints
   travel_speed_m_s: 1.0
   waypoints:
-    - {p_W: [0, 0, 1], dwell_s: 0.5}
-    - {p_W: [4, 0, 1], dwell_s: 0}
+    - {p_W_m: [0, 0, 1], dwell_s: 0.5}
+    - {p_W_m: [4, 0, 1], dwell_s: 0}
 expectations:
   - collides_with: {name: wall, after_s: 2.0, before_s: 2.6}

@@ -8,11 +8,11 @@ reference:
   type: waypoints
   travel_speed_m_s: 0.8
   waypoints:
-    - {p_W: [0, 0, 1.5], dwell_s: 0.5}
-    - {p_W: [2, 0, 1.5], dwell_s: 0.5}
-    - {p_W: [2, 2, 1.5], dwell_s: 0.5}
-    - {p_W: [0, 2, 1.5], dwell_s: 0.5}
-    - {p_W: [0, 0, 1.5], dwell_s: 0}
+    - {p_W_m: [0, 0, 1.5], dwell_s: 0.5}
+    - {p_W_m: [2, 0, 1.5], dwell_s: 0.5}
+    - {p_W_m: [2, 2, 1.5], dwell_s: 0.5}
+    - {p_W_m: [0, 2, 1.5], dwell_s: 0.5}
+    - {p_W_m: [0, 0, 1.5], dwell_s: 0}
 expectations:
   - no_collision: true
   - final_position: {p_W_m: [0, 0, 1.5], tolerance_m: 0.05}

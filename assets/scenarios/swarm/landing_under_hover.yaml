@@ -13,9 +13,9 @@ vehicles:
       type: waypoints
       travel_speed_m_s: 0.5
       waypoints:
-        - {p_W: [0, 0, 1.5], dwell_s: 0.5}
-        - {p_W: [1.5, 0, 1.5], dwell_s: 2.0}
-        - {p_W: [1.5, 0, 0.5], dwell_s: 0}
+        - {p_W_m: [0, 0, 1.5], dwell_s: 0.5}
+        - {p_W_m: [1.5, 0, 1.5], dwell_s: 2.0}
+        - {p_W_m: [1.5, 0, 0.5], dwell_s: 0}
   - name: hover
     initial: {p_W_m: [1.5, 0, 3.0]}
 expectations:

@@ -11,34 +11,34 @@ vehicles:
       type: waypoints
       travel_speed_m_s: 1.0
       waypoints:
-        - {p_W: [-2, -2, 3.5], dwell_s: 1.0}
-        - {p_W: [2, 2, 3.5], dwell_s: 0}
+        - {p_W_m: [-2, -2, 3.5], dwell_s: 1.0}
+        - {p_W_m: [2, 2, 3.5], dwell_s: 0}
   - name: low
     initial: {p_W_m: [2, 2, 2.0]}
     reference:
       type: waypoints
       travel_speed_m_s: 1.0
       waypoints:
-        - {p_W: [2, 2, 2.0], dwell_s: 1.0}
-        - {p_W: [-2, -2, 2.0], dwell_s: 0}
+        - {p_W_m: [2, 2, 2.0], dwell_s: 1.0}
+        - {p_W_m: [-2, -2, 2.0], dwell_s: 0}
   - name: east
     initial: {p_W_m: [2, -2, 2.75]}
     reference:
       type: waypoints
       travel_speed_m_s: 1.0
       waypoints:
-        - {p_W: [2, -2, 2.75], dwell_s: 6.0}
-        - {p_W: [0.5, 0.5, 2.75], dwell_s: 0}
-        - {p_W: [-2, 2, 2.75], dwell_s: 0}
+        - {p_W_m: [2, -2, 2.75], dwell_s: 6.0}
+        - {p_W_m: [0.5, 0.5, 2.75], dwell_s: 0}
+        - {p_W_m: [-2, 2, 2.75], dwell_s: 0}
   - name: west
     initial: {p_W_m: [-2, 2, 2.75]}
     reference:
       type: waypoints
       travel_speed_m_s: 1.0
       waypoints:
-        - {p_W: [-2, 2, 2.75], dwell_s: 6.0}
-        - {p_W: [-0.5, -0.5, 2.75], dwell_s: 0}
-        - {p_W: [2, -2, 2.75], dwell_s: 0}
+        - {p_W_m: [-2, 2, 2.75], dwell_s: 6.0}
+        - {p_W_m: [-0.5, -0.5, 2.75], dwell_s: 0}
+        - {p_W_m: [2, -2, 2.75], dwell_s: 0}
 expectations:
   - no_collision: true
   - min_separation: {min_m: 1.2}

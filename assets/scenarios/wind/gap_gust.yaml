@@ -21,8 +21,8 @@ reference:
   type: waypoints
   travel_speed_m_s: 1.0
   waypoints:
-    - {p_W: [-2, 0, 1], dwell_s: 0.5}
-    - {p_W: [2, 0, 1], dwell_s: 0}
+    - {p_W_m: [-2, 0, 1], dwell_s: 0.5}
+    - {p_W_m: [2, 0, 1], dwell_s: 0}
 expectations:
   - no_collision: true
   - min_clearance: {obstacles: [wall_left, wall_right], min_m: 0.08}

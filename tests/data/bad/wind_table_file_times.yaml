@@ -1,4 +1,4 @@
 # A wind table file is checked the same way, at its own line and column.
 world:
   wind:
-    table: {file: wind_table_times.csv}
+    table_W_m_s: {file: wind_table_times.csv}

@@ -13,8 +13,8 @@ reference:
   type: waypoints
   travel_speed_m_s: 0.8
   waypoints:
-    - {p_W: [0, -2, 0.75], dwell_s: 0.5}
-    - {p_W: [0, 2, 0.75], dwell_s: 0}
+    - {p_W_m: [0, -2, 0.75], dwell_s: 0.5}
+    - {p_W_m: [0, 2, 0.75], dwell_s: 0}
 expectations:
   - no_collision: true
   - collides_with: {name: arch, after_s: 2.0, before_s: 4.0}
