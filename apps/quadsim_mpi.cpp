@@ -3,9 +3,9 @@
 //   mpirun -n 8 quadsim-mpi sweep SPEC -o DIR
 //   mpirun -n 8 quadsim-mpi check assets/scenarios --junit junit.xml
 // Rank 0 validates everything first, then hands out item indices (samples, files) one at
-// a time to whichever rank asks, so that slow items do not idle the others; it runs items
-// itself on a second thread while its main thread serves the others. Results come back
-// by index: a sweep's outputs are the bytes of `quadsim sweep SPEC -j 1`, a check's table
+// a time to whichever rank asks (the dispatcher of scenario/batch/dispatch.hpp, over MPI
+// here); it runs items itself on a second thread while its main thread serves the
+// others. Results come back by index: a sweep's outputs are the bytes of `quadsim sweep SPEC -j 1`, a check's table
 // is `quadsim check`'s. DIR/dispatch.log (a sweep) says which rank ran which sample, a
 // line as each is handed out: if a rank dies (mpirun then ends the job and names it), the
 // log names its sample, and no output is written as if complete. An item that throws is
@@ -17,18 +17,16 @@
 #include <mpi.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <chrono>
-#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <mutex>
 #include <thread>
 
 #include "apps/progress.hpp"
 #include "apps/suite_outputs.hpp"
 #include "apps/sweep_outputs.hpp"
+#include "quadsim/scenario/batch/dispatch.hpp"
 #include "quadsim/scenario/batch/sweep.hpp"
 #include "quadsim/world/assets.hpp"
 #include "quadsim/world/output_file.hpp"
@@ -40,161 +38,43 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kRoot = 0;
-constexpr int kTagResult = 1;  // a rank to the root: its last result (index -1: none yet) and a request for work
-constexpr int kTagWork = 2;    // the root to a rank: an item index, or -1: no more
-using Bytes = std::vector<char>;
+constexpr int kTagResult = 1;  // a worker to the root: its last result and a request for work
+constexpr int kTagWork = 2;    // the root to a worker: an item index, or -1: no more
 
-// --- bytes: fixed-size values and strings, in order ----------------------------------------
-
-class Writer {
+// The dispatcher's messages (scenario/batch/dispatch.hpp) as MPI point-to-point messages:
+// worker i is rank i.
+class MpiTransport final : public Transport {
  public:
-  template <class T>
-  Writer& put(const T& v) {
-    const char* p = reinterpret_cast<const char*>(&v);
-    bytes_.insert(bytes_.end(), p, p + sizeof v);
-    return *this;
-  }
-  Writer& put(const std::string& s) {
-    put(static_cast<std::uint64_t>(s.size()));
-    bytes_.insert(bytes_.end(), s.begin(), s.end());
-    return *this;
-  }
-  Bytes take() { return std::move(bytes_); }
+  explicit MpiTransport(int ranks) : ranks_(ranks) {}
+  int workers() const override { return ranks_ - 1; }
 
- private:
-  Bytes bytes_;
-};
-
-class Reader {
- public:
-  explicit Reader(const Bytes& bytes) : bytes_(bytes) {}
-  template <class T>
-  T get() {
-    T v;
-    std::memcpy(&v, bytes_.data() + at_, sizeof v);
-    at_ += sizeof v;
-    return v;
-  }
-  std::string text() {
-    const auto n = get<std::uint64_t>();
-    std::string s(bytes_.data() + at_, n);
-    at_ += n;
-    return s;
-  }
-
- private:
-  const Bytes& bytes_;
-  std::size_t at_ = 0;
-};
-
-// --- the dispatcher: items by index, results as bytes --------------------------------------
-
-using RunItem = std::function<Bytes(std::uint64_t)>;
-
-// A rank's message: the item, whether it threw, and its result or what it threw.
-Bytes message(std::int64_t k, bool threw, const Bytes& result, const std::string& error) {
-  Writer w;
-  w.put(k).put(static_cast<std::uint8_t>(threw)).put(error).put(static_cast<std::uint64_t>(result.size()));
-  Bytes out = w.take();
-  out.insert(out.end(), result.begin(), result.end());
-  return out;
-}
-
-// Runs item k: its result, or what it threw.
-Bytes attempt(const RunItem& run, std::int64_t k) {
-  try {
-    return message(k, false, run(static_cast<std::uint64_t>(k)), "");
-  } catch (const std::exception& e) {
-    return message(k, true, {}, e.what());
-  }
-}
-
-// The ranks but the root: ask, run, answer with the result, until told there is no more.
-void serve(const RunItem& run) {
-  Bytes out = message(-1, false, {}, "");
-  while (true) {
-    MPI_Send(out.data(), static_cast<int>(out.size()), MPI_BYTE, kRoot, kTagResult, MPI_COMM_WORLD);
-    std::int64_t k = -1;
-    MPI_Recv(&k, 1, MPI_INT64_T, kRoot, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (k < 0) return;
-    out = attempt(run, k);
-  }
-}
-
-class Dispatch {
- public:
-  // `log`, if given, gets "ITEM k -> rank r" as each is handed out.
-  Dispatch(std::uint64_t count, RunItem run, std::ofstream* log, std::string item)
-      : run_(std::move(run)), results_(count), log_(log), item_(std::move(item)) {}
-
-  // Every item's result, by index, run on this rank's second thread and the other ranks;
-  // throws if one threw.
-  std::vector<Bytes> run(int ranks, ProgressBar& bar) {
-    std::jthread local([this] { run_locally(); });
-    for (int serving = ranks - 1; serving > 0;) {
-      MPI_Status status;
-      int arrived = 0;
-      MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &arrived, &status);
-      bar.update(double(done_.load()));
-      if (!arrived) {
-        std::this_thread::sleep_for(std::chrono::microseconds(200));  // not a busy wait: a core runs items
-        continue;
-      }
-      if (!answer(status)) --serving;
-    }
-    local.join();
-    if (!failure_.empty()) throw std::runtime_error(failure_);
-    return std::move(results_);
-  }
-
- private:
-  // Takes a rank's result and gives it the next item; false when there is none.
-  bool answer(const MPI_Status& status) {
+  std::optional<std::pair<int, Bytes>> poll_worker() override {
+    MPI_Status status;
+    int arrived = 0;
+    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &arrived, &status);
+    if (!arrived) return std::nullopt;
     int size = 0;
     MPI_Get_count(&status, MPI_BYTE, &size);
     Bytes in(static_cast<std::size_t>(size));
     MPI_Recv(in.data(), size, MPI_BYTE, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    record(in, status.MPI_SOURCE);
-    const std::int64_t k = take_next(status.MPI_SOURCE);
-    MPI_Send(&k, 1, MPI_INT64_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
-    return k >= 0;
+    return std::pair(status.MPI_SOURCE, std::move(in));
+  }
+  void send_item(int worker, std::optional<std::uint64_t> k) override {
+    const std::int64_t item = k ? static_cast<std::int64_t>(*k) : -1;
+    MPI_Send(&item, 1, MPI_INT64_T, worker, kTagWork, MPI_COMM_WORLD);
+  }
+  void send_to_root(const Bytes& message) override {
+    MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, kRoot, kTagResult, MPI_COMM_WORLD);
+  }
+  std::optional<std::uint64_t> receive_item() override {
+    std::int64_t item = -1;
+    MPI_Recv(&item, 1, MPI_INT64_T, kRoot, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (item < 0) return std::nullopt;
+    return static_cast<std::uint64_t>(item);
   }
 
-  void run_locally() {
-    for (std::int64_t k = take_next(kRoot); k >= 0; k = take_next(kRoot)) record(attempt(run_, k), kRoot);
-  }
-
-  // The next item for `rank`, logged; -1 when all are handed out or one has failed.
-  std::int64_t take_next(int rank) {
-    const std::lock_guard lock(mutex_);
-    if (next_ >= results_.size() || !failure_.empty()) return -1;
-    if (log_) *log_ << item_ << ' ' << next_ << " -> rank " << rank << '\n' << std::flush;
-    return static_cast<std::int64_t>(next_++);
-  }
-
-  void record(const Bytes& in, int rank) {
-    Reader r(in);
-    const auto k = r.get<std::int64_t>();
-    if (k < 0) return;  // a first request
-    const bool threw = r.get<std::uint8_t>() != 0;
-    const std::string error = r.text();
-    const auto size = r.get<std::uint64_t>();
-    const std::lock_guard lock(mutex_);
-    if (threw && failure_.empty()) {
-      failure_ = item_ + " " + std::to_string(k) + " on rank " + std::to_string(rank) + " could not run: " + error;
-    }
-    results_[static_cast<std::size_t>(k)].assign(in.end() - static_cast<std::ptrdiff_t>(size), in.end());
-    ++done_;
-  }
-
-  RunItem run_;
-  std::vector<Bytes> results_;
-  std::ofstream* log_;
-  std::string item_;  // "sample", "scenario"
-  std::mutex mutex_;
-  std::uint64_t next_ = 0;
-  std::atomic<std::uint64_t> done_{0};
-  std::string failure_;
+ private:
+  int ranks_;
 };
 
 // --- every rank reads the same input ------------------------------------------------------
@@ -276,15 +156,16 @@ int sweep(const SweepRunArgs& args) {
     const std::string row = sample_row(spec, k, run_sample(spec, k, options));
     return Bytes(row.begin(), row.end());
   };
+  MpiTransport transport(w.ranks);
   if (w.rank != kRoot) {
-    serve(run);
+    serve(transport, run);
     return code(ExitCode::ok);
   }
   ProgressBar bar(spec.name, double(spec.sample_count()), !args.quiet, "samples");
-  Dispatch dispatch(spec.sample_count(), run, &root.log, "sample");
   const auto start = std::chrono::steady_clock::now();
   std::vector<SampleResult> results;
-  for (const Bytes& b : dispatch.run(w.ranks, bar)) {
+  const DispatchOptions handing_out{"sample", &root.log, [&](std::uint64_t done) { bar.update(double(done)); }};
+  for (const Bytes& b : dispatch(spec.sample_count(), run, transport, handing_out)) {
     results.push_back(read_sample_row(spec, std::string_view(b.data(), b.size())).second);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -304,43 +185,6 @@ struct CheckArgs {
   std::optional<fs::path> junit, out_dir;
   bool quiet = false;
 };
-
-// What the table, the JUnit file and the exit code read of a run.
-Bytes pack(const SuiteEntry& e) {
-  Writer w;
-  w.put(static_cast<std::uint8_t>(e.report.has_value())).put(e.error);
-  if (!e.report) return w.take();
-  const RunReport& r = *e.report;
-  w.put(r.name).put(static_cast<std::int32_t>(r.outcome)).put(r.status.t_s).put(r.status.detail).put(r.wall_time_s);
-  w.put(static_cast<std::uint64_t>(r.expectations.size()));
-  for (const ExpectationResult& x : r.expectations) {
-    w.put(x.label).put(static_cast<std::uint8_t>(x.passed)).put(x.measured).put(x.detail);
-  }
-  return w.take();
-}
-
-SuiteEntry unpack_entry(const Bytes& in, const fs::path& file) {
-  Reader r(in);
-  SuiteEntry e{file, std::nullopt, ""};
-  const bool ran = r.get<std::uint8_t>() != 0;
-  e.error = r.text();
-  if (!ran) return e;
-  RunReport& report = e.report.emplace();
-  report.file = file;
-  report.name = r.text();
-  report.outcome = static_cast<Outcome>(r.get<std::int32_t>());
-  report.status.t_s = r.get<double>();
-  report.status.detail = r.text();
-  report.wall_time_s = r.get<double>();
-  report.expectations.resize(r.get<std::uint64_t>());
-  for (ExpectationResult& x : report.expectations) {
-    x.label = r.text();
-    x.passed = r.get<std::uint8_t>() != 0;
-    x.measured = r.get<double>();
-    x.detail = r.text();
-  }
-  return e;
-}
 
 // The files, in order, as every rank's fingerprint of what it read.
 std::string files_fingerprint(const std::vector<Scenario>& scenarios) {
@@ -367,18 +211,21 @@ int check(const CheckArgs& args) {
     }
   }
   const RunItem run = [&](std::uint64_t k) {
-    return pack(run_suite({(*scenarios)[k]}, {1, args.out_dir, nullptr, false, {}}).front());
+    return encode(run_suite({(*scenarios)[k]}, {1, args.out_dir, nullptr, false, {}}).front());
   };
+  MpiTransport transport(w.ranks);
   if (w.rank != kRoot) {
-    serve(run);
+    serve(transport, run);
     return code(ExitCode::ok);
   }
   ProgressBar bar("check", double(files.size()), !args.quiet, "scenarios");
-  Dispatch dispatch(files.size(), run, nullptr, "scenario");
-  std::vector<SuiteEntry> entries;
-  const std::vector<Bytes> results = dispatch.run(w.ranks, bar);
+  const DispatchOptions handing_out{"scenario", nullptr, [&](std::uint64_t done) { bar.update(double(done)); }};
+  const std::vector<Bytes> results = dispatch(files.size(), run, transport, handing_out);
   bar.finish();
-  for (std::size_t k = 0; k < results.size(); ++k) entries.push_back(unpack_entry(results[k], (*scenarios)[k].file));
+  std::vector<SuiteEntry> entries;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    entries.push_back(decode_suite_entry(results[k], (*scenarios)[k].file));
+  }
   if (!args.quiet) print_suite_table(std::cout, entries);
   for (const SuiteEntry& e : entries) {
     if (!e.report) std::cerr << e.file.string() << ": " << e.error << '\n';

@@ -3,8 +3,9 @@
 #   run          - runs the main job, the paper's study (quadsim paper --video), into quadsim-out/
 #   test         - builds and runs the whole test suite through CTest (with GNU Octave for
 #                  the round trip of docs/compare.md)
-#   fuzz [SECS]  - builds the scenario loader's libFuzzer target with clang (build-fuzz/) and
-#                  runs it for SECS seconds (default 60) on tests/data/bad and assets/scenarios
+#   fuzz [SECS]  - builds the libFuzzer targets with clang (build-fuzz/) and runs each for SECS
+#                  seconds (default 60): the scenario loader on tests/data/bad and
+#                  assets/scenarios, the dispatcher's decoders on tests/data/fuzz_dispatch
 # Usage: bash apps/setup.sh run|test|fuzz [SECS]      (as root, or with sudo available)
 set -euo pipefail
 mode=${1:-run}
@@ -39,14 +40,18 @@ if [ "$mode" = fuzz ]; then
   build=${QUADSIM_BUILD_DIR:-build-fuzz}
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DQUADSIM_FUZZ=ON -DQUADSIM_APPS=OFF -DQUADSIM_TESTS=OFF -DQUADSIM_BENCH=OFF ${QUADSIM_CMAKE_ARGS:-}
-  cmake --build "$build" -j "$(nproc)" --target fuzz_scenario
-  corpus="$build/corpus"
-  mkdir -p "$corpus"
+  cmake --build "$build" -j "$(nproc)" --target fuzz_scenario fuzz_dispatch
   # A crash, a leak, an uncaught exception or a sanitizer report fails, leaving the input
-  # in $build/crash-* (add it to tests/data/bad/ with its message).
-  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} "$build/tests/fuzz/fuzz_scenario" "$corpus" tests/data/bad \
-    assets/scenarios -max_total_time="${2:-60}" -max_len=4096 \
-    -artifact_prefix="$build/" -print_final_stats=1
+  # in $build/crash-* (a scenario: add it to tests/data/bad/ with its message).
+  secs=${2:-60}
+  fuzz() {  # TARGET SEEDS...: SECS seconds of TARGET from its corpus and the seeds
+    local target=$1; shift
+    mkdir -p "$build/corpus/$target"
+    ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} "$build/tests/fuzz/$target" "$build/corpus/$target" "$@" \
+      -max_total_time="$secs" -max_len=4096 -artifact_prefix="$build/$target-" -print_final_stats=1
+  }
+  fuzz fuzz_scenario tests/data/bad assets/scenarios
+  fuzz fuzz_dispatch tests/data/fuzz_dispatch
   exit 0
 fi
 

@@ -6,7 +6,8 @@
 #   run     running a scenario (the pilots' inputs, monitors, telemetry and summary
 #           writers, sessions), the exported inputs, the backend comparison's outputs and
 #           the comparison against a trajectory;
-#   batch   suites and JUnit, Monte Carlo sweeps, their shards and merge;
+#   batch   suites and JUnit, Monte Carlo sweeps, their shards and merge, the dispatcher of
+#           items across workers behind a Transport (quadsim-mpi gives it MPI);
 #   learn   the learning environments and the vectorized environment;
 #   video   the video recorder and camera presets, over render/.
 # Loading and running a scenario (config, run) links no OSMesa, FFmpeg or FreeType.
@@ -23,7 +24,7 @@ target_link_libraries(quadsim_run PUBLIC quadsim_config nlohmann_json::nlohmann_
 
 quadsim_add_library(batch
   batch/suite.cpp batch/junit.cpp batch/shard.cpp batch/sweep.cpp batch/sweep_spec.cpp batch/sweep_report.cpp
-  batch/sweep_merge.cpp)
+  batch/sweep_merge.cpp batch/dispatch.cpp)
 target_link_libraries(quadsim_batch PUBLIC quadsim_run PRIVATE yaml-cpp)
 
 quadsim_add_library(learn learn/env.cpp)
