@@ -2,6 +2,7 @@
 // prints how far models 2-4 stray from the Newton-Euler reference. Writes the time series
 // as CSV for plotting.
 //   usage: quadsim-models [OUT_DIR]      (default quadsim-out)
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -46,7 +47,8 @@ int run(const std::filesystem::path& out_dir) {
   PaperStateVector X_lin = X_lpv;
   X_lin[10] -= 5.0;  // the linear model is relative to the hover point
 
-  std::filesystem::create_directories(out_dir);
+  std::error_code error;
+  std::filesystem::create_directories(out_dir, error);
   const std::filesystem::path csv_path = out_dir / "models.csv";
   std::ofstream csv(csv_path);
   if (!csv) {
@@ -90,4 +92,17 @@ int run(const std::filesystem::path& out_dir) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return run(argc > 1 ? argv[1] : "quadsim-out"); }
+int main(int argc, char** argv) {
+  CLI::App app{"quadsim-models: one open-loop roll/pitch doublet from hover through the four analytical models "
+               "(Newton-Euler, Euler-Lagrange, linear hover, quasi-LPV); prints how far the last three stray from "
+               "Newton-Euler and writes OUT_DIR/models.csv"};
+  std::filesystem::path out_dir = "quadsim-out";
+  app.add_option("out_dir", out_dir, "Output directory [default: quadsim-out]")->type_name("OUT_DIR");
+  app.footer(exit_codes_help({ExitCode::ok, ExitCode::bad_input}, ""));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? code(ExitCode::ok) : code(ExitCode::bad_input);
+  }
+  return run(out_dir);
+}

@@ -602,7 +602,7 @@ int run_paper_study(const PaperOptions& options, std::ostream& log) {
   for (std::size_t i = 0; i < entries.size(); ++i) {
     if (!entries[i].report) throw std::runtime_error(entries[i].file.string() + ": " + entries[i].error);
     RunReport& report = *entries[i].report;
-    if (report.outcome == Outcome::interrupted) return exit_code(Outcome::interrupted);
+    if (report.outcome == Outcome::interrupted) return exit_code(report.outcome, report.stop_signal);
     study.runs.push_back({keys[i], std::move(report), monitors[i].result()});
   }
   study.agreement = agreements(study.runs);

@@ -7,10 +7,10 @@
 // from the paper's) and the same scenario on the analytical backend. It writes report.md, report.json, the plots of
 // Figs. 7-12, and with `video` a 720p MP4 of S2 (PD).
 
-#include <atomic>
 #include <filesystem>
 #include <ostream>
 
+#include "quadsim/engine/input.hpp"
 #include "quadsim/world/assets.hpp"
 
 namespace quadsim {
@@ -21,7 +21,7 @@ struct PaperOptions {
   int jobs = 1;                                                        // runs at once
   bool video = false;                                                  // also s2_x_pd.mp4
   bool plots = true;                                                   // the PNG figures (gnuplot)
-  const std::atomic<bool>* stop_flag = nullptr;                        // SIGINT
+  const StopFlag* stop_flag = nullptr;                        // SIGINT, SIGTERM, SIGHUP
 };
 
 // Runs the study and writes its outputs; `log` gets one line per stage and the claims.

@@ -9,7 +9,6 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -22,8 +21,10 @@
 
 #include "apps/compare.hpp"
 #include "apps/flight_plots.hpp"
+#include "apps/output_space.hpp"
 #include "apps/paper.hpp"
 #include "apps/progress.hpp"
+#include "apps/stop_signals.hpp"
 #include "apps/shard_source.hpp"
 #include "apps/suite_outputs.hpp"
 #include "apps/sweep_outputs.hpp"
@@ -42,16 +43,6 @@ namespace quadsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Set by SIGINT; the engine polls it and stops at the end of the tick. A second SIGINT
-// gets the default action (terminate) in case something does not poll.
-std::atomic<bool> g_stop_requested{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT handler stores into it");
-
-extern "C" void on_sigint(int) {
-  g_stop_requested.store(true);
-  std::signal(SIGINT, SIG_DFL);
-}
 
 // Options that replace values of a scenario: validated like the file's own values, and an
 // error in one names the option.
@@ -98,6 +89,7 @@ struct RunArgs {
   std::optional<fs::path> camera;
   std::optional<std::string> follow;  // the vehicle the video's camera follows
   std::optional<fs::path> export_inputs;  // the rotor speeds reached, as open-loop tables
+  bool allow_large_output = false;        // run even if the outputs may not fit the disk
 };
 
 struct CompareArgs {
@@ -151,16 +143,18 @@ struct CheckArgs {
   std::optional<fs::path> junit, out_dir;
   ScenarioOptions options;
   bool quiet = false;
+  bool allow_large_output = false;
   std::optional<std::string> shard;  // I/N
 };
 
-void print_report(const RunReport& r, const fs::path& out_dir, const RunArgs& args) {
+void print_report(const RunReport& r, const std::optional<fs::path>& out_dir, const RunArgs& args) {
   std::cout << r.name << ": " << name_of(r.outcome) << " (" << r.sim_time_s << " s simulated in " << r.wall_time_s
             << " s, " << r.real_time_factor << "x real time)\n";
   for (const ExpectationResult& e : r.expectations) {
     std::cout << "  " << (e.passed ? "PASS  " : "FAIL  ") << e.label << ": " << e.detail << '\n';
   }
-  std::cout << "outputs in " << out_dir.string() << ":";
+  if (!out_dir) return;
+  std::cout << "outputs in " << out_dir->string() << ":";
   for (const VehicleReport& v : r.vehicles) {
     std::cout << ' ' << v.telemetry_file << ','
               << (args.no_plots ? "" : " tracking" + v.file_suffix + ".png, rotors" + v.file_suffix + ".png,");
@@ -180,8 +174,9 @@ int vehicle_named(const Scenario& s, const std::string& name) {
                               names + ")");
 }
 
-std::unique_ptr<VideoRecorder> open_video(const RunArgs& args, const Scenario& s, const fs::path& out_dir) {
-  if (!args.video) return nullptr;
+// The video's options, read (the camera preset, the followed vehicle) whether or not
+// --video asks for it, so that a bad --camera or --follow is an error either way.
+VideoOptions video_options(const RunArgs& args, const Scenario& s) {
   VideoOptions video;
   video.camera = load_camera_preset(args.camera.value_or(asset_path("cameras/chase_720p.yaml")));
   video.follow = args.follow ? vehicle_named(s, *args.follow) : 0;
@@ -189,17 +184,36 @@ std::unique_ptr<VideoRecorder> open_video(const RunArgs& args, const Scenario& s
   video.scenario_name = s.model->vehicle_count() == 1 ? s.name : s.name + " / " + s.model->config.vehicles[followed].name;
   video.controller_name = s.pilots[followed].controller;
   video.end_s = s.duration_s;
-  create_output_directory(out_dir);
-  return std::make_unique<VideoRecorder>(*s.model, out_dir / "flight.mp4", std::move(video));
+  return video;
+}
+
+// Where `run` writes: -o DIR, else quadsim-out/NAME; nowhere when --export-inputs is all
+// that was asked for.
+std::optional<fs::path> run_out_dir(const RunArgs& args, const Scenario& s) {
+  if (args.out_dir) return args.out_dir;
+  if (args.export_inputs && !args.video) return std::nullopt;
+  return fs::path("quadsim-out") / s.name;
 }
 
 int run_command(const RunArgs& args) {
   const Scenario s = load_scenario(args.scenario, args.options.load_options());
-  const fs::path out_dir = args.out_dir.value_or(fs::path("quadsim-out") / s.name);
-  std::unique_ptr<VideoRecorder> film = open_video(args, s, out_dir);
+  const std::optional<fs::path> out_dir = run_out_dir(args, s);
+  VideoOptions video = video_options(args, s);
+  std::vector<PlannedOutput> planned;
+  if (out_dir) planned = planned_outputs(s, *out_dir);
+  if (args.video) planned.push_back(planned_video(*out_dir / "flight.mp4", video));
+  if (args.export_inputs) {
+    for (PlannedOutput& table : planned_input_tables(s, *args.export_inputs)) planned.push_back(std::move(table));
+  }
+  require_space(planned, args.allow_large_output);
+  std::unique_ptr<VideoRecorder> film;
+  if (args.video) {
+    create_output_directory(*out_dir);
+    film = std::make_unique<VideoRecorder>(*s.model, *out_dir / "flight.mp4", std::move(video));
+  }
   std::unique_ptr<InputExporter> inputs;
   if (args.export_inputs) inputs = std::make_unique<InputExporter>(s, *args.export_inputs);
-  RunRequest request{out_dir, &g_stop_requested, {}, {}, {}, !args.no_plots};
+  RunRequest request{out_dir, &stop_flag(), {}, {}, {}, out_dir && !args.no_plots};
   if (film) request.observers.push_back(film.get());
   if (inputs) request.observers.push_back(inputs.get());
   ProgressBar bar(s.name, s.duration_s, !args.quiet);
@@ -208,12 +222,12 @@ int run_command(const RunArgs& args) {
   bar.finish();
   if (film) film->close();  // also for a diverged or interrupted run: the video so far plays
   if (inputs) inputs->finish();  // likewise: the rotor speeds up to then
-  for (const VehicleReport& v : args.no_plots ? std::span<const VehicleReport>() : std::span(r.vehicles)) {
-    plot_flight(r.vehicles.size() == 1 ? r.name : r.name + " / " + v.name, v.trace, out_dir, v.file_suffix);
+  for (const VehicleReport& v : request.trace ? std::span(r.vehicles) : std::span<const VehicleReport>()) {
+    plot_flight(r.vehicles.size() == 1 ? r.name : r.name + " / " + v.name, v.trace, *out_dir, v.file_suffix);
   }
   if (r.outcome == Outcome::diverged || r.outcome == Outcome::interrupted) {
     std::cerr << r.name << ": " << name_of(r.outcome) << " at t = " << r.status.t_s << " s: " << r.status.detail
-              << "; telemetry up to then is in " << out_dir.string() << '\n';
+              << (out_dir ? "; telemetry up to then is in " + out_dir->string() : std::string()) << '\n';
   }
   if (!args.quiet) print_report(r, out_dir, args);
   if (inputs && !args.quiet) {
@@ -221,8 +235,11 @@ int run_command(const RunArgs& args) {
     for (const fs::path& f : inputs->files()) std::cout << ' ' << f.string();
     std::cout << '\n';
   }
-  return exit_code(r.outcome);
+  return exit_code(r.outcome, r.stop_signal);
 }
+
+// The JUnit suite's name: "quadsim check", and the shard's title when sharded.
+std::string suite_name(const Shard& shard) { return shard.count == 1 ? "quadsim check" : "quadsim check " + shard.title(); }
 
 int check_command(const CheckArgs& args) {
   const std::vector<fs::path> all = collect_scenario_files(args.paths);
@@ -232,20 +249,24 @@ int check_command(const CheckArgs& args) {
   }
   const Shard shard = choose_shard(args.shard);
   const std::vector<fs::path> files = shard_files(all, shard);
-  if (files.empty()) {
-    if (!args.quiet) std::cout << "shard " << shard.describe() << ": none of the " << all.size() << " scenarios\n";
-    return code(ExitCode::ok);
+  if (shard.count > 1 && !args.quiet) {
+    std::cout << shard.title() << ": " << files.size() << " of the " << all.size() << " scenarios\n";
   }
-  const auto scenarios = load_suite(files, args.options.load_options(), args.out_dir.has_value());
-  if (!scenarios) return code(ExitCode::bad_input);
+  if (files.empty()) return code(ExitCode::ok);
+  const LoadedSuite suite = load_suite(files, args.options.load_options(), args.out_dir.has_value());
   if (args.junit) write_junit(*args.junit, {});  // fails now, not after the runs, if unwritable
-  const std::vector<SuiteEntry> entries =
-      run_suite(*scenarios, {args.jobs, args.out_dir, &g_stop_requested, false, {}});
-  if (!args.quiet) print_suite_table(std::cout, entries);
-  for (const SuiteEntry& e : entries) {
-    if (!e.report) std::cerr << e.file.string() << ": " << e.error << '\n';
+  std::vector<PlannedOutput> planned;
+  for (const Scenario& s : args.out_dir ? suite.scenarios : std::vector<Scenario>()) {
+    for (PlannedOutput& o : planned_outputs(s, *args.out_dir / s.name)) planned.push_back(std::move(o));
   }
-  if (args.junit) write_junit(*args.junit, entries);
+  require_space(planned, args.allow_large_output);
+  const std::vector<SuiteEntry> entries =
+      suite.entries(run_suite(suite.scenarios, {args.jobs, args.out_dir, &stop_flag(), false, {}}));
+  if (!args.quiet) print_suite_table(std::cout, entries, shard);
+  for (const SuiteEntry& e : entries) {
+    if (!e.report) std::cerr << e.error << '\n';
+  }
+  if (args.junit) write_junit(*args.junit, entries, suite_name(shard));
   return suite_exit_code(entries);
 }
 
@@ -268,25 +289,29 @@ int sweep_command(const SweepArgs& args) {
   const SweepSpec spec = load_sweep(run.spec, {args.jobs, run.samples, true});
   if (args.write_scenario) return write_sample_scenario(spec, *args.sample, *args.write_scenario);
   const fs::path out_dir = run.out_dir_for(spec);
+  const double mine = double(shard.owned_of(spec.sample_count()));
+  if (shard.count > 1 && !run.quiet) {
+    std::cout << spec.name << ": " << shard.title() << ": " << mine << " of the " << spec.sample_count() << " samples\n";
+  }
+  if (run.telemetry) require_space(planned_sample_outputs(spec, shard, out_dir / "samples"), run.allow_large_output);
   create_output_directory(out_dir);
   SweepRunOptions options;
   options.jobs = args.jobs;
-  options.stop_flag = &g_stop_requested;
+  options.stop_flag = &stop_flag();
   options.shard = shard;
   if (run.telemetry) options.telemetry_dir = out_dir / "samples";
-  const double mine = double(shard.owned_of(spec.sample_count()));
   ProgressBar bar(spec.name, mine, !run.quiet, "samples");
   options.on_progress = [&](std::uint64_t done, std::uint64_t) { bar.update(double(done)); };
   const auto start = std::chrono::steady_clock::now();
   const std::vector<SampleResult> results = run_sweep(spec, options);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   bar.finish();
-  const int result = sweep_exit_code(spec, results, shard);
+  const int result = sweep_exit_code(spec, results, shard, stop_flag().load());
   if (shard.count > 1) {
     write_samples_csv(spec, results, out_dir / "samples.csv");
     write_shard_manifest(spec, shard, results, out_dir / "shard.json");
     if (!run.quiet) {
-      std::cout << spec.name << ": shard " << shard.describe() << ", " << mine << " samples in " << wall_s
+      std::cout << spec.name << ": " << shard.title() << ", " << mine << " samples in " << wall_s
                 << " s; outputs in " << out_dir.string() << " (samples.csv, shard.json): combine the shards with "
                 << "'quadsim merge DIR...'\n";
     }
@@ -323,8 +348,9 @@ void add_run(CLI::App& app, RunArgs& args) {
       ->type_name("FILE");
   run->add_option("--export-inputs", args.export_inputs,
                   "Write the rotor speeds reached at every tick as an open-loop table: FILE.csv (t,w1..w4), or "
-                  "FILE.yaml, a scenario that replays them (docs/compare.md)")
+                  "FILE.yaml, a scenario that replays them (docs/compare.md); alone, only these are written")
       ->type_name("FILE");
+  add_allow_large_output(*run, args.allow_large_output);
   run->footer(exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input, ExitCode::diverged,
                                ExitCode::interrupted},
                               "failed expectations"));
@@ -353,9 +379,11 @@ void add_check(CLI::App& app, CheckArgs& args) {
   args.options.add_to(*check);
   add_shard_option(*check, args.shard);
   check->add_flag("-q,--quiet", args.quiet, "No table; errors still go to stderr");
+  add_allow_large_output(*check, args.allow_large_output);
   check->footer(
-      "Prints one line per scenario, sorted by path. Results do not depend on -j. With --shard I/N (or a Slurm "
-      "array or Kubernetes Indexed Job's variables), runs the k-th file if k mod N = I.\n" +
+      "Prints one line per scenario, sorted by path; a file that does not load is an ERROR line (and a JUnit "
+      "error) and the others still run. Results do not depend on -j. With --shard I/N (or a Slurm array or "
+      "Kubernetes Indexed Job's variables), runs the k-th file if k mod N = I, and says so first.\n" +
       exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input, ExitCode::interrupted},
                       "any failed or diverged"));
 }
@@ -440,7 +468,7 @@ int paper_command(const PaperArgs& args) {
   options.jobs = args.jobs;
   options.video = args.video;
   options.plots = !args.no_plots;
-  options.stop_flag = &g_stop_requested;
+  options.stop_flag = &stop_flag();
   return run_paper_study(options, std::cout);
 }
 
@@ -507,6 +535,7 @@ int run_cli(int argc, char** argv) {
   CLI::App app{"quadsim: quadcopter flight simulation with Bullet and the analytical model"};
   app.require_subcommand(1);
   app.footer("Run 'quadsim SUBCOMMAND --help' for a subcommand's options. Scenario format: docs/scenarios.md.");
+  app.set_version_flag("--version", build_id(), "Print the build (version, commit, compiler, build type) and exit");
   std::optional<fs::path> assets;
   app.add_option("--assets", assets, "The asset folder [default: found beside the program, or $QUADSIM_ASSETS]")
       ->type_name("DIR");
@@ -530,7 +559,7 @@ int run_cli(int argc, char** argv) {
     const int printed = app.exit(e);  // 0 for --help
     return printed == 0 ? code(ExitCode::ok) : code(ExitCode::bad_input);
   }
-  std::signal(SIGINT, on_sigint);
+  handle_stop_signals();
   try {
     if (assets) set_asset_root(*assets);
     if (app.got_subcommand("run")) return run_command(run_args);

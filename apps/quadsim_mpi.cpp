@@ -23,7 +23,9 @@
 #include <iostream>
 #include <thread>
 
+#include "apps/output_space.hpp"
 #include "apps/progress.hpp"
+#include "apps/stop_signals.hpp"
 #include "apps/suite_outputs.hpp"
 #include "apps/sweep_outputs.hpp"
 #include "quadsim/scenario/batch/dispatch.hpp"
@@ -100,6 +102,9 @@ struct World {
   int rank = 0, ranks = 1;
 };
 
+// A worker's exit code: ok, or its stop signal's, as the root's.
+int stopped_code() { return code(stop_flag().load() ? stopped_by(stop_flag().load()) : ExitCode::ok); }
+
 World world() {
   World w;
   MPI_Comm_rank(MPI_COMM_WORLD, &w.rank);
@@ -122,6 +127,9 @@ void set_up_sweep(const SweepRunArgs& args, RootSweep& root) {
     root.spec = load_sweep(args.spec, {static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
                                        args.samples, true});
     root.out_dir = args.out_dir_for(*root.spec);
+    if (args.telemetry) {
+      require_space(planned_sample_outputs(*root.spec, {}, root.out_dir / "samples"), args.allow_large_output);
+    }
     create_output_directory(root.out_dir);
     root.log.open(root.out_dir / "dispatch.log");
     if (!root.log) throw OutputError("cannot write " + (root.out_dir / "dispatch.log").string());
@@ -150,23 +158,28 @@ int sweep(const SweepRunArgs& args) {
   if (agreed.empty()) return code(ExitCode::bad_input);
   const SweepSpec spec = w.rank == kRoot ? std::move(*root.spec) : load_on_worker(args, w.rank, agreed);
   SweepRunOptions options;
+  options.stop_flag = &stop_flag();
   if (args.telemetry) options.telemetry_dir = args.out_dir_for(spec) / "samples";
-  // A result travels as its samples.csv row, the form merge reads too.
+  // A result travels as its samples.csv row, the form merge reads too; a sample stopped
+  // part way is no result (no bytes), as one never handed out.
   const RunItem run = [&](std::uint64_t k) {
-    const std::string row = sample_row(spec, k, run_sample(spec, k, options));
+    const SampleResult r = run_sample(spec, k, options);
+    if (r.outcome == Outcome::interrupted) return Bytes{};
+    const std::string row = sample_row(spec, k, r);
     return Bytes(row.begin(), row.end());
   };
   MpiTransport transport(w.ranks);
   if (w.rank != kRoot) {
     serve(transport, run);
-    return code(ExitCode::ok);
+    return stopped_code();
   }
   ProgressBar bar(spec.name, double(spec.sample_count()), !args.quiet, "samples");
   const auto start = std::chrono::steady_clock::now();
   std::vector<SampleResult> results;
-  const DispatchOptions handing_out{"sample", &root.log, [&](std::uint64_t done) { bar.update(double(done)); }};
+  const DispatchOptions handing_out{"sample", &root.log, [&](std::uint64_t done) { bar.update(double(done)); },
+                                    &stop_flag()};
   for (const Bytes& b : dispatch(spec.sample_count(), run, transport, handing_out)) {
-    results.push_back(read_sample_row(spec, std::string_view(b.data(), b.size())).second);
+    results.push_back(b.empty() ? SampleResult{} : read_sample_row(spec, std::string_view(b.data(), b.size())).second);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   bar.finish();
@@ -175,7 +188,8 @@ int sweep(const SweepRunArgs& args) {
     std::cout << w.ranks << " ranks\n";
     print_sweep(std::cout, spec, results, wall_s, root.out_dir, !args.no_plots);
   }
-  return sweep_exit_code(spec, results);
+  if (!shard_complete(results)) std::cerr << spec.name << ": interrupted; the outputs hold the samples run so far\n";
+  return sweep_exit_code(spec, results, {}, stop_flag().load());
 }
 
 // --- check ---------------------------------------------------------------------------------
@@ -196,39 +210,39 @@ std::string files_fingerprint(const std::vector<Scenario>& scenarios) {
 int check(const CheckArgs& args) {
   const World w = world();
   const std::vector<fs::path> files = collect_scenario_files(args.paths);
-  std::optional<std::vector<Scenario>> scenarios;
+  LoadedSuite suite;
   if (w.rank == kRoot) {
-    scenarios = files.empty() ? std::nullopt : load_suite(files, {}, args.out_dir.has_value());
     if (files.empty()) std::cerr << "no scenario files (*.yaml, *.yml) found\n";
-    if (scenarios && args.junit) write_junit(*args.junit, {});  // fails now, not after the runs, if unwritable
+    suite = load_suite(files, {}, args.out_dir.has_value());
+    if (!files.empty() && args.junit) write_junit(*args.junit, {});  // fails now, not after the runs, if unwritable
   }
-  const std::string agreed = agree(w.rank, scenarios ? files_fingerprint(*scenarios) : "");
+  const std::string agreed = agree(w.rank, files.empty() ? "" : files_fingerprint(suite.scenarios));
   if (agreed.empty()) return code(ExitCode::bad_input);
   if (w.rank != kRoot) {
-    scenarios = load_suite(files, {}, false);
-    if (!scenarios || files_fingerprint(*scenarios) != agreed) {
+    suite = load_suite(files, {}, args.out_dir.has_value());
+    if (files_fingerprint(suite.scenarios) != agreed) {
       throw LoneFailure("rank " + std::to_string(w.rank) + " does not read the scenarios rank 0 read");
     }
   }
+  // Once stopped, each file still handed out stops at its first tick, marked interrupted.
   const RunItem run = [&](std::uint64_t k) {
-    return encode(run_suite({(*scenarios)[k]}, {1, args.out_dir, nullptr, false, {}}).front());
+    return encode(run_suite({suite.scenarios[k]}, {1, args.out_dir, &stop_flag(), false, {}}).front());
   };
   MpiTransport transport(w.ranks);
   if (w.rank != kRoot) {
     serve(transport, run);
-    return code(ExitCode::ok);
+    return stopped_code();
   }
-  ProgressBar bar("check", double(files.size()), !args.quiet, "scenarios");
+  ProgressBar bar("check", double(suite.scenarios.size()), !args.quiet, "scenarios");
   const DispatchOptions handing_out{"scenario", nullptr, [&](std::uint64_t done) { bar.update(double(done)); }};
-  const std::vector<Bytes> results = dispatch(files.size(), run, transport, handing_out);
+  const std::vector<Bytes> results = dispatch(suite.scenarios.size(), run, transport, handing_out);
   bar.finish();
-  std::vector<SuiteEntry> entries;
-  for (std::size_t k = 0; k < results.size(); ++k) {
-    entries.push_back(decode_suite_entry(results[k], (*scenarios)[k].file));
-  }
-  if (!args.quiet) print_suite_table(std::cout, entries);
+  std::vector<SuiteEntry> ran;
+  for (std::size_t k = 0; k < results.size(); ++k) ran.push_back(decode_suite_entry(results[k], suite.scenarios[k].file));
+  const std::vector<SuiteEntry> entries = suite.entries(std::move(ran));
+  if (!args.quiet) print_suite_table(std::cout, entries, {});
   for (const SuiteEntry& e : entries) {
-    if (!e.report) std::cerr << e.file.string() << ": " << e.error << '\n';
+    if (!e.report) std::cerr << e.error << '\n';
   }
   if (args.junit) write_junit(*args.junit, entries);
   return suite_exit_code(entries);
@@ -238,6 +252,7 @@ int check(const CheckArgs& args) {
 
 int run_cli(int argc, char** argv, int rank) {
   CLI::App app{"quadsim-mpi: quadsim sweep and check across the ranks of an MPI job (mpirun -n R quadsim-mpi ...)"};
+  app.set_version_flag("--version", build_id(), "Print the build (version, commit, compiler, build type) and exit");
   app.require_subcommand(1);
   std::optional<fs::path> assets;
   app.add_option("--assets", assets, "The asset folder [default: found beside the program, or $QUADSIM_ASSETS]")
@@ -282,6 +297,7 @@ int main(int argc, char** argv) {
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);  // only the main thread calls MPI
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  quadsim::handle_stop_signals();  // mpirun passes SIGTERM and SIGHUP on to every rank
   try {
     const int result = quadsim::run_cli(argc, argv, rank);
     MPI_Finalize();

@@ -39,7 +39,8 @@ std::optional<Shard> shard_from_environment() {
     const std::uint64_t first = variable("SLURM_ARRAY_TASK_MIN") ? variable_number("SLURM_ARRAY_TASK_MIN") : 0;
     const std::uint64_t id = variable_number("SLURM_ARRAY_TASK_ID");
     if (id < first) throw std::invalid_argument("SLURM_ARRAY_TASK_ID is below SLURM_ARRAY_TASK_MIN");
-    return checked_shard({id - first, variable_number("SLURM_ARRAY_TASK_COUNT")}, "SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN");
+    return checked_shard({id - first, variable_number("SLURM_ARRAY_TASK_COUNT"), "SLURM_ARRAY_TASK_ID"},
+                         "SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN");
   }
   if (variable("JOB_COMPLETION_INDEX") || variable("QUADSIM_SHARD_COUNT")) {
     if (!variable("JOB_COMPLETION_INDEX") || !variable("QUADSIM_SHARD_COUNT")) {
@@ -47,14 +48,19 @@ std::optional<Shard> shard_from_environment() {
           "a Kubernetes Indexed Job shard needs JOB_COMPLETION_INDEX and QUADSIM_SHARD_COUNT (set it to the Job's "
           "completions)");
     }
-    return checked_shard({variable_number("JOB_COMPLETION_INDEX"), variable_number("QUADSIM_SHARD_COUNT")},
-                   "JOB_COMPLETION_INDEX of QUADSIM_SHARD_COUNT");
+    return checked_shard(
+        {variable_number("JOB_COMPLETION_INDEX"), variable_number("QUADSIM_SHARD_COUNT"), "JOB_COMPLETION_INDEX"},
+        "JOB_COMPLETION_INDEX of QUADSIM_SHARD_COUNT");
   }
   return std::nullopt;
 }
 
 Shard choose_shard(const std::optional<std::string>& option) {
-  if (option) return parse_shard(*option, "--shard " + *option);
+  if (option) {
+    Shard s = parse_shard(*option, "--shard " + *option);
+    s.source = "--shard";
+    return s;
+  }
   return shard_from_environment().value_or(Shard{});
 }
 

@@ -2,36 +2,12 @@
 
 #include <algorithm>
 #include <iomanip>
-#include <iostream>
-#include <set>
 
 namespace quadsim {
 
 namespace fs = std::filesystem;
 
-std::optional<std::vector<Scenario>> load_suite(const std::vector<fs::path>& files, const LoadOptions& options,
-                                                bool unique_names) {
-  std::vector<Scenario> scenarios;
-  bool ok = true;
-  std::set<std::string> names;
-  for (const fs::path& file : files) {
-    try {
-      scenarios.push_back(load_scenario(file, options));
-      if (unique_names && !names.insert(scenarios.back().name).second) {
-        std::cerr << file.string() << ": another scenario is also named '" << scenarios.back().name
-                  << "'; with --out, names must be unique\n";
-        ok = false;
-      }
-    } catch (const ScenarioError& e) {
-      std::cerr << e.what() << '\n';
-      ok = false;
-    }
-  }
-  if (!ok) return std::nullopt;
-  return scenarios;
-}
-
-void print_suite_table(std::ostream& out, const std::vector<SuiteEntry>& entries) {
+void print_suite_table(std::ostream& out, const std::vector<SuiteEntry>& entries, const Shard& shard) {
   std::size_t name_width = 8;
   for (const SuiteEntry& e : entries) name_width = std::max(name_width, e.file.string().size());
   out << std::left << std::setw(12) << "RESULT" << std::setw(static_cast<int>(name_width) + 2) << "SCENARIO"
@@ -50,7 +26,8 @@ void print_suite_table(std::ostream& out, const std::vector<SuiteEntry>& entries
     out << std::setw(12) << word << std::setw(static_cast<int>(name_width) + 2) << e.file.string() << std::setw(14)
         << counts << first_problem(e) << '\n';
   }
-  out << passed << " of " << entries.size() << " scenarios passed\n";
+  out << passed << " of " << entries.size() << " scenarios passed" << (shard.count > 1 ? " (" + shard.title() + ")" : "")
+      << '\n';
 }
 
 std::vector<fs::path> shard_files(const std::vector<fs::path>& files, const Shard& shard) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "apps/output_space.hpp"
 #include "apps/plot.hpp"
 #include "quadsim/world/output_file.hpp"
 
@@ -105,6 +106,7 @@ void SweepRunArgs::add_to(CLI::App& command) {
   command.add_flag("--telemetry", telemetry, "Also write each sample's telemetry.csv and summary.json to DIR/samples/K");
   command.add_flag("--no-plots", no_plots, "Skip DIR/plots/*.png (gnuplot)");
   command.add_flag("-q,--quiet", quiet, "No progress bar and no summary; errors still go to stderr");
+  add_allow_large_output(command, allow_large_output);
 }
 
 std::filesystem::path SweepRunArgs::out_dir_for(const SweepSpec& s) const {

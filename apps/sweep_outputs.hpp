@@ -22,6 +22,7 @@ struct SweepRunArgs {
   bool telemetry = false;
   bool no_plots = false;
   bool quiet = false;
+  bool allow_large_output = false;  // with --telemetry: run even if it may not fit the disk
 
   void add_to(CLI::App& command);
   std::filesystem::path out_dir_for(const SweepSpec& spec) const;  // -o, else quadsim-out/NAME

@@ -80,7 +80,7 @@ const RunStatus& run(const SimModel& m, SimData& d, std::span<InputSource> input
   if (d.status.reason == StopReason::duration || d.status.reason == StopReason::stop_requested) d.status = {};
   const std::int64_t end_tick = ticks_in(m, options.duration_s);
   while (d.status.reason == StopReason::none) {
-    if (options.stop_flag && options.stop_flag->load(std::memory_order_relaxed)) {
+    if (options.stop_flag && options.stop_flag->load(std::memory_order_relaxed) != 0) {
       d.status = {StopReason::stop_requested, d.t_s, "stop requested"};
     } else if (d.tick >= end_tick) {
       d.status = {StopReason::duration, d.t_s, "duration reached"};

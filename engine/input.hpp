@@ -76,9 +76,15 @@ void apply_input(const SimModel& model, SimData& data, int vehicle, InputSource&
 // sense, apply_input for every vehicle (one input each), act.
 void step(const SimModel& model, SimData& data, std::span<InputSource> inputs);
 
+// A request to stop runs cleanly at the end of a tick, from a signal handler or another
+// thread: 0 while there is none, else what asked, the signal's number (SIGINT, SIGTERM,
+// SIGHUP) when a signal did, which the exit code reports (scenario/run/exit_codes.hpp).
+using StopFlag = std::atomic<int>;
+static_assert(StopFlag::is_always_lock_free, "a signal handler stores into it");
+
 struct RunOptions {
-  double duration_s = 1.0;                       // stop at this sim time [s]
-  const std::atomic<bool>* stop_flag = nullptr;  // set (e.g. from SIGINT) to stop cleanly
+  double duration_s = 1.0;                // stop at this sim time [s]
+  const StopFlag* stop_flag = nullptr;    // non-zero: stop cleanly at the end of the tick
 };
 
 // Steps until the duration, the stop flag, a divergence or (if configured) a contact.

@@ -192,7 +192,7 @@ class Sim {
     check_vehicle(vehicle);
     if (!renderer_) renderer_ = std::make_unique<Renderer>(scene_from_model(session_.model()));
     if (camera != camera_file_ || !director_) {
-      director_ = std::make_unique<CameraDirector>(load_camera_preset(resolved_asset(camera)));
+      director_ = std::make_unique<CameraDirector>(load_camera_preset(camera));
       camera_file_ = camera;
     }
     const SceneSnapshot snapshot = world_snapshot(session_.model(), session_.data(), vehicle);
@@ -219,9 +219,6 @@ class Sim {
       throw py::index_error("vehicle " + std::to_string(v) + " is not in [0, " +
                             std::to_string(session_.model().vehicle_count()) + ")");
     }
-  }
-  static std::filesystem::path resolved_asset(const std::string& file) {
-    return std::filesystem::exists(file) ? std::filesystem::path(file) : asset_path(file);
   }
 
   Session session_;

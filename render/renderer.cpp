@@ -109,7 +109,7 @@ std::vector<MeshPart> obstacle_parts(const SceneObstacle& obstacle) {
       return one(capsule_mesh(static_cast<float>(s.radius_m), static_cast<float>(s.half_height_m)));
     }
     std::vector<MeshPart> operator()(const MeshShape& s) const {
-      return load_mesh(s.file.is_relative() ? asset_path(s.file.string()) : s.file, static_cast<float>(s.scale)).parts;
+      return load_mesh(find_file(s.file).file, static_cast<float>(s.scale)).parts;
     }
   };
   return std::visit(Visitor{obstacle.rgb}, obstacle.obstacle.shape);

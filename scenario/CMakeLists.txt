@@ -38,11 +38,11 @@ quadsim_add_library(scenario INTERFACE)
 target_link_libraries(quadsim_scenario INTERFACE quadsim_config quadsim_run quadsim_batch quadsim_learn quadsim_video)
 
 # What identifies this build in a shard's manifest: the version, the commit at configure
-# time, the compiler and the build type (scenario/batch/sweep.hpp build_id).
+# time, the compiler and the build type (scenario/run/run.hpp build_id).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE QUADSIM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT QUADSIM_GIT_COMMIT)
   set(QUADSIM_GIT_COMMIT "no-git")
 endif()
-set_source_files_properties(batch/sweep_merge.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(run/summary.cpp PROPERTIES COMPILE_DEFINITIONS
   "QUADSIM_BUILD_ID=\"quadsim ${PROJECT_VERSION} ${QUADSIM_GIT_COMMIT} ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE}\"")

@@ -111,6 +111,33 @@ fs::path asset_root() {
 
 fs::path asset_path(std::string_view relative) { return asset_root() / relative; }
 
+std::string FoundFile::places() const {
+  std::string out = "looked for ";
+  for (std::size_t i = 0; i < looked.size(); ++i) out.append(i == 0 ? "" : ", then ").append(looked[i].string());
+  return out;
+}
+
+FoundFile find_file(const fs::path& path, const fs::path& anchor) {
+  FoundFile f;
+  f.looked.push_back(path.is_absolute() ? path : anchor / path);  // as given: messages name it so
+  if (!path.is_absolute()) {
+    try {
+      f.looked.push_back((asset_root() / path).lexically_normal());
+    } catch (const AssetError&) {
+      // No asset root: the anchor is the only place.
+    }
+  }
+  for (const fs::path& place : f.looked) {
+    std::error_code ec;
+    if (!fs::exists(place, ec)) continue;
+    f.file = place;
+    f.found = true;
+    return f;
+  }
+  f.file = f.looked.front();
+  return f;
+}
+
 void add_asset_search_path(const fs::path& dir) {
   Registry& r = registry();
   const std::lock_guard lock(r.mutex);

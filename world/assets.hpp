@@ -15,7 +15,9 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace quadsim {
 
@@ -33,6 +35,24 @@ std::filesystem::path asset_root();
 
 // `relative` under the asset root.
 std::filesystem::path asset_path(std::string_view relative);
+
+// Where a path given relative was looked for, and what was found.
+struct FoundFile {
+  std::filesystem::path file;                 // the first place that exists, else the first looked
+                                              // (anchor / path as given, or under the asset root)
+  std::vector<std::filesystem::path> looked;  // every place, in order
+  bool found = false;
+  // "looked for A, then B", for a message that the file is missing.
+  std::string places() const;
+};
+
+// The one rule for every relative path, a scenario, sweep spec, camera preset, mesh,
+// controller config, rule or CSV table, whether given on the command line, in Python or
+// in a file: an absolute path is itself; a relative one is looked for relative to
+// `anchor` first (the current directory, "", for a path given on the command line or in
+// Python; the folder of the file that names it, for a path written in a file), then
+// under the asset root (asset_root(); skipped if none can be found).
+FoundFile find_file(const std::filesystem::path& path, const std::filesystem::path& anchor = {});
 
 // A place to look for the asset root after the program's own folders (step 4 above).
 void add_asset_search_path(const std::filesystem::path& dir);

@@ -139,10 +139,12 @@ class Dispatch {
     for (auto k = take_next(0); k; k = take_next(0)) record(attempt(run_, *k), 0);
   }
 
-  // The next item for `rank`, logged; none when all are handed out or the run failed.
+  // The next item for `rank`, logged; none when all are handed out, the run failed or it
+  // is asked to stop.
   std::optional<std::uint64_t> take_next(int rank) {
     const std::lock_guard lock(mutex_);
-    if (next_ >= results_.size() || !failure_.empty()) return std::nullopt;
+    const bool stopped = options_.stop && options_.stop->load() != 0;
+    if (next_ >= results_.size() || !failure_.empty() || stopped) return std::nullopt;
     if (options_.log) *options_.log << options_.item << ' ' << next_ << " -> rank " << rank << '\n' << std::flush;
     return next_++;
   }
@@ -214,7 +216,8 @@ Bytes encode(const SuiteEntry& e) {
   w.put(e.report.has_value()).put(e.error);
   if (!e.report) return w.take();
   const RunReport& r = *e.report;
-  w.put(r.name).put(static_cast<std::int32_t>(r.outcome)).put(r.status.t_s).put(r.status.detail).put(r.wall_time_s);
+  w.put(r.name).put(static_cast<std::int32_t>(r.outcome)).put(static_cast<std::int32_t>(r.stop_signal));
+  w.put(r.status.t_s).put(r.status.detail).put(r.wall_time_s);
   w.put(static_cast<std::uint64_t>(r.expectations.size()));
   for (const ExpectationResult& x : r.expectations) w.put(x.label).put(x.passed).put(x.measured).put(x.detail);
   return w.take();
@@ -235,6 +238,7 @@ SuiteEntry decode_suite_entry(const Bytes& bytes, const std::filesystem::path& f
       r.fail("no outcome is numbered " + std::to_string(outcome), outcome_at);
     }
     report.outcome = static_cast<Outcome>(outcome);
+    report.stop_signal = r.get<std::int32_t>();
     report.status.t_s = r.get<double>();
     report.status.detail = r.text();
     report.wall_time_s = r.get<double>();

@@ -67,10 +67,11 @@ struct DispatchOptions {
   std::string item = "item";        // "sample", "scenario": names it in the log and errors
   std::ostream* log = nullptr;      // "ITEM k -> rank r" as each is handed out (the root is rank 0)
   std::function<void(std::uint64_t done)> on_progress = {};  // on the root's main thread
+  const StopFlag* stop = nullptr;  // once set, no more items are handed out
 };
 
-// The root: every item's result, by index, run on its second thread and on the workers.
-// Throws std::runtime_error naming the item and the rank if one threw (the others are
+// The root: every item's result, by index, run on its second thread and on the workers;
+// empty for the items not handed out once `stop` is set. Throws std::runtime_error naming the item and the rank if one threw (the others are
 // told to stop), or DecodeError for a worker's message that does not decode.
 std::vector<Bytes> dispatch(std::uint64_t count, const RunItem& run, Transport& transport,
                             const DispatchOptions& options = {});

@@ -36,8 +36,9 @@ void write_case(std::ostream& out, const JUnitCase& c) {
       << xml_escaped(c.file) << "\"";
   if (c.time_s) out << " time=\"" << *c.time_s << "\"";
   out << ">\n";
-  for (const auto& [message, text] : c.failures) {
-    out << "      <failure message=\"" << xml_escaped(message) << "\">" << xml_escaped(text) << "</failure>\n";
+  if (c.failure) {
+    out << "      <failure message=\"" << xml_escaped(c.failure->first) << "\">" << xml_escaped(c.failure->second)
+        << "</failure>\n";
   }
   if (c.error) {
     out << "      <error message=\"" << xml_escaped(c.error->first) << "\">" << xml_escaped(c.error->second)
@@ -53,11 +54,12 @@ void write_junit_file(const std::filesystem::path& file, const std::string& suit
   std::size_t failures = 0, errors = 0;
   std::optional<double> time_s;
   for (const JUnitCase& c : cases) {
-    failures += c.failures.empty() ? 0 : 1;
+    failures += c.failure ? 1 : 0;
     errors += c.error ? 1 : 0;
     if (c.time_s) time_s = time_s.value_or(0.0) + *c.time_s;
     write_case(body, c);
   }
+  if (file.has_parent_path()) create_output_directory(file.parent_path());  // as --out DIR is
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) throw OutputError("cannot write JUnit file " + file.string());
   std::ostringstream attributes;

@@ -26,6 +26,12 @@ Shard checked_shard(Shard s, const std::string& origin) {
 
 std::string Shard::describe() const { return std::to_string(index) + "/" + std::to_string(count); }
 
+std::string Shard::title() const {
+  if (count == 1) return "";
+  std::string out = "shard " + std::to_string(index) + " of " + std::to_string(count);
+  return source.empty() ? out : out.append(" (").append(source).append(")");
+}
+
 Shard parse_shard(const std::string& text, const std::string& origin) {
   const std::size_t slash = text.find('/');
   const std::optional<std::uint64_t> i = number(std::string_view(text).substr(0, slash));

@@ -13,10 +13,14 @@ namespace quadsim {
 struct Shard {
   std::uint64_t index = 0;  // 0 .. count - 1
   std::uint64_t count = 1;
+  std::string source = {};  // what chose it, for title(): "--shard", "SLURM_ARRAY_TASK_ID", ...
   bool owns(std::uint64_t item) const { return item % count == index; }
   // How many of items 0 .. total - 1 this shard owns.
   std::uint64_t owned_of(std::uint64_t total) const { return total / count + (index < total % count ? 1 : 0); }
   std::string describe() const;  // "I/N"
+  // "shard 2 of 3 (SLURM_ARRAY_TASK_ID)": how a sharded run names itself on its first
+  // line, in its summary and as its JUnit suite's name; "" when not sharded.
+  std::string title() const;
 };
 
 // "I/N" with 0 <= I < N; `origin` names it in the message ("--shard 3/2: ...").

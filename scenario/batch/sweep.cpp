@@ -210,18 +210,36 @@ SampleResult result_of(const SweepSpec& spec, RunReport r) {
   return out;
 }
 
+// A sample's folder under SweepRunOptions::telemetry_dir: its index in 6 digits.
+std::string sample_folder(std::uint64_t k) {
+  std::ostringstream folder;
+  folder << std::setw(6) << std::setfill('0') << k;
+  return folder.str();
+}
+
 }  // namespace
 
 SampleResult run_sample(const SweepSpec& spec, std::uint64_t k, const SweepRunOptions& options) {
   const Scenario s = sample_scenario(spec, draw_sample(spec, k));
   RunRequest request;
   request.stop_flag = options.stop_flag;
-  if (options.telemetry_dir) {
-    std::ostringstream folder;
-    folder << std::setw(6) << std::setfill('0') << k;
-    request.out_dir = *options.telemetry_dir / folder.str();
-  }
+  if (options.telemetry_dir) request.out_dir = *options.telemetry_dir / sample_folder(k);
   return result_of(spec, run_scenario(s, request));
+}
+
+std::vector<PlannedOutput> planned_sample_outputs(const SweepSpec& spec, const Shard& shard,
+                                                  const std::filesystem::path& telemetry_dir) {
+  const std::uint64_t per_base = spec.sample_count() / spec.bases.size();
+  std::vector<PlannedOutput> out;
+  for (std::size_t b = 0; b < spec.bases.size(); ++b) {
+    const std::uint64_t first = b * per_base;
+    const std::uint64_t owned = shard.owned_of(first + per_base) - shard.owned_of(first);
+    for (PlannedOutput o : planned_outputs(spec.bases[b].scenario, telemetry_dir / sample_folder(first))) {
+      o.copies = owned;
+      out.push_back(std::move(o));
+    }
+  }
+  return out;
 }
 
 std::vector<SampleResult> run_sweep(const SweepSpec& spec, const SweepRunOptions& options) {
@@ -233,7 +251,7 @@ std::vector<SampleResult> run_sweep(const SweepSpec& spec, const SweepRunOptions
   std::uint64_t done = 0;
   detail::for_each_index(mine, options.jobs, [&](std::uint64_t i) {
     const std::uint64_t k = shard.index + i * shard.count;
-    if (options.stop_flag && options.stop_flag->load()) return;
+    if (options.stop_flag && options.stop_flag->load() != 0) return;
     SampleResult r = run_sample(spec, k, options);
     if (r.outcome == Outcome::interrupted) return;  // not a result: it did not run to its end
     results[k] = std::move(r);

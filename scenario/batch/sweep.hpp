@@ -138,7 +138,7 @@ struct SampleResult {
 
 struct SweepRunOptions {
   int jobs = 1;
-  const std::atomic<bool>* stop_flag = nullptr;
+  const StopFlag* stop_flag = nullptr;
   // Each sample's telemetry.csv and summary.json in DIR/<index, 6 digits>; none if empty.
   std::optional<std::filesystem::path> telemetry_dir;
   std::function<void(std::uint64_t done, std::uint64_t total)> on_progress;  // from one thread at a time
@@ -147,6 +147,12 @@ struct SweepRunOptions {
 
 // Runs sample k alone. Throws ScenarioError (a spec validated by load_sweep does not).
 SampleResult run_sample(const SweepSpec& spec, std::uint64_t k, const SweepRunOptions& options = {});
+
+// The telemetry the shard's samples stream into telemetry_dir/K/ (SweepRunOptions), each
+// estimated from its base scenario (a varied duration or rate is not foreseen), for
+// require_output_space.
+std::vector<PlannedOutput> planned_sample_outputs(const SweepSpec& spec, const Shard& shard,
+                                                  const std::filesystem::path& telemetry_dir);
 
 // Runs every sample of the shard; results by index (the sweep's every sample). Samples of
 // other shards, and those not reached when the stop flag is set, are left with ran = false.
@@ -195,13 +201,11 @@ void write_sweep_junit(const SweepSpec& spec, const std::vector<SampleResult>& r
 // Whether every sample the shard owns ran (not interrupted).
 bool shard_complete(const std::vector<SampleResult>& results, const Shard& shard = {});
 
-// exit_codes.hpp: interrupted if the shard is not complete; for the whole sweep, failed if
-// the pass rate's Wilson lower bound is below min_pass_rate; else ok.
-int sweep_exit_code(const SweepSpec& spec, const std::vector<SampleResult>& results, const Shard& shard = {});
-
-// What identifies the build that ran a sweep (version, commit at configure time, compiler,
-// build type): shards merge only from the same build, since only it gives the same bytes.
-const char* build_id();
+// exit_codes.hpp: the stop's code (stopped_by(stop_signal)) if the shard is not complete;
+// for the whole sweep, failed if the pass rate's Wilson lower bound is below
+// min_pass_rate; else ok.
+int sweep_exit_code(const SweepSpec& spec, const std::vector<SampleResult>& results, const Shard& shard = {},
+                    int stop_signal = 0);
 
 // A shard's DIR/shard.json: the spec (file, fingerprint), the build, the shard, and
 // whether all of its samples ran. Throws OutputError.

@@ -13,15 +13,9 @@
 #include "quadsim/scenario/config/kinds.hpp"
 #include "quadsim/scenario/batch/sweep.hpp"
 
-#ifndef QUADSIM_BUILD_ID
-#error "QUADSIM_BUILD_ID is defined by scenario/CMakeLists.txt"
-#endif
-
 namespace quadsim {
 
 namespace fs = std::filesystem;
-
-const char* build_id() { return QUADSIM_BUILD_ID; }
 
 void write_shard_manifest(const SweepSpec& spec, const Shard& shard, const std::vector<SampleResult>& results,
                           const fs::path& file) {

@@ -409,7 +409,7 @@ void write_sweep_junit(const SweepSpec& spec, const std::vector<SampleResult>& r
     const SampleDraw d = draw_sample(spec, k);
     detail::JUnitCase c{"quadsim.sweep." + spec.name, spec.name + "[" + std::to_string(k) + "]",
                         spec.bases[d.base].label, std::nullopt, {}, std::nullopt};
-    if (r.outcome == Outcome::failed_expectations) c.failures.emplace_back("failed expectations", r.problem);
+    if (r.outcome == Outcome::failed_expectations) c.failure.emplace("failed expectations", r.problem);
     if (r.outcome == Outcome::diverged) c.error.emplace("DIVERGED", r.problem);
     cases.push_back(std::move(c));
   }
@@ -423,8 +423,9 @@ bool shard_complete(const std::vector<SampleResult>& results, const Shard& shard
   return true;
 }
 
-int sweep_exit_code(const SweepSpec& spec, const std::vector<SampleResult>& results, const Shard& shard) {
-  if (!shard_complete(results, shard)) return code(ExitCode::interrupted);
+int sweep_exit_code(const SweepSpec& spec, const std::vector<SampleResult>& results, const Shard& shard,
+                    int stop_signal) {
+  if (!shard_complete(results, shard)) return code(stopped_by(stop_signal));
   if (shard.count == 1 && spec.min_pass_rate && overall(results).interval().low < *spec.min_pass_rate) {
     return code(ExitCode::failed);
   }

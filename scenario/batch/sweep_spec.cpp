@@ -181,7 +181,8 @@ std::uint64_t SweepSpec::grid_points() const {
 
 std::uint64_t SweepSpec::sample_count() const { return bases.size() * grid_points() * samples; }
 
-SweepSpec load_sweep(const std::filesystem::path& file, const SweepLoadOptions& options) {
+SweepSpec load_sweep(const std::filesystem::path& given, const SweepLoadOptions& options) {
+  const std::filesystem::path file = Document::locate(given, "sweep spec");
   const std::string text = Document::read(file, "sweep spec");
   const Document doc(file, text, "sweep spec");
   const Map m = doc.root().map(kSpecKeys);

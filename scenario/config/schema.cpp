@@ -114,11 +114,13 @@ void Document::fail(const YAML::Mark& at, const std::string& field, const std::s
   throw ScenarioError({file_.string(), at.line + 1, at.column + 1, field, message});
 }
 
-fs::path Document::resolve(const fs::path& path) const {
-  if (path.is_absolute()) return path;
-  const fs::path beside = anchor_.parent_path() / path;
-  std::error_code ec;
-  return fs::exists(beside, ec) ? beside : asset_path(path.string());
+FoundFile Document::resolve(const fs::path& path) const { return find_file(path, anchor_.parent_path()); }
+
+fs::path Document::locate(const fs::path& file, std::string_view noun) {
+  const FoundFile found = find_file(file);
+  if (found.found) return found.file;
+  const std::string where = found.looked.size() > 1 ? " (" + found.places() + ")" : "";  // an absolute path: itself
+  throw ScenarioError({file.string(), 0, 0, "", std::string(noun) + " not found" + where});
 }
 
 // --- Value ---------------------------------------------------------------------------------
@@ -243,11 +245,10 @@ std::vector<std::string> Value::names() const {
 
 fs::path Value::existing_file() const {
   const std::string name = text();
-  const fs::path file = doc_->resolve(name);
+  const FoundFile found = doc_->resolve(name);
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec))
-    fail("file not found: " + in_quotes(name) + " (looked for " + file.string() + ")");
-  return file;
+  if (!fs::is_regular_file(found.file, ec)) fail("file not found: " + in_quotes(name) + " (" + found.places() + ")");
+  return found.file;
 }
 
 Map Value::map(Keys keys) const { return Map(*this, std::move(keys)); }

@@ -395,8 +395,9 @@ void read_checked(const Document& doc, const GroupRef& group, const std::functio
 
 namespace detail {
 
-void read_fields_file(const fs::path& file, std::string_view noun, const GroupRef& group,
+void read_fields_file(const fs::path& given, std::string_view noun, const GroupRef& group,
                       const std::function<void()>& check) {
+  const fs::path file = Document::locate(given, noun);
   const Document doc(file, Document::read(file, noun), noun);
   read_checked(doc, group, check);
 }
@@ -409,7 +410,8 @@ void read_fields_text(const std::string& yaml, const fs::path& source, std::stri
 
 }  // namespace detail
 
-ScenarioSpec read_scenario_spec(const fs::path& file, const LoadOptions& options) {
+ScenarioSpec read_scenario_spec(const fs::path& given, const LoadOptions& options) {
+  const fs::path file = Document::locate(given, "scenario file");
   return parse_scenario_spec(Document::read(file, "scenario file"), file, options);
 }
 

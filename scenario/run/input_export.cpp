@@ -31,6 +31,17 @@ void fly_open_loop(VehicleSpec& v, const fs::path& table) {
 
 }  // namespace
 
+std::vector<PlannedOutput> planned_input_tables(const Scenario& scenario, const fs::path& file) {
+  const SimModel& m = *scenario.model;
+  const bool scenario_format = file.extension() != ".csv";
+  std::vector<PlannedOutput> out;
+  for (int v = 0; v < m.vehicle_count(); ++v) {
+    out.push_back(planned_csv(table_path(file, scenario_format, m, v), ticks_in(m, scenario.duration_s) + 1,
+                              kInputRowBytes));
+  }
+  return out;
+}
+
 InputExporter::InputExporter(const Scenario& scenario, fs::path file) : scenario_(scenario), file_(std::move(file)) {
   const std::string ext = file_.extension().string();
   if (ext != ".csv" && ext != ".yaml" && ext != ".yml") {

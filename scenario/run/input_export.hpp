@@ -21,6 +21,12 @@
 
 namespace quadsim {
 
+// The tables an InputExporter for FILE streams, a row per physics tick and one at t = 0
+// (t,w1,w2,w3,w4: about kInputRowBytes each; hover's and S2's rows average 80 B, the
+// longest is 96 B), for require_output_space.
+inline constexpr std::uintmax_t kInputRowBytes = 90;
+std::vector<PlannedOutput> planned_input_tables(const Scenario& scenario, const std::filesystem::path& file);
+
 class InputExporter final : public Observer {
  public:
   // Throws OutputError for a FILE that does not end in .csv, .yaml or .yml, or that cannot

@@ -75,7 +75,7 @@ void run_chunked(const Scenario& s, SimData& data, std::vector<InputSource>& inp
 
 }  // namespace
 
-int exit_code(Outcome outcome) {
+int exit_code(Outcome outcome, int stop_signal) {
   switch (outcome) {
     case Outcome::ok:
       return code(ExitCode::ok);
@@ -84,9 +84,19 @@ int exit_code(Outcome outcome) {
     case Outcome::diverged:
       return code(ExitCode::diverged);
     case Outcome::interrupted:
-      return code(ExitCode::interrupted);
+      return code(stopped_by(stop_signal));
   }
   return code(ExitCode::failed);
+}
+
+std::vector<PlannedOutput> planned_outputs(const Scenario& s, const fs::path& out_dir) {
+  const SimModel& m = *s.model;
+  const std::int64_t rows = ticks_in(m, s.duration_s) / s.telemetry_decimation + 1;
+  std::vector<PlannedOutput> out;
+  for (int v = 0; v < m.vehicle_count(); ++v) {
+    out.push_back(planned_csv(out_dir / telemetry_file_name(m, v), rows, kTelemetryRowBytes));
+  }
+  return out;
 }
 
 RunReport run_scenario(const Scenario& s, const RunRequest& request) {
@@ -116,6 +126,10 @@ RunReport run_scenario(const Scenario& s, const RunRequest& request) {
   const bool finished = data.status.reason == StopReason::duration || data.status.reason == StopReason::contact;
   if (finished) r.expectations = w.expectations.results();
   r.outcome = outcome_of(data.status, r.expectations);
+  if (r.outcome == Outcome::interrupted) {
+    r.stop_signal = request.stop_flag->load();
+    r.status.detail = std::string("stopped by ").append(stop_cause(r.stop_signal));
+  }
   r.contacts = w.contacts.events();
   r.contacts_dropped = w.contacts.dropped();
   for (int v = 0; v < m.vehicle_count(); ++v) {

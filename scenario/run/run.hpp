@@ -24,13 +24,13 @@ struct EnumNames<Outcome> {
   static constexpr std::array<std::string_view, 4> names{"ok", "failed_expectations", "diverged", "interrupted"};
 };
 
-// The run's exit code (exit_codes.hpp): ok, failed (an expectation), diverged or
-// interrupted; bad input never gets this far.
-int exit_code(Outcome outcome);
+// The run's exit code (exit_codes.hpp): ok, failed (an expectation), diverged, or the
+// code of the signal that stopped it (stopped_by); bad input never gets this far.
+int exit_code(Outcome outcome, int stop_signal = 0);
 
 struct RunRequest {
   std::optional<std::filesystem::path> out_dir;  // telemetry.csv and summary.json go here
-  const std::atomic<bool>* stop_flag = nullptr;  // set from SIGINT
+  const StopFlag* stop_flag = nullptr;  // set from SIGINT, SIGTERM or SIGHUP
   std::function<void(double t_s)> on_progress;   // now and then, with the sim time [s]
   std::vector<Observer*> observers;              // also attached for the run (e.g. a VideoRecorder)
   std::vector<RowSink*> row_sinks;               // also see every logged row
@@ -53,6 +53,7 @@ struct RunReport {
   Backend backend = Backend::bullet;
   std::uint64_t seed = 1;
   Outcome outcome = Outcome::ok;
+  int stop_signal = 0;  // interrupted: the stop flag's value, the signal that asked (0: none)
   RunStatus status;
   std::vector<ExpectationResult> expectations;  // empty unless the run reached its end
   std::vector<ContactEvent> contacts;           // begin and end events
@@ -63,6 +64,16 @@ struct RunReport {
   double wall_time_s = 0.0;       // [s]
   double real_time_factor = 0.0;  // sim time / wall time [-]
 };
+
+// What identifies this build: "quadsim VERSION COMMIT COMPILER VERSION BUILD_TYPE" (the
+// commit at configure time). `quadsim --version` prints it and summary.json holds it;
+// sweep shards merge only from the same build, since only it gives the same bytes.
+const char* build_id();
+
+// The files run_scenario streams into out_dir, each vehicle's telemetry (a row at t = 0
+// and every telemetry_decimation-th tick), with their estimated sizes, for
+// require_output_space before the run.
+std::vector<PlannedOutput> planned_outputs(const Scenario& scenario, const std::filesystem::path& out_dir);
 
 // Throws OutputError if out_dir cannot be written (before running).
 RunReport run_scenario(const Scenario& scenario, const RunRequest& request);

@@ -5,6 +5,10 @@
 #include "quadsim/scenario/run/run.hpp"
 #include "quadsim/world/output_file.hpp"
 
+#ifndef QUADSIM_BUILD_ID
+#error "QUADSIM_BUILD_ID is defined by scenario/CMakeLists.txt"
+#endif
+
 namespace quadsim {
 
 namespace {
@@ -82,10 +86,11 @@ Json summary(const RunReport& r) {
   Json j = {{"name", r.name},
             {"scenario", r.file.string()},
             {"status", name_of(r.outcome)},
-            {"exit_code", exit_code(r.outcome)},
+            {"exit_code", exit_code(r.outcome, r.stop_signal)},
             {"stop_reason", name_of(r.status.reason)},
             {"stop_detail", r.status.detail},
-            {"backend", name_of(r.backend)}};
+            {"backend", name_of(r.backend)},
+            {"quadsim", build_id()}};
   if (only) j["controller"] = only->controller;
   j["seed"] = r.seed;
   j["duration_s"] = r.duration_s;
@@ -106,6 +111,8 @@ Json summary(const RunReport& r) {
 }
 
 }  // namespace
+
+const char* build_id() { return QUADSIM_BUILD_ID; }
 
 std::string summary_json(const RunReport& r) { return summary(r).dump(2) + "\n"; }
 

@@ -1,7 +1,9 @@
 #include "quadsim/scenario/run/telemetry.hpp"
 
 #include <array>
+#include <algorithm>
 #include <charconv>
+#include <cstdint>
 
 #include "quadsim/scenario/run/monitors.hpp"
 
@@ -123,6 +125,12 @@ void TelemetryWriter::on_row(int vehicle, const LogRow& row) {
   line_.clear();
   append_telemetry_row(line_, row);
   csv_.append(line_);
+}
+
+PlannedOutput planned_csv(std::filesystem::path file, std::int64_t rows, std::uintmax_t row_bytes) {
+  const auto count = static_cast<std::uintmax_t>(std::max<std::int64_t>(rows, 0));
+  const std::uintmax_t bytes = count > UINTMAX_MAX / row_bytes ? UINTMAX_MAX : count * row_bytes;
+  return {std::move(file), bytes, std::to_string(count) + " rows of ~" + std::to_string(row_bytes) + " B"};
 }
 
 }  // namespace quadsim

@@ -34,6 +34,15 @@ TelemetryValues telemetry_values(const LogRow& row);
 // The row's values in telemetry_columns() order, appended to `line` with a newline.
 void append_telemetry_row(std::string& line, const LogRow& row);
 
+// A telemetry row's size as written, for the estimate of a run's output before it starts
+// [B]: over the shipped scenarios' 155 telemetry files the rows average 462 B, the file
+// with the longest rows 567 B, the longest row 616 B (35 numbers, most with 17
+// significant digits); so 600.
+inline constexpr std::uintmax_t kTelemetryRowBytes = 600;
+
+// A CSV file of `rows` lines of about `row_bytes` each, as require_output_space takes it.
+PlannedOutput planned_csv(std::filesystem::path file, std::int64_t rows, std::uintmax_t row_bytes);
+
 // A CSV file streamed as it is written: under a temporary name next to `file`
 // (world/output_file.hpp), buffered, and renamed into place by finish(), so readers never
 // see a half-written file under its final name. Destroyed unfinished (an exception

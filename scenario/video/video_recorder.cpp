@@ -87,4 +87,13 @@ void VideoRecorder::observe_contacts(const SimModel&, const SimData& data) {
 
 void VideoRecorder::close() { writer_.close(); }
 
+PlannedOutput planned_video(const std::filesystem::path& mp4_file, const VideoOptions& options) {
+  const CameraIntrinsics& in = options.camera.intrinsics;
+  const std::int64_t frames = frame_count(options.end_s, options.fps);
+  const double bytes =
+      static_cast<double>(frames) * (kVideoFrameBytes + in.width_px * in.height_px * kVideoBytesPerPixel);
+  return {mp4_file, bytes >= 1.8e19 ? UINTMAX_MAX : static_cast<std::uintmax_t>(bytes),
+          std::to_string(frames) + " frames of " + std::to_string(in.width_px) + "x" + std::to_string(in.height_px)};
+}
+
 }  // namespace quadsim

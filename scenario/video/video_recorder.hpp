@@ -16,6 +16,7 @@
 #include "quadsim/render/frame_clock.hpp"
 #include "quadsim/render/mp4_writer.hpp"
 #include "quadsim/render/renderer.hpp"
+#include "quadsim/world/output_file.hpp"
 
 namespace quadsim {
 
@@ -37,6 +38,14 @@ SceneDescription scene_from_model(const SimModel& model);
 // The world now as the renderer's snapshot: every vehicle's pose (and the air at it, in
 // moving air), the set point of `focus` as a marker; no trails, spin or HUD text.
 SceneSnapshot world_snapshot(const SimModel& model, const SimData& data, int focus);
+
+// The video's frames (frame_count of end_s at fps), each about kVideoFrameBytes plus
+// kVideoBytesPerPixel per pixel, for require_output_space: x264 at the recorder's CRF
+// packs S2's 450 frames into 0.0027 (top-down) to 0.0105 (orbit) B per pixel at 720p, and
+// 238 B per frame at 64x48; so 256 B + 0.012 B per pixel.
+inline constexpr double kVideoFrameBytes = 256.0;
+inline constexpr double kVideoBytesPerPixel = 0.012;
+PlannedOutput planned_video(const std::filesystem::path& mp4_file, const VideoOptions& options);
 
 class VideoRecorder final : public Observer {
  public:

@@ -67,9 +67,16 @@ cli_test(check_jobs ${CLI_TESTS}/check_jobs.sh $<TARGET_FILE:quadsim> ${CLI_WORK
 set_tests_properties(cli.check_jobs PROPERTIES LABELS reflies)
 cli_test(determinism ${CLI_TESTS}/determinism.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/determinism
          ${SCENARIOS}/hover_noisy.yaml)
+cli_test(stop_signals ${CLI_TESTS}/stop_signals.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/stop_signals
+         ${CLI_DATA}/cli/long_hover.yaml ${CLI_DATA}/sweeps/hover_small.yaml)
+cli_test(check_suite ${CLI_TESTS}/check_suite.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/check_suite
+         ${CLI_DATA}/bad/duplicate_key.yaml)
+cli_test(output_space ${CLI_TESTS}/output_space.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/output_space
+         ${SCENARIOS}/hover.yaml ${CLI_DATA}/sweeps/hover_small.yaml)
 cli_test(interrupt ${CLI_TESTS}/interrupt.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/interrupt
          ${CLI_DATA}/cli/long_hover.yaml)
 cli_test(usage ${CLI_TESTS}/usage.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/usage)
+cli_test(paths ${CLI_TESTS}/paths.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/paths)
 
 # The consumer examples, built against this build installed (with the build's warnings
 # and sanitizers, so that they link against its libraries).

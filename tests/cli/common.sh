@@ -12,20 +12,29 @@ json_field() {
   sed -n "s/^  \"$2\": \(.*\)$/\1/p" "$1" | sed 's/,$//; s/^"\(.*\)"$/\1/' | head -n 1
 }
 
-# interrupt_once_writing WORK_DIR SETTLE_S CMD...: runs CMD in the background, sends it
-# SIGINT SETTLE_S seconds after it has started writing WORK_DIR/telemetry.csv (the
-# handler is installed before that), and sets rc to its exit code.
-interrupt_once_writing() {
-  local work=$1 settle=$2
-  shift 2
+# signal_once_writing SIGNAL WORK_DIR SETTLE_S CMD...: runs CMD in the background, sends
+# it SIGNAL SETTLE_S seconds after it has started writing a telemetry file anywhere below
+# WORK_DIR (the handlers are installed before that), and sets rc to its exit code.
+signal_once_writing() {
+  local signal=$1 work=$2 settle=$3
+  shift 3
   "$@" &
   local pid=$!
-  for _ in $(seq 400); do
-    ls "$work"/.telemetry.csv.*partial > /dev/null 2>&1 && break
+  for _ in $(seq 1200); do
+    [ -n "$(find "$work" -name '.telemetry*.partial' 2>/dev/null | head -n 1)" ] && break
     sleep 0.05
   done
   sleep "$settle"
-  kill -INT $pid
+  kill -"$signal" $pid
   wait $pid
   rc=$?
+}
+
+interrupt_once_writing() { signal_once_writing INT "$@"; }
+
+# no_hidden_files DIR: fails if a half-written output (.NAME.PID.N.partial) is left in DIR.
+no_hidden_files() {
+  local left
+  left=$(find "$1" -name '.*.partial' | head -n 3)
+  [ -z "$left" ] || fail "half-written outputs left: $left"
 }

@@ -220,7 +220,8 @@ def violation(tree, includer, included):
 
 def jobs(tree, build):
     """(command, directory, file) for every file to check: a build's sources with their
-    own command (not with --tree), the rest with the union of every include path."""
+    own command (not with --tree), its headers (and with --tree every file) with the union
+    of every include path."""
     with open(os.path.join(build, "compile_commands.json")) as f:
         commands = json.load(f)
     includes, out, seen = [], [], set()
@@ -234,7 +235,11 @@ def jobs(tree, build):
             out.append((c["command"], c["directory"], c["file"]))
             seen.add(os.path.realpath(c["file"]))
     union = " ".join(["c++", "-std=c++20"] + includes)
-    out += [(union, build, path) for path in tree.own_files() if os.path.realpath(path) not in seen]
+    # A source no command names is not built in this configuration (QUADSIM_MPI=OFF leaves
+    # out quadsim_mpi.cpp, whose <mpi.h> no other command finds): the build that has it
+    # checks it. Headers have no command of their own, so they all take the union.
+    out += [(union, build, path) for path in tree.own_files() if os.path.realpath(path) not in seen
+            and (tree.planted or not path.endswith(".cpp"))]
     return out
 
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+
 #include <atomic>
 
 #include "engine_test_util.hpp"
@@ -186,10 +188,10 @@ TEST(SimLoop, StopFlagStopsCleanlyAndRunCanContinue) {
   const SimModel m = make_model(c);
   SimData d(m);
   const std::span inputs(&input, 1);
-  std::atomic<bool> stop{true};
+  StopFlag stop{SIGTERM};
   EXPECT_EQ(run(m, d, inputs, {.duration_s = 1.0, .stop_flag = &stop}).reason, StopReason::stop_requested);
   EXPECT_EQ(d.tick, 0);
-  stop = false;
+  stop = 0;
   EXPECT_EQ(run(m, d, inputs, {.duration_s = 0.5, .stop_flag = &stop}).reason, StopReason::duration);
   EXPECT_EQ(d.tick, 500);
   EXPECT_EQ(run(m, d, inputs, {.duration_s = 0.7}).reason, StopReason::duration);

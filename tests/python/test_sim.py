@@ -93,6 +93,23 @@ def test_bad_scenarios_raise_scenario_error_with_the_command_lines_message(monke
     assert issubclass(quadsim.ScenarioError, ValueError)
 
 
+def test_relative_paths_follow_the_command_lines_rule(monkeypatch, tmp_path):
+    # The current directory first, then the asset root (world/assets.hpp find_file).
+    monkeypatch.chdir(tmp_path)
+    shipped = quadsim.load_scenario("scenarios/hover.yaml")
+    assert os.path.realpath(shipped.file) == os.path.realpath(os.path.join(quadsim.ASSET_ROOT, "scenarios/hover.yaml"))
+    os.mkdir("scenarios")
+    with open(os.path.join(SCENARIOS, "hover.yaml")) as f:
+        text = f.read().replace("name: hover", "name: my_hover")
+    with open("scenarios/hover.yaml", "w") as f:
+        f.write(text)
+    assert quadsim.load_scenario("scenarios/hover.yaml").name == "my_hover"
+    with pytest.raises(quadsim.ScenarioError) as e:
+        quadsim.load_scenario("scenarios/nowhere.yaml")
+    assert str(e.value).startswith(
+        "scenarios/nowhere.yaml: scenario file not found (looked for scenarios/nowhere.yaml, then "), str(e.value)
+
+
 def test_wrong_actions_raise_value_error_naming_the_shape():
     sim = quadsim.Sim(quadsim.load_scenario(os.path.join(SCENARIOS, "hover.yaml")))
     with pytest.raises(ValueError, match=r"^w_cmd must have shape \(4,\), got \(3,\)$"):

@@ -2,6 +2,8 @@
 // bounded amount of memory, and what cannot run is refused before it starts.
 
 #include <gtest/gtest.h>
+
+#include <csignal>
 #include <malloc.h>
 
 #include <algorithm>
@@ -79,13 +81,20 @@ TEST(Run, TelemetryIsTheRecordedRowsStreamed) {
   EXPECT_EQ(test::read_file(out / "telemetry.csv"), expected);
   EXPECT_EQ(rows.rows(0).front().reference.p_W, initial_reference(s, 0).p_W) << "t = 0 carries the first set point";
   EXPECT_TRUE(fs::exists(out / "summary.json"));
+  // The estimate made before the run: its rows exactly, and no fewer bytes than written.
+  const std::vector<PlannedOutput> planned = planned_outputs(s, out);
+  ASSERT_EQ(planned.size(), 1u);
+  EXPECT_EQ(planned[0].file, out / "telemetry.csv");
+  EXPECT_EQ(planned[0].basis, std::to_string(rows.rows(0).size()) + " rows of ~600 B");
+  EXPECT_GE(planned[0].bytes, fs::file_size(out / "telemetry.csv"));
+  EXPECT_EQ(planned[0].bytes, rows.rows(0).size() * kTelemetryRowBytes);
   fs::remove_all(out);
 }
 
 // Runs `yaml` until `sim_s` of sim time, streaming telemetry to a file.
 RunReport run_for(const std::string& yaml, double sim_s, const fs::path& out) {
   const Scenario s = parse_scenario(yaml, "long.yaml");
-  std::atomic<bool> stop{false};
+  StopFlag stop{0};
   RunRequest request;
   request.out_dir = out;
   request.stop_flag = &stop;

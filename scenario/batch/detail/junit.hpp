@@ -13,8 +13,9 @@ namespace quadsim::detail {
 struct JUnitCase {
   std::string classname, name, file;
   std::optional<double> time_s;  // none: no time attribute (sweeps: the same bytes every run)
-  std::vector<std::pair<std::string, std::string>> failures;  // message, text
-  std::optional<std::pair<std::string, std::string>> error;   // message, text
+  // At most one of each per case, as strict readers (the Ant schema) require.
+  std::optional<std::pair<std::string, std::string>> failure;  // message, text
+  std::optional<std::pair<std::string, std::string>> error;    // message, text
 };
 
 // <testsuites> holding one <testsuite> named `suite`. Throws OutputError naming the file.

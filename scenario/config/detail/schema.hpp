@@ -26,6 +26,7 @@
 #include "quadsim/scenario/config/detail/text.hpp"
 #include "quadsim/scenario/config/error.hpp"
 #include "quadsim/scenario/config/kinds.hpp"
+#include "quadsim/world/assets.hpp"
 
 namespace quadsim {
 struct SourcePosition;
@@ -64,9 +65,13 @@ class Document {
   // others by their path.
   std::string describe_map(const std::string& path) const;
 
-  // A path in the file: absolute as is; relative, beside the file if it exists there,
-  // else under the asset root.
-  std::filesystem::path resolve(const std::filesystem::path& path) const;
+  // A path in the file, by the one rule (world/assets.hpp find_file): absolute as is;
+  // relative, beside the file if it exists there, else under the asset root.
+  FoundFile resolve(const std::filesystem::path& path) const;
+
+  // A file given on the command line or in Python, by the same rule anchored at the
+  // current directory; "<file>: <noun> not found (looked for A, then B)" if neither has it.
+  static std::filesystem::path locate(const std::filesystem::path& file, std::string_view noun);
 
  private:
   friend class Value;

@@ -13,7 +13,8 @@ CameraSpec read_camera(const Value& value);
 
 // Reads `file` as a document and `read` its root.
 template <class Read>
-auto read_file(const std::filesystem::path& file, std::string_view noun, Read&& read) {
+auto read_file(const std::filesystem::path& given, std::string_view noun, Read&& read) {
+  const std::filesystem::path file = Document::locate(given, noun);
   const Document doc(file, Document::read(file, noun), noun);
   return read(doc.root());
 }
