@@ -65,6 +65,9 @@ constexpr double kWindSteadyStateError_m = 0.25;  // in 5 m/s constant wind, and
 constexpr double kGustPeak_m = 0.5;               // the 3 m/s gust's peak deviation
 constexpr double kTurbulenceRms_m = 0.5;          // in moderate turbulence
 constexpr double kTurbulencePeak_m = 1.5;
+// The constant wind and the gust's amplitude [m/s].
+constexpr double kWindSpeed_m_s = 5.0;
+constexpr double kGustSpeed_m_s = 3.0;
 
 enum class Variant { nominal, noise, mass_low, mass_high, analytical, wind, turbulence, gust };
 constexpr Variant kVariants[] = {Variant::noise, Variant::mass_low,   Variant::mass_high, Variant::analytical,
@@ -186,14 +189,14 @@ Scenario variant_of(const Scenario& nominal, const StudyCase& study, Variant v) 
       set_value(s, "backend", std::string("analytical"), origin);
       break;
     case Variant::wind:
-      set_value(s, "world.wind.mean_W_m_s", as_list(along_axis(study, 5.0)), origin);
+      set_value(s, "world.wind.mean_W_m_s", as_list(along_axis(study, kWindSpeed_m_s)), origin);
       break;
     case Variant::turbulence:
       set_value(s, "world.wind.turbulence.intensity", std::string("moderate"), origin);
       break;
     case Variant::gust: {
       DiscreteGust g;
-      g.amplitude_W_m_s = along_axis(study, 3.0);
+      g.amplitude_W_m_s = along_axis(study, kGustSpeed_m_s);
       g.length_m = {5.0, 5.0, 5.0};
       g.start_s = Eigen::Vector3d::Constant(kDisturbedFrom_s);
       g.speed_m_s = 5.0;
@@ -328,7 +331,31 @@ struct Claim {
   std::string text;
   bool holds;
   std::string evidence;
+  std::string why = {};  // for a claim that does not hold: the reason, with its numbers
 };
+
+// What the paper's scenarios fly (their controllers' default designs, assets/rules/): the
+// gains the report's explanations are computed from.
+struct Designs {
+  AirframeParams airframe = luukkonen2011();
+  double g_m_s2 = 9.81;
+  PdConfig pd = pd_config_from_design(load_pd_design(asset_path("rules/pd.yaml")), airframe, g_m_s2);
+  FuzzyConfig fuzzy = load_fuzzy_config(asset_path("rules/fuzzy.yaml"), airframe, g_m_s2);
+};
+
+// A fuzzy channel's gain on the error at zero error and rate: the slope of its command,
+// kp = 3 gain / s_e inside the band where the diagonal table is linear (docs/controllers.md).
+double small_signal_kp(const FuzzyChannel& channel) {
+  constexpr double h = 1e-4;
+  return (channel_command(channel, h, 0.0) - channel_command(channel, -h, 0.0)) / (2.0 * h);
+}
+
+// The horizontal position error at which a proportional position loop of gain kp [rad/m]
+// holds the tilt that balances the drag of a steady wind: tan(tilt) = D w / (m g), and
+// tilt = kp e, so e = atan(D w / (m g)) / kp [m].
+double wind_offset_m(const Designs& d, double kp_rad_m, double wind_m_s) {
+  return std::atan(d.airframe.linear_drag_kg_s.x() * wind_m_s / (d.airframe.mass_kg * d.g_m_s2)) / kp_rad_m;
+}
 
 std::string fmt(double v, int precision = 3) {
   std::ostringstream out;
@@ -336,7 +363,28 @@ std::string fmt(double v, int precision = 3) {
   return out.str();
 }
 
-std::vector<Claim> claims(const std::vector<StudyRun>& runs) {
+// Why "fuzzy has less overshoot and steady-state error on altitude" does not hold here.
+std::string why_pd_has_no_altitude_error(const Designs& d) {
+  const PdGains& z = d.pd.z;
+  return "erratum E12 (docs/model.md): Eq. (42) as printed has no m g / (C_phi C_theta) feed-forward in U1, and "
+         "without it a pure PD holds m g / kp_z = " +
+         fmt(d.airframe.mass_kg * d.g_m_s2 / z.kp) + " m below its set point (kp_z = " + fmt(z.kp, 4) +
+         " N/m), which the fuzzy's error would beat; with the feed-forward the PD has none, and its widely separated "
+         "poles put the closed-loop zero kp_z / kd_z = " +
+         fmt(z.kp / z.kd) + " rad/s next to the slow pole, so it does not overshoot either (docs/controllers.md)";
+}
+
+// Why "PD does better on y" does not hold here.
+std::string why_y_loops_tie(const Designs& d) {
+  return "no erratum: the paper tabulates fuzzy rules for altitude only (Table 1), so here both y loops are placed "
+         "by the same method with the same slow pole (docs/controllers.md; kp_y " +
+         fmt(d.pd.y.kp, 4) + " rad/m PD, " + fmt(small_signal_kp(d.fuzzy.y), 4) +
+         " rad/m fuzzy), and a 5 m step runs both into the same tilt limit (" + fmt(d.pd.limits.tilt_max_rad) +
+         " rad): they settle within a few percent of each other, and which is ahead follows the tuning, not the "
+         "kind of controller";
+}
+
+std::vector<Claim> claims(const std::vector<StudyRun>& runs, const Designs& designs) {
   const StudyCase& s1 = kCases[0];
   const StudyCase& s3 = kCases[2];
   const StepMetrics& pd1 = *find_run(runs, s1, "pd", Variant::nominal)->metrics.step;
@@ -352,12 +400,17 @@ std::vector<Claim> claims(const std::vector<StudyRun>& runs) {
                  fz1.overshoot_percent < pd1.overshoot_percent && fz1.steady_state_error < pd1.steady_state_error,
                  "overshoot " + fmt(fz1.overshoot_percent) + " % fuzzy vs " + fmt(pd1.overshoot_percent) +
                      " % PD; steady-state error " + fmt(fz1.steady_state_error) + " m vs " +
-                     fmt(pd1.steady_state_error) + " m"});
+                     fmt(pd1.steady_state_error) + " m",
+                 why_pd_has_no_altitude_error(designs)});
   const double pd_settle = pd3.metrics.step->settling_time_s, fz_settle = fz3.metrics.step->settling_time_s;
   out.push_back({"PD does better on y (S3): it settles sooner with a smaller RMS error",
                  pd_settle < fz_settle && pd3.metrics.tracking.rms_error < fz3.metrics.tracking.rms_error,
                  "settling " + fmt(pd_settle) + " s PD vs " + fmt(fz_settle) + " s fuzzy; RMS error " +
-                     fmt(pd3.metrics.tracking.rms_error) + " m vs " + fmt(fz3.metrics.tracking.rms_error) + " m"});
+                     fmt(pd3.metrics.tracking.rms_error) + " m vs " + fmt(fz3.metrics.tracking.rms_error) + " m",
+                 why_y_loops_tie(designs)});
+  for (Claim& c : out) {
+    if (c.holds) c.why.clear();
+  }
   return out;
 }
 
@@ -366,6 +419,7 @@ bool passed(const StudyRun& r) { return r.key.variant == Variant::analytical || 
 // --- Report files ---------------------------------------------------------------------
 
 struct Study {
+  Designs designs;
   std::vector<StudyRun> runs;
   std::vector<Agreement> agreement;
   std::vector<Claim> claims;
@@ -411,7 +465,7 @@ void write_report_json(const Study& study, const fs::path& file) {
                          {"agrees", a.agrees}});
   }
   for (const Claim& c : study.claims)
-    claims.push_back({{"claim", c.text}, {"holds", c.holds}, {"evidence", c.evidence}});
+    claims.push_back({{"claim", c.text}, {"holds", c.holds}, {"evidence", c.evidence}, {"why", c.why}});
   write_json_file({{"all_specifications_hold", study.all_specifications_hold},
                    {"wind_specifications_hold", study.wind_specifications_hold},
                    {"runs", runs},
@@ -464,6 +518,34 @@ void write_robustness_table(std::ostream& md, const Study& study) {
   }
 }
 
+// Why the horizontal steps sit off in a steady wind: the closed form against the rows.
+void write_wind_offset(std::ostream& md, const Study& study) {
+  const Designs& d = study.designs;
+  const StudyCase& s2 = kCases[1];
+  md << "\nWhy the constant-wind and gust rows of S2 and S3 do not hold: neither of the paper's controllers has "
+        "integral action (Eq. (42)'s PD and the T-S fuzzy both command a tilt proportional to the position error "
+        "and its rate), so a steady wind w is held off by the error at which the position loop commands the tilt "
+        "that balances its drag: tan(tilt) = D w / (m g) and tilt = kp e, so e = atan(D w / (m g)) / kp (D = "
+     << fmt(d.airframe.linear_drag_kg_s.x()) << " kg/s, m = " << fmt(d.airframe.mass_kg) << " kg):\n\n"
+     << "| controller | kp [rad/m] | wind [m/s] | e, closed form [m] | steady-state error, measured (S2) [m] |\n"
+     << "|---|---|---|---|---|\n";
+  for (const std::string_view controller : kControllers) {
+    const double kp = controller == "pd" ? d.pd.x.kp : small_signal_kp(d.fuzzy.x);
+    for (const auto& [variant, wind_m_s] : {std::pair{Variant::wind, kWindSpeed_m_s}, {Variant::gust, kGustSpeed_m_s}}) {
+      md << "| " << controller << " | " << fmt(kp, 4) << " | " << fmt(wind_m_s) << " | "
+         << fmt(wind_offset_m(d, kp, wind_m_s)) << " | "
+         << fmt(find_run(study.runs, s2, controller, variant)->metrics.step->steady_state_error) << " |\n";
+    }
+  }
+  md << "\nS1's altitude loop feeds m g forward and sees no horizontal drag, so its rows hold. Holding position in "
+        "wind needs an integrator on the position error (this project's wind specifications are a user's, not the "
+        "paper's, so the paper's controllers are kept as the paper gives them). The turbulence rows of S2 fail too "
+        "(RMS error after 9 s "
+     << fmt(find_run(study.runs, s2, "pd", Variant::turbulence)->metrics.disturbed.rms_error) << " m PD, "
+     << fmt(find_run(study.runs, s2, "fuzzy", Variant::turbulence)->metrics.disturbed.rms_error)
+     << " m fuzzy, against " << fmt(kTurbulenceRms_m) << " m); this report gives them no closed form.\n";
+}
+
 void write_wind_table(std::ostream& md, const Study& study) {
   md << "\n## Wind (S1-S3)\n\n"
      << "A constant 5 m/s wind, moderate Dryden turbulence (MIL-F-8785C low altitude, W20 = 30 knots) and a 3 m/s "
@@ -478,6 +560,7 @@ void write_wind_table(std::ostream& md, const Study& study) {
        << fmt(r.metrics.step->steady_state_error) << " | " << fmt(r.metrics.disturbed.rms_error) << " | "
        << fmt(r.metrics.disturbed.max_error) << " | " << yes_no(passed(r)) << " |\n";
   }
+  write_wind_offset(md, study);
 }
 
 void write_agreement_table(std::ostream& md, const Study& study) {
@@ -491,14 +574,28 @@ void write_agreement_table(std::ostream& md, const Study& study) {
   }
 }
 
+std::size_t wind_rows(const Study& study) {
+  return static_cast<std::size_t>(
+      std::count_if(study.runs.begin(), study.runs.end(), [](const StudyRun& r) { return is_wind(r.key.variant); }));
+}
+
+std::size_t failing_wind_rows(const Study& study) {
+  return static_cast<std::size_t>(std::count_if(study.runs.begin(), study.runs.end(), [](const StudyRun& r) {
+    return is_wind(r.key.variant) && !passed(r);
+  }));
+}
+
 void write_report_md(const Study& study, const fs::path& file) {
   std::ofstream md(file);
   md << "# The paper's simulation study, reproduced\n\n"
      << "Bhatia, Jiang and Zhen, Section 3: PD against T-S fuzzy on the Bullet backend, default airframe, noise off, "
         "1 kHz physics, 500 Hz control. Scenario files: `assets/scenarios/paper/`. Metric definitions: "
         "`docs/controllers.md`. Plots: `plots/`.\n\n"
-     << "Every specification holds: " << yes_no(study.all_specifications_hold)
-     << ". The wind rows' specifications (not the paper's) hold: " << yes_no(study.wind_specifications_hold) << "\n\n";
+     << "The paper's specifications hold: " << yes_no(study.all_specifications_hold)
+     << " (every scenario's bounds, the robustness rows, and Bullet against the analytical backend).\n\n"
+     << "This project's wind specifications hold: " << yes_no(study.wind_specifications_hold) << " ("
+     << failing_wind_rows(study) << " of " << wind_rows(study)
+     << " rows fail; they are a user's bounds, not the paper's; why: \"Wind\", below).\n\n";
   write_step_table(md, study);
   write_sine_table(md, study);
   write_robustness_table(md, study);
@@ -506,7 +603,8 @@ void write_report_md(const Study& study, const fs::path& file) {
   write_agreement_table(md, study);
   md << "\n## The paper's claims\n\n";
   for (const Claim& c : study.claims) {
-    md << "- " << c.text << ": " << (c.holds ? "holds" : "**does not hold**") << " (" << c.evidence << ")\n";
+    md << "- " << c.text << ": " << (c.holds ? "holds" : "**does not hold**") << " (" << c.evidence << ")"
+       << (c.why.empty() ? "" : ". Why: " + c.why) << "\n";
   }
   if (!md) throw OutputError("cannot write " + file.string());
 }
@@ -606,7 +704,7 @@ int run_paper_study(const PaperOptions& options, std::ostream& log) {
     study.runs.push_back({keys[i], std::move(report), monitors[i].result()});
   }
   study.agreement = agreements(study.runs);
-  study.claims = claims(study.runs);
+  study.claims = claims(study.runs, study.designs);
   const auto holds = [](bool wind) {
     return [wind](const StudyRun& r) { return is_wind(r.key.variant) != wind || passed(r); };
   };
@@ -625,8 +723,8 @@ int run_paper_study(const PaperOptions& options, std::ostream& log) {
   if (options.video) write_video(options, options.out_dir / "s2_x_pd.mp4", log);
   for (const Claim& c : study.claims)
     log << "  " << (c.holds ? "holds:         " : "does not hold: ") << c.text << "\n";
-  log << "paper: the wind rows' specifications hold: " << (study.wind_specifications_hold ? "yes" : "no") << "\n";
-  log << "paper: every specification holds: " << (study.all_specifications_hold ? "yes" : "no") << "\n";
+  log << "paper: this project's wind specifications hold: " << (study.wind_specifications_hold ? "yes" : "no") << "\n";
+  log << "paper: the paper's specifications hold: " << (study.all_specifications_hold ? "yes" : "no") << "\n";
   return study.all_specifications_hold ? 0 : 1;
 }
 
