@@ -38,21 +38,25 @@ diff <(verdicts "$work/check.xml") <(verdicts "$work/mpi_check.xml") || fail "th
 echo "ok: quadsim-mpi check prints quadsim check's table ($(tail -n 1 "$work/check.txt"))"
 
 # SIGTERM to the ranks, as Slurm's scancel and a Kubernetes eviction send it to every
-# process of the job: no more samples are handed out, those running stop at their tick,
-# and rank 0 writes the samples done, marked incomplete; every rank exits 143, and so
-# does mpirun. (SIGTERM to mpirun alone is passed on to the ranks the same way, but
-# mpirun then exits 1 of its own.)
-"${mpirun[@]}" "$mpi" sweep "$spec" --samples 400 -o "$work/term" -q --no-plots --telemetry &
-pid=$!
-for _ in $(seq 1200); do
-  [ "$(ls "$work/term/samples" 2>/dev/null | wc -l)" -ge 6 ] && break
-  sleep 0.05
+# process of the job (and SIGHUP, as a closed session does): no more samples are handed
+# out, those running stop at their tick, and rank 0 writes the samples done, marked
+# incomplete; every rank exits 128 + the signal, and so does mpirun. (SIGTERM to mpirun
+# alone is passed on to the ranks the same way, but mpirun then exits 1 of its own.)
+for signal in TERM HUP; do
+  expected=$([ $signal = TERM ] && echo 143 || echo 129)
+  out=$work/stop_$signal
+  "${mpirun[@]}" "$mpi" sweep "$spec" --samples 400 -o "$out" -q --no-plots --telemetry &
+  pid=$!
+  for _ in $(seq 1200); do
+    [ "$(ls "$out/samples" 2>/dev/null | wc -l)" -ge 6 ] && break
+    sleep 0.05
+  done
+  pkill -$signal -P $pid -x quadsim-mpi
+  wait $pid
+  rc=$?
+  [ "$rc" = "$expected" ] || fail "SIG$signal to the ranks: mpirun exit $rc, expected $expected"
+  grep -q '"complete": false' "$out/summary.json" || fail "SIG$signal: summary.json not marked incomplete"
+  [ -z "$(find "$out" -name '.*.partial')" ] || fail "SIG$signal: half-written outputs left"
+  rows=$(($(wc -l < "$out/samples.csv") - 1))
+  echo "ok: SIG$signal to the ranks after $rows of 4800 samples: exit $expected, complete outputs of the samples done"
 done
-pkill -TERM -P $pid -x quadsim-mpi
-wait $pid
-rc=$?
-[ "$rc" = 143 ] || fail "SIGTERM to the ranks: mpirun exit $rc, expected 143"
-grep -q '"complete": false' "$work/term/summary.json" || fail "SIGTERM: summary.json not marked incomplete"
-[ -z "$(find "$work/term" -name '.*.partial')" ] || fail "SIGTERM: half-written outputs left"
-rows=$(($(wc -l < "$work/term/samples.csv") - 1))
-echo "ok: SIGTERM to the ranks after $rows of 4800 samples: exit 143, complete outputs of the samples done"
