@@ -29,6 +29,7 @@
 #include "apps/suite_outputs.hpp"
 #include "apps/sweep_outputs.hpp"
 #include "quadsim/scenario/config/config_files.hpp"
+#include "quadsim/scenario/config/controller_registry.hpp"
 #include "quadsim/scenario/video/camera_preset.hpp"
 #include "quadsim/scenario/config/key_tables.hpp"
 #include "quadsim/scenario/run/input_export.hpp"
@@ -70,8 +71,9 @@ struct ScenarioOptions {
     app.add_option("--backend", backend, "Physics backend, replacing the file's")
         ->check(CLI::IsMember(
             std::vector<std::string>(EnumNames<Backend>::names.begin(), EnumNames<Backend>::names.end())));
-    app.add_option("--controller", controller, "Controller, replacing the file's (with its default config)")
-        ->check(CLI::IsMember({"pd", "fuzzy"}));
+    const std::span<const std::string_view> types = default_controllers()->names();
+    app.add_option("--controller", controller, "Controller type, replacing the file's (with its default parameters)")
+        ->check(CLI::IsMember(std::vector<std::string>(types.begin(), types.end())));
     app.add_option("--seed", seed, "Sensor-noise seed, replacing the file's")->type_name("N");
     app.add_option("--set", sets,
                    "Replace one value: KEY is a key path (airframe.mass_kg, initial.p_W_m[2]), VALUE YAML")

@@ -1,4 +1,4 @@
-# controllers: the PD cascade, Takagi-Sugeno fuzzy inference, reference generators and
+# controllers: the PD cascade, Takagi-Sugeno fuzzy inference, the cascaded PID (PX4's structure), reference generators and
 # tracking metrics. Pure functions of (reference, measurement, state, config): no Bullet,
 # no files (scenario/ reads the configs and rule tables).
 #
@@ -8,5 +8,5 @@ quadsim_add_library(controller_interface INTERFACE)
 target_link_libraries(quadsim_controller_interface INTERFACE quadsim_models quadsim_fields)
 
 quadsim_add_library(controllers
-  cascade.cpp filtered_derivative.cpp pd.cpp fuzzy.cpp fuzzy_controller.cpp reference.cpp metrics.cpp)
+  cascade.cpp cascaded_pid.cpp filtered_derivative.cpp pd.cpp fuzzy.cpp fuzzy_controller.cpp reference.cpp metrics.cpp)
 target_link_libraries(quadsim_controllers PUBLIC quadsim_controller_interface quadsim_models)

@@ -21,6 +21,7 @@
 
 // controllers: the controller interface, PD cascade, T-S fuzzy, references, metrics.
 #include "quadsim/controllers/cascade.hpp"
+#include "quadsim/controllers/cascaded_pid.hpp"
 #include "quadsim/controllers/filtered_derivative.hpp"
 #include "quadsim/controllers/fuzzy.hpp"
 #include "quadsim/controllers/fuzzy_controller.hpp"

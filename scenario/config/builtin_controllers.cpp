@@ -1,13 +1,15 @@
 // The built-in controller types, registered as a user's are (scenario/config/controller_registry.hpp):
 //   pd         the paper's cascaded PD, from a design of poles (assets/rules/pd.yaml);
 //   fuzzy      the paper's Takagi-Sugeno controller (assets/rules/fuzzy.yaml and its tables);
-//   open_loop  rotor speeds from a table.
+//   open_loop  rotor speeds from a table;
+//   cascaded_pid  a PID cascade in PX4's structure, with integral action (controllers/cascaded_pid.hpp).
 // pd and fuzzy keep their config as the file it came from, so that an override reaches
 // inside it (--set controller.config.loops.z.poles_rad_s=[3,20]).
 
 #include <map>
 #include <mutex>
 
+#include "quadsim/controllers/cascaded_pid.hpp"
 #include "quadsim/scenario/config/config_files.hpp"
 #include "quadsim/scenario/config/detail/spec_io.hpp"
 #include "quadsim/scenario/config/spec.hpp"
@@ -151,6 +153,23 @@ ControllerType fuzzy_type() {
   return t;
 }
 
+ControllerType cascaded_pid_type() {
+  ControllerType t;
+  t.name = "cascaded_pid";
+  t.doc = "a PID cascade in PX4's structure (position P, velocity PID, attitude P on the quaternion, rate PID) with "
+          "integral action";
+  t.default_params = [] { return ControllerParams(CascadedPidParams{}); };
+  t.compile = [](const ControllerParams& params, const ControllerContext& c) {
+    const CascadedPidParams& p = params.get<CascadedPidParams>();
+    validate(p);
+    return cascade_design<CascadedPidConfig, CascadedPidState>(
+        cascaded_pid_config(p, c.airframe, c.gravity_m_s2),
+        [](const Reference& r, const FlightMeasurement& m, CascadedPidState& s, const CascadedPidConfig& k, double dt,
+           AttitudeCommand* cmd) { return cascaded_pid_step(r, m, s, k, dt, cmd); });
+  };
+  return t;
+}
+
 ControllerType open_loop_type() {
   ControllerType t;
   t.name = "open_loop";
@@ -180,6 +199,7 @@ void register_builtin_controllers(ControllerRegistry& registry) {
   registry.add(pd_type());
   registry.add(fuzzy_type());
   registry.add(open_loop_type());
+  registry.add(cascaded_pid_type());
 }
 
 }  // namespace quadsim

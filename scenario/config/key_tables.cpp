@@ -218,6 +218,9 @@ std::vector<Section> sections() {
                                       "key tables"});
                  },
                  false});
+  const auto cascaded_pid = set({{"controller.type", std::string("cascaded_pid")}});
+  out.push_back({"cascaded_pid gains", "controller.gains", cascaded_pid, false});
+  out.push_back({"cascaded_pid limits", "controller.limits", cascaded_pid, false});
   for (const char* type : {"axes", "waypoints", "circle", "helix", "figure_eight"}) {
     out.push_back({std::string("reference ") + type, "reference", set({{"reference.type", std::string(type)}}), false});
   }

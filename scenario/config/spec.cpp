@@ -113,7 +113,7 @@ void describe(Binder& b, ControllerSpec& c) {
                    c.params = r.find(name)->default_params();
                  },
                  true};
-  b.add({"type", "-", kAny, "pd, fuzzy, open_loop, or a type of your own (docs/controllers.md)"}, std::move(type));
+  b.add({"type", "-", kAny, "a built-in type or one of your own (docs/controllers.md)"}, std::move(type));
   for (Field& f : c.params.group().fields()) b.add(f.info, std::move(f.ref));
 }
 

@@ -1,0 +1,22 @@
+# The paper's S3 (a 5 m step in y at t = 3 s, hovering at 5 m) in a constant 5 m/s wind
+# along y, flown by the cascaded PID (docs/controllers.md, "Cascaded PID"). Its velocity
+# integral holds the set point against the drag: the paper's PD sits 0.72 m off here
+# (quadsim paper, report.md's wind section), this one within 2 cm.
+name: s3_y_wind_cascaded_pid
+duration_s: 15
+initial:
+  p_W_m: [0, 0, 5]
+world:
+  wind: {mean_W_m_s: [0, 5, 0]}
+controller:
+  type: cascaded_pid
+reference:
+  type: axes
+  z: 5
+  y: {type: step, t_s: 3.0, initial: 0.0, final: 5.0}
+expectations:
+  - metric: {signal: y, name: steady_state_error, max: 0.02}
+  - metric: {signal: y, name: settling_time_s, max: 6}
+  - metric: {signal: y, name: overshoot_percent, max: 10}
+  - metric: {signal: z, name: max_error, max: 0.15}
+  - no_collision: true
