@@ -120,12 +120,14 @@ CascadedPidConfig cascaded_pid_config(const CascadedPidParams& p, const Airframe
 }
 
 Eigen::Vector3d velocity_loop_m_s2(const Eigen::Vector3d& e_v_W, const Eigen::Vector3d& dv_W_m_s2,
-                                   CascadedPidState& s, const CascadedPidConfig& c, double dt_s) {
+                                   CascadedPidState& s, const CascadedPidConfig& c, double dt_s,
+                                   const Eigen::Vector3d& a_ff_W) {
   const CascadedPidGains& g = c.gains;
   const Eigen::Vector3d kp(g.velocity_xy_kp_1_s, g.velocity_xy_kp_1_s, g.velocity_z_kp_1_s);
   const Eigen::Vector3d ki(g.velocity_xy_ki_1_s2, g.velocity_xy_ki_1_s2, g.velocity_z_ki_1_s2);
   const Eigen::Vector3d kd(g.velocity_xy_kd, g.velocity_xy_kd, g.velocity_z_kd);
-  const Eigen::Vector3d a_unbounded = kp.cwiseProduct(e_v_W) + s.velocity_integral_m_s2 - kd.cwiseProduct(dv_W_m_s2);
+  const Eigen::Vector3d a_unbounded =
+      a_ff_W + kp.cwiseProduct(e_v_W) + s.velocity_integral_m_s2 - kd.cwiseProduct(dv_W_m_s2);
   // What the thrust's bounds let through, as an acceleration: the rest is fed back into
   // the integrator (back-calculation, gain 1/kp), so it does not wind up while saturated.
   const Eigen::Vector3d a_bounded = bounded_thrust_W_N(a_unbounded, c) / c.mass_kg - Eigen::Vector3d(0, 0, c.gravity_m_s2);
@@ -173,8 +175,9 @@ ControlInput cascaded_pid_step(const Reference& ref, const FlightMeasurement& me
   const double N = c.gains.velocity_derivative_filter_rad_s;
   const Eigen::Vector3d dv(filtered_derivative(s.vx, meas.v_W.x(), N, dt_s), filtered_derivative(s.vy, meas.v_W.y(), N, dt_s),
                            filtered_derivative(s.vz, meas.v_W.z(), N, dt_s));
-  const Eigen::Vector3d e_v = velocity_setpoint_m_s(ref.p_W - meas.p_W, c) - meas.v_W;
-  const Eigen::Vector3d a_sp = velocity_loop_m_s2(e_v, dv, s, c, dt_s);
+  // The reference's own velocity and acceleration fed forward (zero but on a smooth trajectory).
+  const Eigen::Vector3d e_v = velocity_setpoint_m_s(ref.p_W - meas.p_W, c) + ref.v_W - meas.v_W;
+  const Eigen::Vector3d a_sp = velocity_loop_m_s2(e_v, dv, s, c, dt_s, ref.a_W);
   const Eigen::Vector3d F_W = bounded_thrust_W_N(a_sp, c);
   const Eigen::Matrix3d R_WB = rotation_from_euler(meas.eta);
   // Attitude-direct (S4-S6): the reference's attitude, the thrust only holding altitude.

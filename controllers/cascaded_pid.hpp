@@ -83,11 +83,13 @@ struct CascadedPidState {
   FilteredDerivative vx, vy, vz, p, q, r;                            // the D terms' filters
 };
 
-// The velocity loop's acceleration set point, bounded, and the integrator's update with
-// back-calculation anti-windup (the part of the command the bounds cut off is fed back,
-// so the integral stops growing while saturated). e_v_W, v_W [m/s]; returns [m/s^2], W.
+// The velocity loop's acceleration set point (with the reference's acceleration a_ff_W
+// fed forward), bounded, and the integrator's update with back-calculation anti-windup
+// (the part of the command the bounds cut off is fed back, so the integral stops growing
+// while saturated). e_v_W [m/s], dv_W the velocity's derivative [m/s^2]; returns [m/s^2], W.
 Eigen::Vector3d velocity_loop_m_s2(const Eigen::Vector3d& e_v_W, const Eigen::Vector3d& dv_W_m_s2,
-                                   CascadedPidState& state, const CascadedPidConfig& c, double dt_s);
+                                   CascadedPidState& state, const CascadedPidConfig& c, double dt_s,
+                                   const Eigen::Vector3d& a_ff_W = Eigen::Vector3d::Zero());
 
 // The thrust vector F_W = m (a_sp + g e_z) bounded to tilt_max_rad from vertical and to
 // the thrust band [N], W.

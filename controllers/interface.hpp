@@ -23,6 +23,10 @@ struct FlightMeasurement {
 // The set point at one instant, from a reference generator.
 struct Reference {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // position set point [m]
+  // The set point's own velocity and acceleration, for a controller that feeds them
+  // forward (cascaded_pid); zero but for a smooth trajectory (min_snap) [m/s], [m/s^2], W.
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
   double psi_rad = 0.0;                           // yaw set point [rad]
   // When true, the attitude loops track eta_d directly (the paper's S4-S6) and the
   // position loops only hold altitude p_W.z(); eta_d.z() replaces psi_rad.

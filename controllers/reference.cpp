@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <memory>
 #include <stdexcept>
+
+#include "quadsim/controllers/min_snap.hpp"
 
 namespace quadsim {
 
@@ -31,8 +34,23 @@ Reference position_reference(const Eigen::Vector3d& p_W, double psi) {
   return r;
 }
 
+MinSnapTrajectory trajectory_of(const MinSnapReference& m) {
+  std::vector<Eigen::Vector3d> points;
+  for (const MinSnapPoint& p : m.points) points.push_back(p.p_W_m);
+  return MinSnapTrajectory(points, segment_times_s(points, m.speed_m_s, m.min_segment_s), m.t_start_s);
+}
+
+Reference on_trajectory(const MinSnapTrajectory& trajectory, double psi, double t) {
+  Reference r = position_reference(trajectory.derivative(t, 0), psi);
+  r.v_W = trajectory.derivative(t, 1);
+  r.a_W = trajectory.derivative(t, 2);
+  return r;
+}
+
 struct ReferenceVisitor {
   double t;
+
+  Reference operator()(const MinSnapReference& m) const { return on_trajectory(trajectory_of(m), m.psi_rad, t); }
 
   Reference operator()(const AxisReference& a) const {
     Reference r = position_reference({evaluate(a.x, t), evaluate(a.y, t), evaluate(a.z, t)}, evaluate(a.psi, t));
@@ -84,6 +102,15 @@ double evaluate(const ScalarSignal& signal, double t) { return std::visit(Signal
 
 Reference reference_at(const ReferenceSpec& spec, double t) { return std::visit(ReferenceVisitor{t}, spec); }
 
+std::function<Reference(double t_s)> reference_function(const ReferenceSpec& spec) {
+  if (const auto* m = std::get_if<MinSnapReference>(&spec)) {
+    return [trajectory = std::make_shared<const MinSnapTrajectory>(trajectory_of(*m)), psi = m->psi_rad](double t) {
+      return on_trajectory(*trajectory, psi, t);
+    };
+  }
+  return [spec](double t) { return reference_at(spec, t); };
+}
+
 void describe(Binder& b, StepSignal& s) {
   b(s.t_s, {"t_s", "s", kAny, "the step's time", Presence::required});
   b(s.initial, {"initial", "", kAny, "before t_s"});
@@ -118,6 +145,16 @@ void describe(Binder& b, Waypoint& w) {
   b(w.p_W_m, {"p_W_m", "m", kAny, "", Presence::required});
   b(w.psi_rad, {"psi_rad", "rad"});
   b(w.dwell_s, {"dwell_s", "s", kNonNegative, "how long it is held", Presence::required});
+}
+
+void describe(Binder& b, MinSnapPoint& p) { b(p.p_W_m, {"p_W_m", "m", kAny, "", Presence::required}); }
+
+void describe(Binder& b, MinSnapReference& m) {
+  b(m.points, {"points", "", kAny, "at least two, passed through in order", Presence::required});
+  b(m.speed_m_s, {"speed_m_s", "m/s", kPositive, "each segment's time: its straight length at this speed"});
+  b(m.min_segment_s, {"min_segment_s", "s", kPositive, "the shortest segment time"});
+  b(m.t_start_s, {"t_start_s", "s", kAny, "when it leaves the first point"});
+  b(m.psi_rad, {"psi_rad", "rad", kAny, "held yaw"});
 }
 
 void describe(Binder& b, WaypointReference& w) {
@@ -179,6 +216,8 @@ void validate(const ReferenceSpec& spec) {
   }
   const auto* w = std::get_if<WaypointReference>(&spec);
   if (w && w->waypoints.empty()) throw ConfigError(FieldPath() / "waypoints", "must list at least one waypoint");
+  const auto* m = std::get_if<MinSnapReference>(&spec);
+  if (m && m->points.size() < 2) throw ConfigError(FieldPath() / "points", "must list at least two points");
 }
 
 }  // namespace quadsim

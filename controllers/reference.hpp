@@ -4,6 +4,7 @@
 // (scenario/config/config_files.hpp reads them).
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -99,13 +100,28 @@ struct FigureEightReference {
   double psi_rad = 0.0;
 };
 
-using ReferenceSpec =
-    std::variant<AxisReference, WaypointReference, CircleReference, HelixReference, FigureEightReference>;
+// A minimum-snap trajectory through the points (controllers/min_snap.hpp), from rest at
+// the first at t_start to rest at the last, each segment timed by the straight distance
+// at speed_m_s (at least min_segment_s); its velocity and acceleration are fed forward.
+struct MinSnapPoint {
+  Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();  // [m]
+};
+struct MinSnapReference {
+  std::vector<MinSnapPoint> points;  // at least two
+  double speed_m_s = 1.0;            // the time allocation's mean speed [m/s]
+  double min_segment_s = 0.5;        // [s]
+  double t_start_s = 0.0;            // [s]
+  double psi_rad = 0.0;              // held yaw [rad]
+};
+
+using ReferenceSpec = std::variant<AxisReference, WaypointReference, CircleReference, HelixReference,
+                                   FigureEightReference, MinSnapReference>;
 template <>
 struct VariantNames<ReferenceSpec> {
   static constexpr std::string_view tag = "type";
   static constexpr std::string_view doc = "the reference's shape";
-  static constexpr std::array<std::string_view, 5> names{"axes", "waypoints", "circle", "helix", "figure_eight"};
+  static constexpr std::array<std::string_view, 6> names{"axes",   "waypoints",    "circle",
+                                                         "helix", "figure_eight", "min_snap"};
 };
 
 // The fields, their units and ranges (fields/fields.hpp).
@@ -118,11 +134,17 @@ void describe(Binder& b, WaypointReference& w);
 void describe(Binder& b, CircleReference& c);
 void describe(Binder& b, HelixReference& h);
 void describe(Binder& b, FigureEightReference& f);
+void describe(Binder& b, MinSnapPoint& p);
+void describe(Binder& b, MinSnapReference& m);
 
 // What its fields' ranges cannot say: a ramp that ends after it starts, at least one
-// waypoint. Throws ConfigError naming the field (relative to the reference).
+// waypoint, two minimum-snap points. Throws ConfigError naming the field (relative to the reference).
 void validate(const ReferenceSpec& spec);
 
 Reference reference_at(const ReferenceSpec& spec, double t_s);
+
+// The same as a function of time, with what can be computed once (a minimum-snap
+// trajectory's polynomials) computed once: what a run follows.
+std::function<Reference(double t_s)> reference_function(const ReferenceSpec& spec);
 
 }  // namespace quadsim

@@ -443,8 +443,7 @@ std::vector<double> numbers_at(const Scenario& scenario, const std::string& key_
 std::vector<InputSource> make_inputs(const Scenario& s, std::optional<std::uint64_t> seed) {
   std::vector<InputSource> inputs;
   for (const Pilot& pilot : s.pilots) {
-    inputs.push_back(pilot.design->input([spec = pilot.reference](double t_s) { return reference_at(spec, t_s); },
-                                         seed.value_or(s.model->config.seed)));
+    inputs.push_back(pilot.design->input(reference_function(pilot.reference), seed.value_or(s.model->config.seed)));
   }
   return inputs;
 }

@@ -221,9 +221,11 @@ std::vector<Section> sections() {
   const auto cascaded_pid = set({{"controller.type", std::string("cascaded_pid")}});
   out.push_back({"cascaded_pid gains", "controller.gains", cascaded_pid, false});
   out.push_back({"cascaded_pid limits", "controller.limits", cascaded_pid, false});
-  for (const char* type : {"axes", "waypoints", "circle", "helix", "figure_eight"}) {
+  for (const char* type : {"axes", "waypoints", "circle", "helix", "figure_eight", "min_snap"}) {
     out.push_back({std::string("reference ") + type, "reference", set({{"reference.type", std::string(type)}}), false});
   }
+  out.push_back({"min_snap point", "reference.points[0]",
+                 given("reference", "{type: min_snap, points: [{p_W_m: [0, 0, 0]}, {p_W_m: [1, 0, 0]}]}")});
   out.push_back({"waypoint", "reference.waypoints[0]",
                  given("reference", "{type: waypoints, waypoints: [{p_W_m: [0, 0, 0], dwell_s: 0}]}")});
   for (const char* signal : {"step", "sine", "ramp"}) {
