@@ -224,23 +224,31 @@ def jobs(tree, build):
     of every include path."""
     with open(os.path.join(build, "compile_commands.json")) as f:
         commands = json.load(f)
-    includes, out, seen = [], [], set()
+    includes, out, seen, built_tops = [], [], set(), set()
     for c in commands:
         args = shlex.split(c["command"])
         for i, a in enumerate(args):
             flag = a if a.startswith("-I") else ("-isystem " + args[i + 1]) if a == "-isystem" else None
             if flag and flag not in includes:
                 includes.append(flag)
-        if not tree.planted and tree.checked(tree.rel(c["file"])):
+        rel = tree.rel(c["file"])
+        if not tree.planted and tree.checked(rel):
             out.append((c["command"], c["directory"], c["file"]))
             seen.add(os.path.realpath(c["file"]))
+            built_tops.add(rel.split("/")[0])
     union = " ".join(["c++", "-std=c++20"] + includes)
-    # A source no command names is not built in this configuration (QUADSIM_MPI=OFF leaves
-    # out quadsim_mpi.cpp, whose <mpi.h> no other command finds): the build that has it
-    # checks it. Headers have no command of their own, so they all take the union.
-    out += [(union, build, path) for path in tree.own_files() if os.path.realpath(path) not in seen
-            and (tree.planted or not path.endswith(".cpp"))]
+    out += [(union, build, path) for path in tree.own_files()
+            if os.path.realpath(path) not in seen and (tree.planted or built(tree.rel(path), built_tops))]
     return out
+
+
+def built(rel, built_tops):
+    """Whether a file no command names belongs to what this configuration builds: a
+    header of a top folder some built source is in. A source no command names, and the
+    headers of a part left out (QUADSIM_MPI=OFF leaves out quadsim_mpi.cpp, whose <mpi.h>
+    no other command finds; QUADSIM_PYTHON=OFF python/, whose <Python.h> likewise), are
+    the business of the build that has them."""
+    return not rel.endswith(".cpp") and rel.split("/")[0] in built_tops
 
 
 def main(argv):
