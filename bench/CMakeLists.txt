@@ -15,6 +15,11 @@ target_link_libraries(bench_render PRIVATE quadsim_scenario CLI11::CLI11)
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE quadsim_scenario PkgConfig::BULLET benchmark::benchmark)
 
+# sensors: each sensor's cost per sample, every sensor per tick at its default rate, and
+# the full tick beside them.
+add_executable(bench_sensors bench_sensors.cpp)
+target_link_libraries(bench_sensors PRIVATE quadsim_scenario benchmark::benchmark)
+
 # swarm: the cost per vehicle-tick of 1, 10 and 100 vehicles, and the downwash's share.
 add_executable(bench_swarm bench_swarm.cpp)
 target_link_libraries(bench_swarm PRIVATE quadsim_scenario benchmark::benchmark)

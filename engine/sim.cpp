@@ -151,6 +151,17 @@ void require_vehicles_apart(const SimModel& m) {
                     {a / "initial" / "p_W_m"});
 }
 
+// Each dropout ends after it starts.
+void validate_dropouts(const GpsConfig& gps, const FieldPath& at) {
+  for (std::size_t i = 0; i < gps.dropouts.size(); ++i) {
+    const Outage& o = gps.dropouts[i];
+    if (!(o.end_s > o.start_s)) {
+      throw ConfigError((at / "dropouts")[i] / "end_s",
+                        "must be > start_s " + number(o.start_s) + " (got " + number(o.end_s) + ")");
+    }
+  }
+}
+
 SensorPeriods sensor_periods(const SimConfig& c, const SensorsConfig& s, double dt_s, const FieldPath& vehicle) {
   const double f = c.physics_rate_hz;
   const FieldPath at = vehicle / "sensors";
@@ -159,9 +170,20 @@ SensorPeriods sensor_periods(const SimConfig& c, const SensorsConfig& s, double 
   p.imu = period_ticks(f, s.imu.rate_hz, at / "imu" / "rate_hz");
   p.pose = period_ticks(f, s.pose.rate_hz, at / "pose" / "rate_hz");
   p.rangefinder = period_ticks(f, s.rangefinder.rate_hz, at / "rangefinder" / "rate_hz");
+  p.barometer = period_ticks(f, s.barometer.rate_hz, at / "barometer" / "rate_hz");
+  p.magnetometer = period_ticks(f, s.magnetometer.rate_hz, at / "magnetometer" / "rate_hz");
+  p.gps = period_ticks(f, s.gps.rate_hz, at / "gps" / "rate_hz");
+  validate_dropouts(s.gps, at / "gps");
+  // A fix is delivered on the first tick at or after its latency.
+  p.gps_latency = static_cast<std::int64_t>(std::ceil(s.gps.latency_s / dt_s - 1e-9));
   const double imu_period_s = p.imu * dt_s;
   p.imu_white_per_density_rthz = 1.0 / std::sqrt(imu_period_s);
   p.imu_walk_per_density_rts = std::sqrt(imu_period_s);
+  p.imu_filter_alpha = low_pass_alpha(s.imu.filter_cutoff_hz, imu_period_s);
+  p.baro_drift = gauss_markov(s.barometer.drift_Pa, s.barometer.drift_time_s, p.barometer * dt_s);
+  const double fix_period_s = p.gps * dt_s;
+  p.gps_horizontal_drift = gauss_markov(s.gps.horizontal_drift_m, s.gps.drift_time_s, fix_period_s);
+  p.gps_vertical_drift = gauss_markov(s.gps.vertical_drift_m, s.gps.drift_time_s, fix_period_s);
   return p;
 }
 
@@ -411,7 +433,7 @@ void restart(const SimModel& m, SimData& d, const std::vector<InitialCondition>&
   d.sensor_state.clear();
   for (std::size_t v = 0; v < initial.size(); ++v) {
     d.state.push_back(initial[v].state);
-    d.sensor_state.emplace_back(seed, static_cast<int>(v));
+    d.sensor_state.emplace_back(m.config.vehicles[v].sensors, seed, static_cast<int>(v));
   }
   const std::size_t n = initial.size();
   d.a_W_m_s2.assign(n, Eigen::Vector3d::Zero());
@@ -518,7 +540,7 @@ void sense(const SimModel& m, SimData& d) {
   const SimConfig& c = m.config;
   for (int v = 0; v < m.vehicle_count(); ++v) {
     const auto i = static_cast<std::size_t>(v);
-    const SensorInput now{d.tick, d.t_s, &d.state[i], d.a_W_m_s2[i], c.world.g_W_m_s2};
+    const SensorInput now{d.tick, d.t_s, &d.state[i], d.a_W_m_s2[i], c.world.g_W_m_s2, &c.site};
     sample_sensors(c.vehicles[i].sensors, m.vehicles[i].sensor_periods, now, VehicleRays(*d.physics, v),
                    d.sensor_state[i], d.sensors[i]);
   }

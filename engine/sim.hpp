@@ -31,6 +31,7 @@
 #include "quadsim/engine/sensors.hpp"
 #include "quadsim/models/airframe.hpp"
 #include "quadsim/models/downwash.hpp"
+#include "quadsim/models/earth.hpp"
 #include "quadsim/models/force_model.hpp"
 #include "quadsim/models/ground_effect.hpp"
 #include "quadsim/models/mixer.hpp"
@@ -78,6 +79,7 @@ struct SimConfig {
   std::vector<VehicleConfig> vehicles{1};  // at least one; names unique, and not an obstacle's
   DownwashParams downwash;                 // each vehicle's wake on the others (models/downwash.hpp)
   WindParams wind;                         // the air's own motion (models/wind.hpp); make_model sets its ground_height_m
+  SiteParams site;                         // where W is on Earth: its origin, air and magnetic field (models/earth.hpp)
   GroundEffectParams ground_effect;        // per rotor, above the ground and the obstacles (models/ground_effect.hpp)
   Backend backend = Backend::bullet;
   double physics_rate_hz = 1000.0;  // fixed step 1/rate, at most 1 MHz [Hz]

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <numbers>
 
 namespace quadsim {
 
@@ -16,6 +17,10 @@ struct RigidBodyState {
 
 // Euler angles (phi, theta, psi) [rad], ZYX.
 using EulerAngles = Eigen::Vector3d;
+
+// Degrees to radians and back: files write angles in degrees, the models use radians.
+inline constexpr double kDegToRad = std::numbers::pi / 180.0;
+inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 Eigen::Matrix3d rotation_from_euler(const EulerAngles& eta);
 Eigen::Quaterniond quaternion_from_euler(const EulerAngles& eta);

@@ -141,7 +141,7 @@ class Sim {
   py::dict sensors(int vehicle) const {
     check_vehicle(vehicle);
     const SensorReadings& s = session_.data().sensors[static_cast<std::size_t>(vehicle)];
-    py::dict imu, pose, range;
+    py::dict imu, pose, range, baro, mag, gps;
     imu["t_s"] = s.imu.t_s;
     imu["gyro_B_rad_s"] = vector(s.imu.gyro_B_rad_s);
     imu["accel_B_m_s2"] = vector(s.imu.accel_B_m_s2);
@@ -153,10 +153,29 @@ class Sim {
     range["t_s"] = s.range.t_s;
     range["valid"] = s.range.valid;
     range["range_m"] = s.range.range_m;
+    baro["t_s"] = s.baro.t_s;
+    baro["pressure_Pa"] = s.baro.pressure_Pa;
+    baro["altitude_m"] = s.baro.altitude_m;
+    baro["temperature_K"] = s.baro.temperature_K;
+    mag["t_s"] = s.mag.t_s;
+    mag["field_B_uT"] = vector(s.mag.field_B_uT);
+    gps["t_s"] = s.gps.t_s;
+    gps["fix"] = static_cast<int>(s.gps.fix);
+    gps["satellites"] = s.gps.satellites;
+    gps["latitude_deg"] = s.gps.latitude_deg;
+    gps["longitude_deg"] = s.gps.longitude_deg;
+    gps["altitude_m"] = s.gps.altitude_m;
+    gps["p_W_m"] = vector(s.gps.p_W_m);
+    gps["v_W_m_s"] = vector(s.gps.v_W_m_s);
+    gps["horizontal_accuracy_m"] = s.gps.horizontal_accuracy_m;
+    gps["vertical_accuracy_m"] = s.gps.vertical_accuracy_m;
     py::dict out;
     out["imu"] = imu;
     out["pose"] = pose;
     out["range"] = range;
+    out["baro"] = baro;
+    out["mag"] = mag;
+    out["gps"] = gps;
     return out;
   }
 

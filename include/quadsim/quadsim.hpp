@@ -9,6 +9,7 @@
 
 // models: airframe, mixer, motor, force model, the analytical models (Eigen only).
 #include "quadsim/models/airframe.hpp"
+#include "quadsim/models/earth.hpp"
 #include "quadsim/models/euler_lagrange.hpp"
 #include "quadsim/models/force_model.hpp"
 #include "quadsim/models/hover_linear.hpp"
@@ -18,6 +19,7 @@
 #include "quadsim/models/quasi_lpv.hpp"
 #include "quadsim/models/rigid_body.hpp"
 #include "quadsim/models/rk4.hpp"
+#include "quadsim/models/sensor_errors.hpp"
 
 // controllers: the controller interface, PD cascade, T-S fuzzy, references, metrics.
 #include "quadsim/controllers/cascade.hpp"

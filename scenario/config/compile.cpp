@@ -23,7 +23,6 @@ using schema::in_quotes;
 using schema::join;
 using schema::Keys;
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Beyond 2^53 ticks, tick * dt no longer tells consecutive ticks apart.
 constexpr double kMaxTicks = 9007199254740992.0;
 // A steady-state window holds its samples: at most this many logged rows (64 MiB).
@@ -156,6 +155,7 @@ SimConfig sim_config(const ScenarioSpec& s, const std::vector<Pilot>& pilots) {
   c.downwash = s.world.downwash;
   c.wind = wind(s.world.wind);
   c.ground_effect = s.world.ground_effect;
+  c.site = s.world.site;
   c.backend = s.backend;
   c.physics_rate_hz = s.physics_rate_hz;
   c.control_rate_hz = s.control_rate_hz;

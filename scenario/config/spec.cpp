@@ -216,6 +216,7 @@ void describe(Binder& b, WorldSpec& w) {
   b(w.downwash, {"downwash"});
   b(w.wind, {"wind"});
   b(w.ground_effect, {"ground_effect"});
+  b(w.site, {"site", "", kAny, "where W is on Earth, its air and magnetic field (docs/sensors.md)"});
 }
 
 void describe(Binder& b, OutputsSpec& o) {
@@ -366,7 +367,7 @@ void describe(Binder& b, ScenarioSpec& s) {
   } else {
     describe(b, s.vehicles.front());
   }
-  b(s.world, {"world", "", kAny, "gravity, ground, obstacles, downwash, wind, ground effect"});
+  b(s.world, {"world", "", kAny, "gravity, ground, obstacles, downwash, wind, ground effect, site"});
   b(s.limits, {"limits", "", kAny, "a run whose state leaves these stops as diverged"});
   b(s.outputs, {"outputs"});
   b(s.expectations, {"expectations", "", kAny, "what must hold at the end"});

@@ -177,6 +177,7 @@ struct WorldSpec {
   DownwashParams downwash;
   WindSpec wind;
   GroundEffectParams ground_effect;
+  SiteParams site;
 };
 
 struct OutputsSpec {

@@ -15,7 +15,6 @@ namespace quadsim {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 std::string format(double v) {
   std::ostringstream out;

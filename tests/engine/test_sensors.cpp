@@ -74,8 +74,8 @@ TEST(Imu, NoiseStandardDeviationMatchesTheDensity) {
   SimConfig c = test::config_at({0.0, 0.0, 5.0});
   test::vehicle(c).sensors.noise = true;
   test::vehicle(c).sensors.imu.rate_hz = 500.0;
-  test::vehicle(c).sensors.imu.gyro_bias_walk_rad_s2_rthz = 0.0;
-  test::vehicle(c).sensors.imu.accel_bias_walk_m_s3_rthz = 0.0;
+  test::vehicle(c).sensors.imu.gyro.bias_walk = 0.0;
+  test::vehicle(c).sensors.imu.accel.bias_walk = 0.0;
   InputSource input = test::hover_input(c);
   const SimModel model = make_model(c);
   SimData d(model);
@@ -93,8 +93,8 @@ TEST(Imu, NoiseStandardDeviationMatchesTheDensity) {
   ASSERT_EQ(gyro.size(), 3u * 2000u);
   // Discrete std = density * sqrt(sample rate).
   const double rate = test::vehicle(c).sensors.imu.rate_hz;
-  const double gyro_expected = test::vehicle(c).sensors.imu.gyro_noise_density_rad_s_rthz * std::sqrt(rate);
-  const double accel_expected = test::vehicle(c).sensors.imu.accel_noise_density_m_s2_rthz * std::sqrt(rate);
+  const double gyro_expected = test::vehicle(c).sensors.imu.gyro.noise_density * std::sqrt(rate);
+  const double accel_expected = test::vehicle(c).sensors.imu.accel.noise_density * std::sqrt(rate);
   EXPECT_NEAR(sample_std(gyro) / gyro_expected, 1.0, 0.1);
   EXPECT_NEAR(sample_std(accel) / accel_expected, 1.0, 0.1);
   std::printf("gyro std %.4e (expected %.4e), accel std %.4e (expected %.4e)\n", sample_std(gyro), gyro_expected,

@@ -79,6 +79,22 @@ def test_open_loop_commands_and_state():
     assert sim.state()["p_W_m"].tolist() == [1.0, 2.0, 3.0] and sim.t_s == 0.0
 
 
+def test_sensors_read_the_site_exactly_without_noise():
+    # The site's origin at 10 m up: the GPS reports its latitude and longitude, the
+    # barometer the ISA altitude above sea level, the magnetometer the field's intensity.
+    scenario = quadsim.Scenario.from_yaml(
+        "initial: {p_W_m: [0, 0, 10]}\nworld: {site: {latitude_deg: -33.9, longitude_deg: 18.4, altitude_m: 20}}\n",
+        "cape_town.yaml")
+    sim = quadsim.Sim(scenario)
+    sim.run(0.2)
+    s = sim.sensors()
+    assert s["gps"]["fix"] == 3 and s["gps"]["satellites"] == 12
+    assert abs(s["gps"]["latitude_deg"] + 33.9) < 1e-6 and abs(s["gps"]["longitude_deg"] - 18.4) < 1e-6
+    assert abs(s["gps"]["altitude_m"] - 30.0) < 0.01  # falling for the 0.1 s of latency
+    assert abs(s["baro"]["altitude_m"] - (20.0 + sim.state()["p_W_m"][2])) < 1e-6
+    assert abs(np.linalg.norm(s["mag"]["field_B_uT"]) - 48.0) < 1e-9
+
+
 def test_bad_scenarios_raise_scenario_error_with_the_command_lines_message(monkeypatch):
     with open(os.path.join(BAD, "expected.txt")) as f:
         rows = [line.rstrip("\n").split("\t") for line in f if line.strip() and not line.startswith("#")]

@@ -1,6 +1,7 @@
 # The full tick that bench/bench_engine measures as (b): the PD controller at 1 kHz (a
 # call every tick) on noisy sensors at their default rates (truth and IMU 1 kHz, pose
-# 100 Hz, rangefinder 50 Hz), holding 10 m, with a 100 Hz log as the CLI writes it.
+# 100 Hz, rangefinder 50 Hz, barometer 50 Hz, magnetometer 100 Hz, GPS 10 Hz), holding
+# 10 m, with a 100 Hz log as the CLI writes it.
 # It is also a test like every shipped scenario: it must hold its position.
 name: bench_full_tick
 duration_s: 5
