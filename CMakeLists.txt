@@ -72,6 +72,7 @@ endif()
 # The layers, bottom to top; each links only the ones below it.
 add_subdirectory(fields)
 add_subdirectory(models)
+add_subdirectory(estimation)
 add_subdirectory(controllers)
 add_subdirectory(world)
 add_subdirectory(engine)
@@ -104,7 +105,7 @@ if(QUADSIM_FUZZ)
 endif()
 
 # --- Install: headers, libraries, assets and the CMake package ---------------
-foreach(layer fields models controllers world engine render scenario)
+foreach(layer fields models estimation controllers world engine render scenario)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadsim/${layer}
     FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
 endforeach()

@@ -4,7 +4,11 @@
 //   every sensor of assets/scenarios/bench/full_tick.yaml at its default rate, per tick
 //   (sense(), the rangefinder's ray through Bullet included);
 //   the full tick of that scenario (bench_engine's (b0)).
-// The ratio of the last two is the sensors' share of a tick.
+//   the EKF's steps (estimation/ekf.hpp): an IMU integration, a covariance step, a GPS,
+//   barometer and magnetometer update;
+//   the figure-eight on the EKF (assets/scenarios/stack/figure_eight_ekf.yaml): sense()
+//   with the filter, per tick, and its full tick.
+// The ratio of sense() to the full tick is the sensors' (and the filter's) share of it.
 
 #include <benchmark/benchmark.h>
 
@@ -86,6 +90,65 @@ void BM_FullTick(benchmark::State& state) {
   if (data.status.reason != StopReason::none) state.SkipWithError(data.status.detail.c_str());
 }
 
+// The filter after 1 s of the figure-eight, so that its covariance is a flying one's.
+EkfState flying_filter() {
+  const Scenario scenario = load_scenario(asset_path("scenarios/stack/figure_eight_ekf.yaml"));
+  SimData data(*scenario.model);
+  std::vector<InputSource> inputs = make_inputs(scenario);
+  while (data.t_s < 1.0) step(*scenario.model, data, inputs);
+  return data.estimate[0].ekf;
+}
+
+enum class EkfStep { integrate, covariance, gps, baro, mag };
+
+void BM_Ekf(benchmark::State& state, EkfStep which) {
+  const EkfState start = flying_filter();
+  EkfNoise noise;
+  noise.gyro_noise_density_rad_s_rthz = 1.87e-4;
+  noise.accel_noise_density_m_s2_rthz = 1.86e-3;
+  noise.gps_horizontal_noise_m = noise.gps_vertical_noise_m = 0.5;
+  noise.gps_velocity_noise_m_s = 0.05;
+  noise.baro_noise_m = 0.1;
+  noise.mag_noise_uT = 0.3;
+  const EstimatorConfig config;
+  const Eigen::Vector3d g_W(0.0, 0.0, -9.81), B_W(2.0, 21.0, -43.0);
+  EkfState s = start;
+  for (auto _ : state) {
+    switch (which) {
+      case EkfStep::integrate: ekf_integrate_imu(s, {0.01, -0.02, 0.1}, {0.1, 0.2, 9.8}, g_W, 1e-3); break;
+      case EkfStep::covariance: ekf_propagate_covariance(s, noise, 1e-2); break;
+      case EkfStep::gps: ekf_update_gps(s, noise, config, s.p_W, s.v_W, s.p_W, s.v_W); break;
+      case EkfStep::baro: ekf_update_baro(s, noise, config, s.p_W.z()); break;
+      case EkfStep::mag: ekf_update_mag(s, noise, config, s.q_WB.conjugate() * B_W, B_W); break;
+    }
+    benchmark::DoNotOptimize(s.P);
+    if (which != EkfStep::integrate && which != EkfStep::covariance) s = start;  // keep P a flying one's
+  }
+}
+
+void BM_SenseOn(benchmark::State& state, const char* file) {
+  const Scenario scenario = load_scenario(asset_path(file));
+  SimData data(*scenario.model);
+  std::vector<InputSource> inputs = make_inputs(scenario);
+  while (data.t_s < 1.0) step(*scenario.model, data, inputs);
+  for (auto _ : state) {
+    sense(*scenario.model, data);
+    ++data.tick;
+    data.t_s = static_cast<double>(data.tick) * scenario.model->dt_s;
+  }
+  benchmark::DoNotOptimize(data.estimate);
+}
+
+void BM_FullTickOf(benchmark::State& state, const char* file) {
+  const Scenario scenario = load_scenario(asset_path(file));
+  SimData data(*scenario.model);
+  std::vector<InputSource> inputs = make_inputs(scenario);
+  for (auto _ : state) {
+    step(*scenario.model, data, inputs);
+    if (data.t_s >= scenario.duration_s) reset(*scenario.model, data);
+  }
+}
+
 BENCHMARK_CAPTURE(BM_Sensor, imu_adis16448, Only::imu, ImuPart::adis16448)->Name("imu_adis16448");
 BENCHMARK_CAPTURE(BM_Sensor, imu_icm42688p, Only::imu, ImuPart::icm42688p)->Name("imu_icm42688p");
 BENCHMARK_CAPTURE(BM_Sensor, barometer, Only::barometer, ImuPart::adis16448)->Name("barometer");
@@ -93,6 +156,15 @@ BENCHMARK_CAPTURE(BM_Sensor, magnetometer, Only::magnetometer, ImuPart::adis1644
 BENCHMARK_CAPTURE(BM_Sensor, gps, Only::gps, ImuPart::adis16448)->Name("gps_fix");
 BENCHMARK(BM_Sense)->Name("sense_default_rates");
 BENCHMARK(BM_FullTick)->Name("full_tick")->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_Ekf, integrate, EkfStep::integrate)->Name("ekf_imu_integration");
+BENCHMARK_CAPTURE(BM_Ekf, covariance, EkfStep::covariance)->Name("ekf_covariance_step");
+BENCHMARK_CAPTURE(BM_Ekf, gps, EkfStep::gps)->Name("ekf_gps_update");
+BENCHMARK_CAPTURE(BM_Ekf, baro, EkfStep::baro)->Name("ekf_baro_update");
+BENCHMARK_CAPTURE(BM_Ekf, mag, EkfStep::mag)->Name("ekf_mag_update");
+BENCHMARK_CAPTURE(BM_SenseOn, figure_eight, "scenarios/stack/figure_eight_ekf.yaml")->Name("sense_figure_eight_ekf");
+BENCHMARK_CAPTURE(BM_FullTickOf, figure_eight, "scenarios/stack/figure_eight_ekf.yaml")
+    ->Name("full_tick_figure_eight_ekf")
+    ->MinTime(1.0);
 
 }  // namespace
 
@@ -100,14 +172,21 @@ int main(int argc, char** argv) {
   bench::SummaryReporter reporter;
   if (!bench::run_benchmarks(argc, argv, reporter)) return 2;
   const double tick = reporter.ns("full_tick");
+  const double ekf_tick = reporter.ns("full_tick_figure_eight_ekf"), ekf_sense = reporter.ns("sense_figure_eight_ekf");
   std::printf("\nCPU time per sample (one sensor at 1 kHz), and per tick:\n");
   for (const char* name : {"imu_adis16448", "imu_icm42688p", "barometer", "magnetometer", "gps_fix",
-                           "sense_default_rates", "full_tick"}) {
+                           "sense_default_rates", "full_tick", "ekf_imu_integration", "ekf_covariance_step",
+                           "ekf_gps_update", "ekf_baro_update", "ekf_mag_update", "sense_figure_eight_ekf",
+                           "full_tick_figure_eight_ekf"}) {
     const double ns = reporter.ns(name);
     if (ns <= 0.0) continue;
     std::printf("%-22s %8.1f ns", name, ns);
     if (tick > 0.0) std::printf("   %5.1f %% of the full tick", 100.0 * ns / tick);
     std::printf("\n");
+  }
+  if (ekf_tick > 0.0 && ekf_sense > 0.0) {
+    std::printf("figure-eight on the EKF: sense() with the filter is %.1f %% of its own full tick\n",
+                100.0 * ekf_sense / ekf_tick);
   }
   benchmark::Shutdown();
   return 0;

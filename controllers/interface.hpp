@@ -24,7 +24,8 @@ struct FlightMeasurement {
 struct Reference {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // position set point [m]
   // The set point's own velocity and acceleration, for a controller that feeds them
-  // forward (cascaded_pid); zero but for a smooth trajectory (min_snap) [m/s], [m/s^2], W.
+  // forward (cascaded_pid): a smooth trajectory's (min_snap), an axis signal's (a sine's,
+  // a ramp's slope); zero for steps and waypoints [m/s], [m/s^2], W.
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
   double psi_rad = 0.0;                           // yaw set point [rad]

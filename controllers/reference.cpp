@@ -26,6 +26,28 @@ struct SignalVisitor {
   }
 };
 
+// The first and second time derivatives, for feed-forward: a step's jump and a ramp's
+// corners are impulses no controller can follow, so they count as zero.
+struct RateVisitor {
+  double t;
+  int order;  // 1 or 2
+  double operator()(double) const { return 0.0; }
+  double operator()(const StepSignal&) const { return 0.0; }
+  double operator()(const SineSignal& s) const {
+    const double w = s.frequency_rad_s, arg = w * t + s.phase_rad;
+    return order == 1 ? s.amplitude * w * std::cos(arg) : -s.amplitude * w * w * std::sin(arg);
+  }
+  double operator()(const RampSignal& s) const {
+    const bool moving = t > s.t_start_s && t < s.t_end_s;
+    return order == 1 && moving ? (s.final - s.initial) / (s.t_end_s - s.t_start_s) : 0.0;
+  }
+};
+
+Eigen::Vector3d rates(const AxisReference& a, double t, int order) {
+  return {std::visit(RateVisitor{t, order}, a.x), std::visit(RateVisitor{t, order}, a.y),
+          std::visit(RateVisitor{t, order}, a.z)};
+}
+
 Reference position_reference(const Eigen::Vector3d& p_W, double psi) {
   Reference r;
   r.p_W = p_W;
@@ -54,6 +76,8 @@ struct ReferenceVisitor {
 
   Reference operator()(const AxisReference& a) const {
     Reference r = position_reference({evaluate(a.x, t), evaluate(a.y, t), evaluate(a.z, t)}, evaluate(a.psi, t));
+    r.v_W = rates(a, t, 1);
+    r.a_W = rates(a, t, 2);
     r.attitude_direct = a.attitude_direct;
     r.eta_d = {evaluate(a.phi, t), evaluate(a.theta, t), r.psi_rad};
     return r;

@@ -154,15 +154,6 @@ void sample_range(const RangefinderConfig& c, bool noise, const SensorInput& in,
 
 namespace {
 
-// The streams of the seed: 3 v, 3 v + 1 and 3 v + 2 for the first three sensors (vehicle
-// 0 keeps the streams it had alone), and 2^32 + 4 v + k for those added later, so that no
-// sensor's noise moved when another was added.
-std::uint64_t stream(std::uint64_t seed, int vehicle, int k) {
-  const auto v = static_cast<std::uint64_t>(vehicle);
-  return k < 3 ? splitmix64(seed, 3 * v + static_cast<std::uint64_t>(k))
-               : splitmix64(seed, (std::uint64_t{1} << 32) + 4 * v + static_cast<std::uint64_t>(k - 3));
-}
-
 // The triad's scale, misalignment and bias at turn-on, drawn in that order.
 TriadState turn_on(const ImuTriadParams& p, NormalRng& rng) {
   TriadState t;
@@ -176,15 +167,24 @@ TriadState turn_on(const ImuTriadParams& p, NormalRng& rng) {
 
 }  // namespace
 
+// The streams of the seed: 3 v, 3 v + 1 and 3 v + 2 for the first three sensors (vehicle
+// 0 keeps the streams it had alone), and 2^32 + 8 v + k for those added later, so that no
+// sensor's noise moved when another was added.
+std::uint64_t sensor_stream_seed(std::uint64_t seed, int vehicle, SensorStream stream) {
+  const auto v = static_cast<std::uint64_t>(vehicle);
+  const auto k = static_cast<std::uint64_t>(stream);
+  return k < 3 ? splitmix64(seed, 3 * v + k) : splitmix64(seed, (std::uint64_t{1} << 32) + 8 * v + (k - 3));
+}
+
 SensorState::SensorState(const SensorsConfig& config, std::uint64_t seed, int vehicle)
-    : imu_rng(stream(seed, vehicle, 0)),
-      pose_rng(stream(seed, vehicle, 1)),
-      range_rng(stream(seed, vehicle, 2)),
-      baro_rng(stream(seed, vehicle, 3)),
-      mag_rng(stream(seed, vehicle, 4)),
-      gps_rng(stream(seed, vehicle, 5)) {
+    : imu_rng(sensor_stream_seed(seed, vehicle, SensorStream::imu)),
+      pose_rng(sensor_stream_seed(seed, vehicle, SensorStream::pose)),
+      range_rng(sensor_stream_seed(seed, vehicle, SensorStream::range)),
+      baro_rng(sensor_stream_seed(seed, vehicle, SensorStream::baro)),
+      mag_rng(sensor_stream_seed(seed, vehicle, SensorStream::mag)),
+      gps_rng(sensor_stream_seed(seed, vehicle, SensorStream::gps)) {
   if (!config.noise) return;
-  NormalRng turn_on_rng(stream(seed, vehicle, 6));
+  NormalRng turn_on_rng(sensor_stream_seed(seed, vehicle, SensorStream::imu_turn_on));
   gyro = turn_on(config.imu.gyro, turn_on_rng);
   accel = turn_on(config.imu.accel, turn_on_rng);
 }
@@ -350,6 +350,7 @@ void describe(Binder& b, SensorsConfig& c) {
   b(c.barometer, {"barometer", "", kAny, "default: an MS5611"});
   b(c.magnetometer, {"magnetometer"});
   b(c.gps, {"gps", "", kAny, "default: a u-blox NEO-M8 class receiver"});
+  b(c.estimator, {"estimator", "", kAny, "the EKF behind `measurement: estimate` (docs/estimation.md)"});
 }
 
 }  // namespace quadsim

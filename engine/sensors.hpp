@@ -15,6 +15,7 @@
 
 #include "quadsim/controllers/interface.hpp"
 #include "quadsim/engine/random.hpp"
+#include "quadsim/estimation/ekf.hpp"
 #include "quadsim/fields/fields.hpp"
 #include "quadsim/models/earth.hpp"
 #include "quadsim/models/rigid_body.hpp"
@@ -121,6 +122,7 @@ struct RangefinderConfig {
 
 struct SensorsConfig {
   bool noise = false;  // false: every sensor reads exact values and draws no random numbers
+  EstimatorConfig estimator;  // the EKF behind MeasurementSource::estimate
   TruthSensorConfig truth;
   ImuConfig imu;
   PoseSensorConfig pose;
@@ -196,6 +198,10 @@ struct SensorReadings {
   GpsReading gps;
 };
 
+// The random streams of a vehicle's sensors, each its own (docs/sensors.md).
+enum class SensorStream { imu, pose, range, baro, mag, gps, imu_turn_on, estimator_alignment };
+std::uint64_t sensor_stream_seed(std::uint64_t seed, int vehicle, SensorStream stream);
+
 // A triad's errors drawn at turn-on, and what its filter holds.
 struct TriadState {
   TriadTransfer transfer;                                 // M, range, resolution
@@ -255,13 +261,14 @@ void sample_sensors(const SensorsConfig& config, const SensorPeriods& periods, c
 
 // Which readings the controller sees.
 enum class MeasurementSource {
-  truth,    // the truth sensor
-  sensors,  // pose sensor for p, v and attitude; gyro for body rates
+  truth,     // the truth sensor
+  sensors,   // pose sensor for p, v and attitude; gyro for body rates
+  estimate,  // the EKF on IMU, GPS, barometer and magnetometer (engine/estimator.hpp)
 };
 
 template <>
 struct EnumNames<MeasurementSource> {
-  static constexpr std::array<std::string_view, 2> names{"truth", "sensors"};
+  static constexpr std::array<std::string_view, 3> names{"truth", "sensors", "estimate"};
 };
 
 // The fields, their units and ranges (fields/fields.hpp); every rate must also divide the

@@ -162,6 +162,16 @@ void validate_dropouts(const GpsConfig& gps, const FieldPath& at) {
   }
 }
 
+// The EKF's covariance step: a whole number of IMU samples.
+int filter_period_ticks(const SimConfig& c, const SensorsConfig& s, int imu_period_ticks, const FieldPath& at) {
+  const int ticks = period_ticks(c.physics_rate_hz, s.estimator.filter_rate_hz, at / "filter_rate_hz");
+  if (ticks % imu_period_ticks != 0) {
+    throw ConfigError(at / "filter_rate_hz", "must divide the IMU rate " + number(s.imu.rate_hz) + " Hz (got " +
+                                                 number(s.estimator.filter_rate_hz) + " Hz)");
+  }
+  return ticks;
+}
+
 SensorPeriods sensor_periods(const SimConfig& c, const SensorsConfig& s, double dt_s, const FieldPath& vehicle) {
   const double f = c.physics_rate_hz;
   const FieldPath at = vehicle / "sensors";
@@ -214,6 +224,11 @@ VehicleConstants vehicle_constants(const SimConfig& c, std::size_t v, double dt_
   k.mesh = load_scaled(vc.vehicle.mesh_file, vc.vehicle.mesh_scale);
   k.radius_m = bounding_radius_m(*k.mesh);
   k.sensor_periods = sensor_periods(c, vc.sensors, dt_s, (FieldPath() / "vehicles")[v]);
+  if (vc.measurement == MeasurementSource::estimate) {  // its keys are checked only when it runs
+    k.estimator = estimator_constants(vc.sensors, c.site, dt_s, k.sensor_periods.imu,
+                                      filter_period_ticks(c, vc.sensors, k.sensor_periods.imu,
+                                                          (FieldPath() / "vehicles")[v] / "sensors" / "estimator"));
+  }
   k.mixer = mixer_tables(vc.airframe);
   k.motor_decay = motor_decay(vc.airframe.motor, dt_s);
   return k;
@@ -431,9 +446,12 @@ void restart(const SimModel& m, SimData& d, const std::vector<InitialCondition>&
   d.status = {};
   d.state.clear();
   d.sensor_state.clear();
+  d.estimate.clear();
   for (std::size_t v = 0; v < initial.size(); ++v) {
+    const SensorsConfig& sensors = m.config.vehicles[v].sensors;
     d.state.push_back(initial[v].state);
-    d.sensor_state.emplace_back(m.config.vehicles[v].sensors, seed, static_cast<int>(v));
+    d.sensor_state.emplace_back(sensors, seed, static_cast<int>(v));
+    d.estimate.push_back(start_estimate(m.vehicles[v].estimator, sensors, initial[v].state, seed, static_cast<int>(v)));
   }
   const std::size_t n = initial.size();
   d.a_W_m_s2.assign(n, Eigen::Vector3d::Zero());
@@ -536,6 +554,22 @@ void set_state(const SimModel&, SimData& d, int vehicle, const RigidBodyState& s
   std::erase_if(d.contacts, [&](const ContactEvent& e) { return e.vehicle == vehicle || e.other_vehicle == vehicle; });
 }
 
+namespace {
+
+// Feeds vehicle v's filter this tick's readings; a filter that diverged stops the run.
+void estimate(const SimModel& m, SimData& d, int v) {
+  const auto i = static_cast<std::size_t>(v);
+  VehicleEstimate& e = d.estimate[i];
+  run_estimator(m.vehicles[i].estimator, m.config.vehicles[i].sensors.estimator, d.sensors[i], d.tick, d.t_s,
+                m.config.world.g_W_m_s2, m.config.site, e);
+  if (!e.ekf.diverged || d.status.reason != StopReason::none) return;
+  const double p_std_m = std::sqrt(e.ekf.P.diagonal().segment<3>(EkfIndex::p).maxCoeff());
+  d.status = {StopReason::diverged, d.t_s,
+              about(m, v) + "the estimator diverged (position std " + number(p_std_m) + " m)"};
+}
+
+}  // namespace
+
 void sense(const SimModel& m, SimData& d) {
   const SimConfig& c = m.config;
   for (int v = 0; v < m.vehicle_count(); ++v) {
@@ -543,11 +577,15 @@ void sense(const SimModel& m, SimData& d) {
     const SensorInput now{d.tick, d.t_s, &d.state[i], d.a_W_m_s2[i], c.world.g_W_m_s2, &c.site};
     sample_sensors(c.vehicles[i].sensors, m.vehicles[i].sensor_periods, now, VehicleRays(*d.physics, v),
                    d.sensor_state[i], d.sensors[i]);
+    if (c.vehicles[i].measurement == MeasurementSource::estimate) estimate(m, d, v);
   }
 }
 
 FlightMeasurement measurement(const SimModel& m, const SimData& d, int vehicle) {
   const auto i = static_cast<std::size_t>(vehicle);
+  if (m.config.vehicles[i].measurement == MeasurementSource::estimate) {
+    return estimate_measurement(d.estimate[i], d.sensors[i], d.t_s);
+  }
   return assemble_measurement(m.config.vehicles[i].measurement, d.sensors[i], d.t_s);
 }
 

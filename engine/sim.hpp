@@ -26,6 +26,7 @@
 
 #include "quadsim/controllers/interface.hpp"
 #include "quadsim/engine/contact.hpp"
+#include "quadsim/engine/estimator.hpp"
 #include "quadsim/engine/observer.hpp"
 #include "quadsim/engine/random.hpp"
 #include "quadsim/engine/sensors.hpp"
@@ -96,6 +97,7 @@ struct VehicleConstants {
   std::shared_ptr<const MeshAsset> mesh;  // scaled by VehicleDesc::mesh_scale; the body frame
   double radius_m = 0.0;                  // bounding sphere of the mesh about the centre of mass [m]
   SensorPeriods sensor_periods;           // sample periods [ticks], IMU noise factors
+  EstimatorConstants estimator;           // the EKF's noise model (used with measurement: estimate)
   MixerTables mixer;                      // the airframe's, for the mixer every tick
   double motor_decay = 0.0;               // the motors' lag over one step, exp(-dt / tau) [-]
 };
@@ -178,6 +180,7 @@ struct SimData {
   std::vector<TurbulenceState> turbulence;  // with SimConfig::wind.turbulence
   std::vector<SensorReadings> sensors;
   std::vector<SensorState> sensor_state;
+  std::vector<VehicleEstimate> estimate;  // run for a vehicle whose measurement is `estimate`
 
   // Per vehicle: the commands, written by the caller between sense() and act().
   std::vector<CommandKind> command;

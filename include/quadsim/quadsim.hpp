@@ -21,6 +21,9 @@
 #include "quadsim/models/rk4.hpp"
 #include "quadsim/models/sensor_errors.hpp"
 
+// estimation: the error-state EKF (Eigen only).
+#include "quadsim/estimation/ekf.hpp"
+
 // controllers: the controller interface, PD cascade, T-S fuzzy, references, metrics.
 #include "quadsim/controllers/cascade.hpp"
 #include "quadsim/controllers/cascaded_pid.hpp"
@@ -42,6 +45,7 @@
 // engine: the tick (SimModel, SimData), sensors, contacts, observers, inputs, comparison.
 #include "quadsim/engine/compare.hpp"
 #include "quadsim/engine/contact.hpp"
+#include "quadsim/engine/estimator.hpp"
 #include "quadsim/engine/input.hpp"
 #include "quadsim/engine/observer.hpp"
 #include "quadsim/engine/random.hpp"

@@ -172,7 +172,7 @@ void describe(Binder& b, InitialSpec& i) {
 
 void describe(Binder& b, SensorsSpec& s) {
   describe(b, s.config);
-  b(s.measurement, {"measurement", "-", kAny, "what the controller sees: truth, or the pose sensor and the gyro"});
+  b(s.measurement, {"measurement", "-", kAny, "what the controller sees: truth, the pose sensor and the gyro, or the EKF's estimate"});
 }
 
 void describe(Binder& b, VehicleSpec& v) {

@@ -29,10 +29,11 @@ import sys
 GROUPS = {
     "fields": [],
     "models": ["fields"],
+    "estimation": ["models"],
     "controller_interface": ["models"],
     "controllers": ["controller_interface"],
     "world": ["fields"],
-    "engine": ["models", "world", "controller_interface"],
+    "engine": ["models", "estimation", "world", "controller_interface"],
     "render": ["models", "world"],
     "scenario/config": ["controllers", "engine"],
     "scenario/run": ["scenario/config"],
@@ -72,7 +73,7 @@ SYSTEM = re.compile(r"/usr/(include/c\+\+/|lib/gcc/|include/x86_64-linux-gnu/(bi
                     r"include/(linux|asm-generic)/|include/[a-z0-9_-]+\.h$)")
 NOT_SYSTEM = {"/usr/include/png.h", "/usr/include/pngconf.h", "/usr/include/zlib.h", "/usr/include/mpi.h"}
 
-CHECKED = ("fields", "models", "controllers", "world", "engine", "render", "scenario", "apps",
+CHECKED = ("fields", "models", "estimation", "controllers", "world", "engine", "render", "scenario", "apps",
            "python", "bench", "include")
 
 

@@ -36,6 +36,25 @@ TEST(References, AxisReferenceCombinesSignals) {
   EXPECT_FALSE(r.attitude_direct);
 }
 
+TEST(References, AxisSignalsFeedTheirDerivativesForward) {
+  // The sine's derivatives against central differences of its values (h^2 accurate), the
+  // ramp's slope between its corners, nothing for a step.
+  AxisReference a;
+  a.x = SineSignal{2.0, 3.0, 0.5, 1.0};
+  a.y = RampSignal{1.0, 3.0, -1.0, 3.0};
+  a.z = StepSignal{1.0, 0.0, 5.0};
+  const double t = 2.0, h = 1e-4;
+  const Reference r = reference_at(a, t);
+  const double x0 = reference_at(a, t - h).p_W.x(), x1 = reference_at(a, t + h).p_W.x();
+  EXPECT_NEAR(r.v_W.x(), (x1 - x0) / (2.0 * h), 1e-7);
+  EXPECT_NEAR(r.a_W.x(), (x1 - 2.0 * r.p_W.x() + x0) / (h * h), 1e-5);
+  EXPECT_DOUBLE_EQ(r.v_W.x(), 2.0 * 3.0 * std::cos(3.0 * t + 0.5));
+  EXPECT_EQ(r.v_W.y(), 2.0);  // 4 over 2 s
+  EXPECT_EQ(r.a_W.y(), 0.0);
+  EXPECT_EQ(reference_at(a, 3.5).v_W.y(), 0.0);
+  EXPECT_EQ(r.v_W.z(), 0.0);
+}
+
 TEST(References, WaypointsDwellThenTravel) {
   WaypointReference w;
   w.waypoints = {{{0, 0, 1}, 0.0, 2.0}, {{3, 4, 1}, 1.0, 1.0}, {{3, 4, 5}, 0.0, 0.0}};

@@ -1,0 +1,178 @@
+// The EKF flown on the figure-eight (assets/scenarios/stack/figure_eight_ekf.yaml) against
+// its own claims, over 100 seeds (docs/estimation.md): the estimation error squared,
+// normalised by the filter's covariance (NEES, 9 dof: position, velocity, attitude), and
+// each sensor's normalised innovation squared (NIS) lie in their 95 % chi-square bands
+// (Bar-Shalom, Li and Kirubarajan, Estimation with Applications to Tracking and
+// Navigation, 2001, 5.4); the gyro bias converges to the simulated one; a GPS dropout
+// grows the position covariance and the fixes' return shrinks it.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "quadsim/scenario/config/scenario.hpp"
+#include "quadsim/world/assets.hpp"
+
+namespace quadsim {
+namespace {
+
+// The chi-square distribution's p-quantile for k dof (Wilson and Hilferty 1931: within
+// 0.1 % for k >= 100, which every band here has).
+double chi_square_quantile(double k, double z_p) {
+  const double c = 2.0 / (9.0 * k);
+  return k * std::pow(1.0 - c + z_p * std::sqrt(c), 3);
+}
+constexpr double kZ975 = 1.959963984540054;
+
+struct Band {
+  double lo, hi;
+  bool contains(double x) const { return x >= lo && x <= hi; }
+};
+// Where the mean of n independent chi-square(dof) values lies with 95 % probability.
+Band mean_band(double dof, double n) {
+  return {chi_square_quantile(dof * n, -kZ975) / n, chi_square_quantile(dof * n, kZ975) / n};
+}
+
+constexpr int kRuns = 100;
+constexpr int kNeesEveryTicks = 500;  // 0.5 s
+
+struct Consistency {
+  std::vector<double> nees_sum;  // per sampled instant, over the runs
+  std::array<double, kEkfSensors> nis_sum{};
+  std::array<double, kEkfSensors> nis_count{};
+  std::array<std::int64_t, kEkfSensors> rejected{};
+};
+
+Eigen::Matrix<double, 9, 9> pva_covariance(const EkfState& f) { return f.P.topLeftCorner<9, 9>(); }
+
+Consistency fly_runs(const Scenario& s) {
+  Consistency c;
+  SimData d(*s.model);
+  for (int run = 0; run < kRuns; ++run) {
+    const auto seed = static_cast<std::uint64_t>(1000 + run);
+    reset(*s.model, d, {.seed = seed});
+    std::vector<InputSource> inputs = make_inputs(s, seed);
+    std::array<std::int64_t, kEkfSensors> seen{};
+    std::size_t sample = 0;
+    while (d.t_s < s.duration_s - 1e-9) {
+      step(*s.model, d, inputs);
+      EXPECT_EQ(d.status.reason, StopReason::none) << d.status.detail;
+      if (d.status.reason != StopReason::none) return c;
+      const EkfState& f = d.estimate[0].ekf;
+      for (std::size_t k = 0; k < kEkfSensors; ++k) {
+        const std::int64_t n = f.accepted[k] + f.rejected[k];
+        if (n == seen[k]) continue;
+        seen[k] = n;
+        c.nis_sum[k] += f.last_nis[k];
+        c.nis_count[k] += 1.0;
+      }
+      if (d.tick % kNeesEveryTicks != 0) continue;
+      const Eigen::Matrix<double, 9, 1> e = ekf_error(f, d.state[0]);
+      const double nees = e.dot(pva_covariance(f).ldlt().solve(e));
+      if (c.nees_sum.size() <= sample) c.nees_sum.push_back(0.0);
+      c.nees_sum[sample++] += nees;
+    }
+    for (std::size_t k = 0; k < kEkfSensors; ++k) c.rejected[k] += d.estimate[0].ekf.rejected[k];
+  }
+  return c;
+}
+
+TEST(Estimator, NeesAndNisLieInTheirChiSquareBandsOverAHundredFigureEights) {
+  const Scenario s = load_scenario(asset_path("scenarios/stack/figure_eight_ekf.yaml"));
+  const Consistency c = fly_runs(s);
+  // NEES: at each sampled instant the mean over the runs of a chi-square(9) value.
+  const Band nees_band = mean_band(9.0, kRuns);
+  int inside = 0;
+  double mean_nees = 0.0;
+  for (const double sum : c.nees_sum) {
+    inside += nees_band.contains(sum / kRuns) ? 1 : 0;
+    mean_nees += sum / kRuns / static_cast<double>(c.nees_sum.size());
+  }
+  const double share = static_cast<double>(inside) / static_cast<double>(c.nees_sum.size());
+  std::printf("NEES: band [%.3f, %.3f] for 9 dof, %d of %zu instants inside (%.1f %%), mean %.3f\n", nees_band.lo,
+              nees_band.hi, inside, c.nees_sum.size(), 100.0 * share, mean_nees);
+  EXPECT_GE(share, 0.9);
+  // NIS: a consistent filter's innovations are white, so every one is an independent
+  // chi-square(dof) value and their mean over all the runs has the band of that many.
+  const std::array<double, kEkfSensors> dof{3.0, 3.0, 1.0, 3.0};
+  const std::array<const char*, kEkfSensors> name{"gps position", "gps velocity", "baro", "mag"};
+  for (std::size_t k = 0; k < kEkfSensors; ++k) {
+    const double mean = c.nis_sum[k] / c.nis_count[k];
+    const Band band = mean_band(dof[k], c.nis_count[k]);
+    std::printf("NIS %-12s: mean %.4f over %.0f innovations, band [%.4f, %.4f] for %g dof, %lld rejected\n", name[k],
+                mean, c.nis_count[k], band.lo, band.hi, dof[k], static_cast<long long>(c.rejected[k]));
+    EXPECT_TRUE(band.contains(mean)) << name[k];
+  }
+}
+
+// A hover on the ICM-42688-P, whose gyro turns on with a bias (0.17 deg/s std per axis),
+// with a GPS dropout from 20 s to 30 s.
+const char* kHover =
+    "duration_s: 40\nseed: 5\ninitial: {p_W_m: [0, 0, 2]}\ncontroller: {type: cascaded_pid}\n"
+    "sensors:\n  noise: true\n  measurement: estimate\n  imu: {part: icm42688p}\n"
+    "  gps: {dropouts: [{start_s: 20, end_s: 30}]}\n";
+
+struct HoverTrace {
+  std::vector<double> t_s, position_std_m, gyro_bias_error_rad_s;
+  Eigen::Vector3d true_bias = Eigen::Vector3d::Zero();
+};
+
+HoverTrace fly_hover(const Scenario& s) {
+  HoverTrace h;
+  SimData d(*s.model);
+  std::vector<InputSource> inputs = make_inputs(s);
+  // The gyro's bias as simulated: turn-on plus the walk so far.
+  const auto true_bias = [&d] { return Eigen::Vector3d(d.sensor_state[0].gyro.turn_on_bias + d.sensor_state[0].gyro.bias); };
+  while (d.t_s < s.duration_s - 1e-9) {
+    step(*s.model, d, inputs);
+    if (d.tick % 100 != 0) continue;
+    const EkfState& f = d.estimate[0].ekf;
+    h.t_s.push_back(d.t_s);
+    h.position_std_m.push_back(std::sqrt(f.P(EkfIndex::p, EkfIndex::p)));
+    h.gyro_bias_error_rad_s.push_back((f.gyro_bias_B_rad_s - true_bias()).norm());
+  }
+  h.true_bias = true_bias();
+  return h;
+}
+
+double at(const HoverTrace& h, const std::vector<double>& series, double t_s) {
+  for (std::size_t i = 0; i < h.t_s.size(); ++i) {
+    if (h.t_s[i] >= t_s - 1e-9) return series[i];
+  }
+  return series.back();
+}
+
+TEST(Estimator, TheGyroBiasConvergesToTheSimulatedOne) {
+  const HoverTrace h = fly_hover(parse_scenario(kHover, "hover.yaml"));
+  const double start = at(h, h.gyro_bias_error_rad_s, 0.1), settled = at(h, h.gyro_bias_error_rad_s, 19.0);
+  std::printf("gyro bias |%.3e| rad/s: error %.3e at 0.1 s, %.3e at 19 s\n", h.true_bias.norm(), start, settled);
+  EXPECT_GT(h.true_bias.norm(), 1e-3);  // the part's turn-on bias is there to find
+  EXPECT_LT(settled, 0.1 * h.true_bias.norm());
+}
+
+TEST(Estimator, AGpsDropoutGrowsThePositionCovarianceAndTheFixesShrinkIt) {
+  const HoverTrace h = fly_hover(parse_scenario(kHover, "hover.yaml"));
+  const double before = at(h, h.position_std_m, 19.9), end_of_dropout = at(h, h.position_std_m, 30.0),
+               after = at(h, h.position_std_m, 39.9);
+  std::printf("position std: %.3f m before the dropout, %.3f m at its end, %.3f m 10 s after\n", before, end_of_dropout,
+              after);
+  EXPECT_GT(end_of_dropout, 1.4 * before);
+  EXPECT_LT(after, 1.1 * before);
+}
+
+TEST(Estimator, AFilterPastItsDivergenceBoundStopsTheRunAsDiverged) {
+  const std::string yaml = std::string(kHover) + "  estimator: {divergence_position_std_m: 0.4}\n";
+  const Scenario s = parse_scenario(yaml, "hover.yaml");
+  SimData d(*s.model);
+  std::vector<InputSource> inputs = make_inputs(s);
+  while (d.status.reason == StopReason::none && d.t_s < s.duration_s) step(*s.model, d, inputs);
+  EXPECT_EQ(d.status.reason, StopReason::diverged);
+  EXPECT_GT(d.status.t_s, 20.0);  // in the dropout
+  EXPECT_LT(d.status.t_s, 30.0);
+  EXPECT_EQ(d.status.detail.rfind("the estimator diverged (position std 0.4", 0), 0u) << d.status.detail;
+}
+
+}  // namespace
+}  // namespace quadsim
