@@ -158,7 +158,7 @@ void print_report(const RunReport& r, const std::optional<fs::path>& out_dir, co
   if (!out_dir) return;
   std::cout << "outputs in " << out_dir->string() << ":";
   for (const VehicleReport& v : r.vehicles) {
-    std::cout << ' ' << v.telemetry_file << ','
+    std::cout << ' ' << v.telemetry_file << ',' << (v.estimate_file.empty() ? "" : " " + v.estimate_file + ",")
               << (args.no_plots ? "" : " tracking" + v.file_suffix + ".png, rotors" + v.file_suffix + ".png,");
   }
   std::cout << " summary.json" << (args.video ? ", flight.mp4" : "") << "\n";

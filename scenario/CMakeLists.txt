@@ -18,7 +18,7 @@ quadsim_add_library(config
 target_link_libraries(quadsim_config PUBLIC quadsim_engine quadsim_controllers PRIVATE yaml-cpp)
 
 quadsim_add_library(run
-  run/monitors.cpp run/telemetry.cpp run/json_output.cpp run/summary.cpp run/run.cpp run/session.cpp run/input_export.cpp
+  run/monitors.cpp run/telemetry.cpp run/estimate_log.cpp run/json_output.cpp run/summary.cpp run/run.cpp run/session.cpp run/input_export.cpp
   run/comparison.cpp run/trajectory.cpp)
 target_link_libraries(quadsim_run PUBLIC quadsim_config nlohmann_json::nlohmann_json)
 

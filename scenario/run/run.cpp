@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "quadsim/engine/input.hpp"
+#include "quadsim/scenario/run/estimate_log.hpp"
 #include "quadsim/scenario/run/telemetry.hpp"
 
 namespace quadsim {
@@ -33,6 +34,22 @@ std::vector<std::unique_ptr<TelemetryWriter>> open_telemetry(const SimModel& m, 
   return writers;
 }
 
+bool logs_estimate(const SimModel& m, int v) {
+  return m.config.vehicles[static_cast<std::size_t>(v)].measurement == MeasurementSource::estimate;
+}
+
+// One estimate file per vehicle flying on the estimator (estimate_file_name).
+std::vector<std::unique_ptr<EstimateWriter>> open_estimates(const Scenario& s, const std::optional<fs::path>& out_dir) {
+  std::vector<std::unique_ptr<EstimateWriter>> writers;
+  if (!out_dir) return writers;
+  const SimModel& m = *s.model;
+  for (int v = 0; v < m.vehicle_count(); ++v) {
+    if (!logs_estimate(m, v)) continue;
+    writers.push_back(std::make_unique<EstimateWriter>(*out_dir / estimate_file_name(m, v), v, s.telemetry_decimation));
+  }
+  return writers;
+}
+
 Outcome outcome_of(const RunStatus& status, const std::vector<ExpectationResult>& results) {
   if (status.reason == StopReason::stop_requested) return Outcome::interrupted;
   if (status.reason == StopReason::diverged) return Outcome::diverged;
@@ -47,10 +64,15 @@ struct Watchers {
   ContactLog contacts;
   Trace trace;
   std::vector<std::unique_ptr<TelemetryWriter>> telemetry;
+  std::vector<std::unique_ptr<EstimateWriter>> estimates;
   std::unique_ptr<Recorder> recorder;
 
   Watchers(const Scenario& s, const RunRequest& request)
-      : expectations(s), metrics(s), trace(s.model->vehicle_count()), telemetry(open_telemetry(*s.model, request.out_dir)) {
+      : expectations(s),
+        metrics(s),
+        trace(s.model->vehicle_count()),
+        telemetry(open_telemetry(*s.model, request.out_dir)),
+        estimates(open_estimates(s, request.out_dir)) {
     std::vector<RowSink*> sinks{&expectations, &metrics};
     if (request.trace) sinks.push_back(&trace);
     for (auto& writer : telemetry) sinks.push_back(writer.get());
@@ -61,13 +83,14 @@ struct Watchers {
 
 // Steps to the end in chunks, reporting progress and flushing the telemetry between them.
 void run_chunked(const Scenario& s, SimData& data, std::vector<InputSource>& inputs, const RunRequest& request,
-                 std::span<const std::unique_ptr<TelemetryWriter>> telemetry) {
+                 const Watchers& w) {
   const SimModel& m = *s.model;
   const std::int64_t total_ticks = ticks_in(m, s.duration_s);
   const std::int64_t chunk_ticks = std::clamp<std::int64_t>(total_ticks / kChunksPerRun, 1, kMaxChunkTicks);
   for (std::int64_t tick = std::min(chunk_ticks, total_ticks);; tick = std::min(tick + chunk_ticks, total_ticks)) {
     run(m, data, inputs, {static_cast<double>(tick) * m.dt_s, request.stop_flag});
-    for (const auto& writer : telemetry) writer->flush();
+    for (const auto& writer : w.telemetry) writer->flush();
+    for (const auto& writer : w.estimates) writer->flush();
     if (request.on_progress) request.on_progress(data.t_s);
     if (data.status.reason != StopReason::duration || tick >= total_ticks) return;
   }
@@ -95,6 +118,7 @@ std::vector<PlannedOutput> planned_outputs(const Scenario& s, const fs::path& ou
   std::vector<PlannedOutput> out;
   for (int v = 0; v < m.vehicle_count(); ++v) {
     out.push_back(planned_csv(out_dir / telemetry_file_name(m, v), rows, kTelemetryRowBytes));
+    if (logs_estimate(m, v)) out.push_back(planned_csv(out_dir / estimate_file_name(m, v), rows, kEstimateRowBytes));
   }
   return out;
 }
@@ -109,11 +133,13 @@ RunReport run_scenario(const Scenario& s, const RunRequest& request) {
   attach(m, data, *w.recorder);
   attach(m, data, w.expectations);
   attach(m, data, w.contacts);
+  for (auto& writer : w.estimates) attach(m, data, *writer);
   for (Observer* o : request.observers) attach(m, data, *o);
 
   const auto start = std::chrono::steady_clock::now();
-  run_chunked(s, data, inputs, request, w.telemetry);
+  run_chunked(s, data, inputs, request, w);
   for (const auto& writer : w.telemetry) writer->finish();
+  for (const auto& writer : w.estimates) writer->finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   RunReport r;
@@ -136,7 +162,7 @@ RunReport run_scenario(const Scenario& s, const RunRequest& request) {
     const auto i = static_cast<std::size_t>(v);
     const std::span<const LogRow> trace = w.trace.rows(v);
     r.vehicles.push_back({m.config.vehicles[i].name, vehicle_file_suffix(m, v), telemetry_file_name(m, v),
-                          s.pilots[i].controller,
+                          logs_estimate(m, v) ? estimate_file_name(m, v) : "", s.pilots[i].controller,
                           m.vehicles[i].radius_m,
                           w.metrics.results(v), std::vector<LogRow>(trace.begin(), trace.end())});
   }

@@ -117,9 +117,6 @@ void CsvFile::finish() {
   file_.commit();
 }
 
-TelemetryWriter::TelemetryWriter(std::filesystem::path file, int vehicle)
-    : csv_(std::move(file), telemetry_columns()), vehicle_(vehicle) {}
-
 void TelemetryWriter::on_row(int vehicle, const LogRow& row) {
   if (vehicle != vehicle_) return;
   line_.clear();

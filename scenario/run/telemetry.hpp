@@ -69,20 +69,26 @@ class CsvFile {
   std::string buffer_;
 };
 
-// A row sink writing one vehicle's rows to its telemetry file.
-class TelemetryWriter final : public RowSink {
+// One vehicle's CSV output, streamed as the run goes: its file, and the line being built.
+class VehicleCsv {
  public:
   // Throws OutputError naming the file if it cannot be created.
-  TelemetryWriter(std::filesystem::path file, int vehicle);
-
-  void on_row(int vehicle, const LogRow& row) override;  // other vehicles' rows are ignored
+  VehicleCsv(std::filesystem::path file, const std::string& header, int vehicle)
+      : csv_(std::move(file), header), vehicle_(vehicle) {}
   void flush() { csv_.flush(); }
   void finish() { csv_.finish(); }
 
- private:
+ protected:
   CsvFile csv_;
   std::string line_;
   int vehicle_;
+};
+
+// A row sink writing one vehicle's rows to its telemetry file.
+class TelemetryWriter final : public RowSink, public VehicleCsv {
+ public:
+  TelemetryWriter(std::filesystem::path file, int vehicle) : VehicleCsv(std::move(file), telemetry_columns(), vehicle) {}
+  void on_row(int vehicle, const LogRow& row) override;  // other vehicles' rows are ignored
 };
 
 // Appends v, shortest round-trip.

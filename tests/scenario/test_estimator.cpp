@@ -8,12 +8,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "quadsim/scenario/config/scenario.hpp"
+#include "quadsim/scenario/run/run.hpp"
 #include "quadsim/world/assets.hpp"
+#include "scratch.hpp"
 
 namespace quadsim {
 namespace {
@@ -172,6 +178,59 @@ TEST(Estimator, AFilterPastItsDivergenceBoundStopsTheRunAsDiverged) {
   EXPECT_GT(d.status.t_s, 20.0);  // in the dropout
   EXPECT_LT(d.status.t_s, 30.0);
   EXPECT_EQ(d.status.detail.rfind("the estimator diverged (position std 0.4", 0), 0u) << d.status.detail;
+}
+
+// A CSV file's numbers, row by row, after its header.
+std::vector<std::vector<double>> csv_rows(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double>& row = rows.emplace_back();
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+  }
+  return rows;
+}
+
+TEST(Estimator, EstimateCsvHoldsTheFilterAndItsBoundsContainTheTruth) {
+  const std::filesystem::path out = test::scratch_dir("estimate_csv");
+  LoadOptions options;
+  options.overrides = {{"duration_s", "10", "test"}};
+  const Scenario s = load_scenario(asset_path("scenarios/stack/figure_eight_ekf.yaml"), options);
+  RunRequest request;
+  request.out_dir = out;
+  const RunReport r = run_scenario(s, request);
+  ASSERT_EQ(r.vehicles.front().estimate_file, "estimate.csv");
+  EXPECT_EQ(test::read_file(out / "estimate.csv").substr(0, 20), "t,x_est,y_est,z_est,");
+  const auto estimate = csv_rows(out / "estimate.csv"), truth = csv_rows(out / "telemetry.csv");
+  ASSERT_EQ(estimate.size(), truth.size());
+  ASSERT_EQ(estimate.size(), 10001u);
+  // Row k holds the filter fed the sensors of tick k - 1: against the truth of row k - 1,
+  // each axis of position and velocity inside its three sigmas (99.7 % for a Gaussian).
+  int inside = 0, checked = 0;
+  for (std::size_t k = 1; k < estimate.size(); ++k) {
+    EXPECT_EQ(estimate[k][0], truth[k][0]);
+    for (int axis = 0; axis < 6; ++axis) {
+      ++checked;
+      inside += std::abs(estimate[k][1 + axis] - truth[k - 1][1 + axis]) <= estimate[k][10 + axis] ? 1 : 0;
+    }
+  }
+  std::printf("estimate.csv: %d of %d position and velocity values within 3 sigma (%.2f %%)\n", inside, checked,
+              100.0 * inside / checked);
+  EXPECT_GE(static_cast<double>(inside) / checked, 0.97);
+  // Planned before the run, and absent for a vehicle flying on truth.
+  const std::vector<PlannedOutput> planned = planned_outputs(s, out);
+  EXPECT_TRUE(std::any_of(planned.begin(), planned.end(), [](const PlannedOutput& p) {
+    return p.file.filename() == "estimate.csv";
+  }));
+  const std::filesystem::path on_truth = test::scratch_dir("estimate_csv_truth");
+  request.out_dir = on_truth;
+  options.overrides.push_back({"sensors.measurement", "truth", "test"});
+  run_scenario(load_scenario(asset_path("scenarios/stack/figure_eight_ekf.yaml"), options), request);
+  EXPECT_TRUE(std::filesystem::exists(on_truth / "telemetry.csv"));
+  EXPECT_FALSE(std::filesystem::exists(on_truth / "estimate.csv"));
 }
 
 }  // namespace
