@@ -8,5 +8,5 @@ quadsim_add_library(controller_interface INTERFACE)
 target_link_libraries(quadsim_controller_interface INTERFACE quadsim_models quadsim_fields)
 
 quadsim_add_library(controllers
-  cascade.cpp cascaded_pid.cpp filtered_derivative.cpp pd.cpp fuzzy.cpp fuzzy_controller.cpp min_snap.cpp reference.cpp metrics.cpp)
+  cascade.cpp cascaded_pid.cpp se3.cpp thrust_vector.cpp flatness.cpp filtered_derivative.cpp pd.cpp fuzzy.cpp fuzzy_controller.cpp min_snap.cpp reference.cpp metrics.cpp)
 target_link_libraries(quadsim_controllers PUBLIC quadsim_controller_interface quadsim_models)

@@ -10,8 +10,6 @@ namespace quadsim {
 
 namespace {
 
-constexpr Range kFraction{0.0, 1.0};
-
 Eigen::Vector3d clamp_each(const Eigen::Vector3d& v, double bound) { return v.cwiseMax(-bound).cwiseMin(bound); }
 
 // The velocity set point of the position loop, bounded horizontally and vertically [m/s], W.
@@ -76,9 +74,7 @@ void describe(Binder& b, CascadedPidLimits& l) {
     {"velocity_integral_max_m_s2", "m/s^2", kNonNegative, "anti-windup: the velocity integral's bound per axis"});
   b(l.rate_integral_max_rad_s2,
     {"rate_integral_max_rad_s2", "rad/s^2", kNonNegative, "anti-windup: the rate integral's bound per axis"});
-  b(l.tilt_max_rad, {"tilt_max_rad", "rad", {0.0, 1.4, true}, "bound on the thrust's angle from vertical"});
-  b(l.thrust_min_fraction, {"thrust_min_fraction", "-", kFraction, "least thrust, of the maximum 4 k w_max^2"});
-  b(l.thrust_max_fraction, {"thrust_max_fraction", "-", kFraction, "most thrust, of the maximum (the rest steers)"});
+  describe_thrust_limits(b, l.thrust);
   b(l.rate_xy_max_rad_s, {"rate_xy_max_rad_s", "rad/s", kPositive, "bound on the roll and pitch rate set points"});
   b(l.rate_yaw_max_rad_s, {"rate_yaw_max_rad_s", "rad/s", kPositive, "bound on the yaw rate set point"});
 }
@@ -91,9 +87,7 @@ void describe(Binder& b, CascadedPidParams& p) {
 
 void validate(const CascadedPidParams& p) {
   const CascadedPidGains& g = p.gains;
-  if (p.limits.thrust_min_fraction >= p.limits.thrust_max_fraction) {
-    throw ConfigError(FieldPath() / "limits" / "thrust_min_fraction", "must be below limits.thrust_max_fraction");
-  }
+  validate(p.limits.thrust);
   // Each loop must be faster than the one it serves, or the cascade's separation fails.
   const auto faster = [](double inner, double outer, const char* group, const char* inner_key, const char* outer_key) {
     if (inner < 2.0 * outer) {
@@ -115,7 +109,7 @@ CascadedPidConfig cascaded_pid_config(const CascadedPidParams& p, const Airframe
   c.mass_kg = airframe.mass_kg * (1.0 + p.mass_error);
   c.inertia_kg_m2 = airframe.inertia_kg_m2;
   c.gravity_m_s2 = gravity_m_s2;
-  c.thrust_max_N = 4.0 * airframe.thrust_coeff_N_s2 * airframe.motor.w_max_rad_s * airframe.motor.w_max_rad_s;
+  c.thrust = thrust_band(p.limits.thrust, airframe);
   return c;
 }
 
@@ -138,24 +132,7 @@ Eigen::Vector3d velocity_loop_m_s2(const Eigen::Vector3d& e_v_W, const Eigen::Ve
 }
 
 Eigen::Vector3d bounded_thrust_W_N(const Eigen::Vector3d& a_sp_W_m_s2, const CascadedPidConfig& c) {
-  const CascadedPidLimits& l = c.limits;
-  const double T_min = l.thrust_min_fraction * c.thrust_max_N, T_max = l.thrust_max_fraction * c.thrust_max_N;
-  Eigen::Vector3d F = c.mass_kg * (a_sp_W_m_s2 + Eigen::Vector3d(0, 0, c.gravity_m_s2));
-  // Vertical first (PX4's priority): hold the altitude, then tilt with what is left.
-  F.z() = std::clamp(F.z(), T_min * std::cos(l.tilt_max_rad), T_max);
-  const double xy_max = std::min(F.z() * std::tan(l.tilt_max_rad), std::sqrt(std::max(T_max * T_max - F.z() * F.z(), 0.0)));
-  const double xy = F.head<2>().norm();
-  if (xy > xy_max) F.head<2>() *= xy_max / xy;
-  return F;
-}
-
-Eigen::Matrix3d attitude_for_thrust(const Eigen::Vector3d& F_W_N, double psi_rad) {
-  const Eigen::Vector3d z_B = F_W_N.normalized();
-  const Eigen::Vector3d x_C(std::cos(psi_rad), std::sin(psi_rad), 0.0);  // the yaw's heading, horizontal
-  const Eigen::Vector3d y_B = z_B.cross(x_C).normalized();              // |z x x_C| > 0 below 90 deg of tilt
-  Eigen::Matrix3d R;
-  R << y_B.cross(z_B), y_B, z_B;
-  return R;
+  return clamp_thrust_W_N(c.mass_kg * (a_sp_W_m_s2 + Eigen::Vector3d(0, 0, c.gravity_m_s2)), c.thrust);
 }
 
 Eigen::Vector3d attitude_rate_setpoint_rad_s(const Eigen::Matrix3d& R_WB, const Eigen::Matrix3d& R_WB_d,
@@ -180,11 +157,8 @@ ControlInput cascaded_pid_step(const Reference& ref, const FlightMeasurement& me
   const Eigen::Vector3d a_sp = velocity_loop_m_s2(e_v, dv, s, c, dt_s, ref.a_W);
   const Eigen::Vector3d F_W = bounded_thrust_W_N(a_sp, c);
   const Eigen::Matrix3d R_WB = rotation_from_euler(meas.eta);
-  // Attitude-direct (S4-S6): the reference's attitude, the thrust only holding altitude.
-  const Eigen::Matrix3d R_WB_d =
-      ref.attitude_direct ? rotation_from_euler(ref.eta_d) : attitude_for_thrust(F_W, ref.psi_rad);
-  const double along_z_B = ref.attitude_direct ? F_W.z() / std::max(R_WB(2, 2), 0.5) : F_W.dot(R_WB.col(2));
-  const double thrust_N = std::max(along_z_B, c.limits.thrust_min_fraction * c.thrust_max_N);
+  const Eigen::Matrix3d R_WB_d = commanded_attitude(ref, F_W);
+  const double thrust_N = collective_thrust_N(ref, F_W, R_WB, c.thrust);
   const Eigen::Vector3d w_sp = attitude_rate_setpoint_rad_s(R_WB, R_WB_d, c);
   const Eigen::Vector3d tau_B = rate_loop_Nm(w_sp, meas.w_B, s, c, dt_s);
   if (commanded) commanded->eta_rad = euler_from_rotation(R_WB_d);

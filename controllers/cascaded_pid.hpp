@@ -12,6 +12,7 @@
 
 #include "quadsim/controllers/filtered_derivative.hpp"
 #include "quadsim/controllers/interface.hpp"
+#include "quadsim/controllers/thrust_vector.hpp"
 #include "quadsim/fields/fields.hpp"
 #include "quadsim/models/airframe.hpp"
 
@@ -46,9 +47,7 @@ struct CascadedPidLimits {
   double velocity_down_max_m_s = 1.5;     // descent [m/s]
   double velocity_integral_max_m_s2 = 5.0;  // |ki int(e_v)| per axis, the integrator's clamp [m/s^2]
   double rate_integral_max_rad_s2 = 20.0;   // |ki int(e_w)| per axis [rad/s^2]
-  double tilt_max_rad = 0.6;              // the thrust's angle from vertical [rad]
-  double thrust_min_fraction = 0.1;       // of the airframe's maximum thrust 4 k w_max^2 [-]
-  double thrust_max_fraction = 0.9;       // leaves the rest for attitude control [-]
+  ThrustLimits thrust;                    // the tilt bound and thrust band, keys at this level
   double rate_xy_max_rad_s = 3.5;         // |w_sp| roll and pitch [rad/s]
   double rate_yaw_max_rad_s = 2.0;        // [rad/s]
 };
@@ -73,7 +72,7 @@ struct CascadedPidConfig {
   double mass_kg = 0.0;                                        // believed [kg]
   Eigen::Vector3d inertia_kg_m2 = Eigen::Vector3d::Ones();    // diag(Ixx, Iyy, Izz) [kg m^2]
   double gravity_m_s2 = 9.81;                                  // [m/s^2]
-  double thrust_max_N = 0.0;                                   // 4 k w_max^2 [N]
+  ThrustBand thrust;                                           // [N]
 };
 CascadedPidConfig cascaded_pid_config(const CascadedPidParams& p, const AirframeParams& airframe, double gravity_m_s2);
 
@@ -91,13 +90,8 @@ Eigen::Vector3d velocity_loop_m_s2(const Eigen::Vector3d& e_v_W, const Eigen::Ve
                                    CascadedPidState& state, const CascadedPidConfig& c, double dt_s,
                                    const Eigen::Vector3d& a_ff_W = Eigen::Vector3d::Zero());
 
-// The thrust vector F_W = m (a_sp + g e_z) bounded to tilt_max_rad from vertical and to
-// the thrust band [N], W.
+// The thrust vector F_W = m (a_sp + g e_z) cut to the band (clamp_thrust_W_N) [N], W.
 Eigen::Vector3d bounded_thrust_W_N(const Eigen::Vector3d& a_sp_W_m_s2, const CascadedPidConfig& c);
-
-// The attitude whose body z axis is along F_W and whose x axis points at the yaw psi_rad
-// (projected onto the plane normal to F_W): R_WB_d.
-Eigen::Matrix3d attitude_for_thrust(const Eigen::Vector3d& F_W_N, double psi_rad);
 
 // The body-rate set point of a P on the quaternion error q_e = q_WB^-1 q_WB_d:
 // w_sp = kp 2 sign(q_e.w) vec(q_e) (about kp times the error angle for small errors),

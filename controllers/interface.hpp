@@ -23,12 +23,17 @@ struct FlightMeasurement {
 // The set point at one instant, from a reference generator.
 struct Reference {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // position set point [m]
-  // The set point's own velocity and acceleration, for a controller that feeds them
-  // forward (cascaded_pid): a smooth trajectory's (min_snap), an axis signal's (a sine's,
-  // a ramp's slope); zero for steps and waypoints [m/s], [m/s^2], W.
+  // The set point's own derivatives, for a controller that feeds them forward
+  // (cascaded_pid the velocity and acceleration, se3 all four): a smooth trajectory's
+  // (min_snap), an axis signal's (a sine's, a ramp's slope), a circle's, a helix's, a
+  // figure-eight's; zero for steps and waypoints [m/s], [m/s^2], [m/s^3], [m/s^4], W.
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d j_W = Eigen::Vector3d::Zero();  // jerk
+  Eigen::Vector3d s_W = Eigen::Vector3d::Zero();  // snap
   double psi_rad = 0.0;                           // yaw set point [rad]
+  double psi_rate_rad_s = 0.0;                    // its derivative [rad/s]
+  double psi_accel_rad_s2 = 0.0;                  // its second derivative [rad/s^2]
   // When true, the attitude loops track eta_d directly (the paper's S4-S6) and the
   // position loops only hold altitude p_W.z(); eta_d.z() replaces psi_rad.
   bool attitude_direct = false;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 
 #include "quadsim/controllers/min_snap.hpp"
@@ -26,16 +27,20 @@ struct SignalVisitor {
   }
 };
 
-// The first and second time derivatives, for feed-forward: a step's jump and a ramp's
+// d^n/dt^n of amplitude sin(w t + phase) at arg = w t + phase: amplitude w^n sin(arg + n pi/2).
+double sine_derivative(double amplitude, double w_rad_s, double arg_rad, int order) {
+  return amplitude * std::pow(w_rad_s, order) * std::sin(arg_rad + order * std::numbers::pi / 2.0);
+}
+
+// The time derivatives of order 1 to 4, for feed-forward: a step's jump and a ramp's
 // corners are impulses no controller can follow, so they count as zero.
 struct RateVisitor {
   double t;
-  int order;  // 1 or 2
+  int order;  // 1 to 4
   double operator()(double) const { return 0.0; }
   double operator()(const StepSignal&) const { return 0.0; }
   double operator()(const SineSignal& s) const {
-    const double w = s.frequency_rad_s, arg = w * t + s.phase_rad;
-    return order == 1 ? s.amplitude * w * std::cos(arg) : -s.amplitude * w * w * std::sin(arg);
+    return sine_derivative(s.amplitude, s.frequency_rad_s, s.frequency_rad_s * t + s.phase_rad, order);
   }
   double operator()(const RampSignal& s) const {
     const bool moving = t > s.t_start_s && t < s.t_end_s;
@@ -43,9 +48,15 @@ struct RateVisitor {
   }
 };
 
-Eigen::Vector3d rates(const AxisReference& a, double t, int order) {
-  return {std::visit(RateVisitor{t, order}, a.x), std::visit(RateVisitor{t, order}, a.y),
-          std::visit(RateVisitor{t, order}, a.z)};
+double rate(const ScalarSignal& signal, double t, int order) { return std::visit(RateVisitor{t, order}, signal); }
+
+// The reference's velocity, acceleration, jerk and snap from derivative(order), W.
+template <class Derivative>
+void feed_forward(Reference& r, Derivative&& derivative) {
+  r.v_W = derivative(1);
+  r.a_W = derivative(2);
+  r.j_W = derivative(3);
+  r.s_W = derivative(4);
 }
 
 Reference position_reference(const Eigen::Vector3d& p_W, double psi) {
@@ -64,8 +75,7 @@ MinSnapTrajectory trajectory_of(const MinSnapReference& m) {
 
 Reference on_trajectory(const MinSnapTrajectory& trajectory, double psi, double t) {
   Reference r = position_reference(trajectory.derivative(t, 0), psi);
-  r.v_W = trajectory.derivative(t, 1);
-  r.a_W = trajectory.derivative(t, 2);
+  feed_forward(r, [&](int order) { return trajectory.derivative(t, order); });
   return r;
 }
 
@@ -76,8 +86,9 @@ struct ReferenceVisitor {
 
   Reference operator()(const AxisReference& a) const {
     Reference r = position_reference({evaluate(a.x, t), evaluate(a.y, t), evaluate(a.z, t)}, evaluate(a.psi, t));
-    r.v_W = rates(a, t, 1);
-    r.a_W = rates(a, t, 2);
+    feed_forward(r, [&](int order) { return Eigen::Vector3d(rate(a.x, t, order), rate(a.y, t, order), rate(a.z, t, order)); });
+    r.psi_rate_rad_s = rate(a.psi, t, 1);
+    r.psi_accel_rad_s2 = rate(a.psi, t, 2);
     r.attitude_direct = a.attitude_direct;
     r.eta_d = {evaluate(a.phi, t), evaluate(a.theta, t), r.psi_rad};
     return r;
@@ -109,14 +120,26 @@ struct ReferenceVisitor {
     const double s = std::max(t - h.t_start_s, 0.0);
     const double a = h.phase_rad + h.angular_rate_rad_s * s;
     const Eigen::Vector3d offset(h.radius_m * std::cos(a), h.radius_m * std::sin(a), h.climb_rate_m_s * s);
-    return position_reference(h.center_W_m + offset, h.psi_rad);
+    Reference r = position_reference(h.center_W_m + offset, h.psi_rad);
+    if (t < h.t_start_s) return r;  // held before the start
+    const double w = h.angular_rate_rad_s, half_pi = std::numbers::pi / 2.0;
+    feed_forward(r, [&](int order) {
+      return Eigen::Vector3d(sine_derivative(h.radius_m, w, a + half_pi, order), sine_derivative(h.radius_m, w, a, order),
+                             order == 1 ? h.climb_rate_m_s : 0.0);
+    });
+    return r;
   }
 
   Reference operator()(const FigureEightReference& f) const {
     const double wt = f.angular_rate_rad_s * std::max(t - f.t_start_s, 0.0);
-    const double a = f.half_width_m;
-    return position_reference(f.center_W_m + Eigen::Vector3d(a * std::sin(wt), 0.5 * a * std::sin(2.0 * wt), 0.0),
-                              f.psi_rad);
+    const double a = f.half_width_m, w = f.angular_rate_rad_s;
+    Reference r = position_reference(
+        f.center_W_m + Eigen::Vector3d(a * std::sin(wt), 0.5 * a * std::sin(2.0 * wt), 0.0), f.psi_rad);
+    if (t < f.t_start_s) return r;  // held before the start
+    feed_forward(r, [&](int order) {
+      return Eigen::Vector3d(sine_derivative(a, w, wt, order), sine_derivative(0.5 * a, 2.0 * w, 2.0 * wt, order), 0.0);
+    });
+    return r;
   }
 };
 

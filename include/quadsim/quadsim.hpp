@@ -24,16 +24,19 @@
 // estimation: the error-state EKF (Eigen only).
 #include "quadsim/estimation/ekf.hpp"
 
-// controllers: the controller interface, PD cascade, T-S fuzzy, references, metrics.
+// controllers: the controller interface, PD cascade, T-S fuzzy, cascaded PID, SE(3), references, metrics.
 #include "quadsim/controllers/cascade.hpp"
 #include "quadsim/controllers/cascaded_pid.hpp"
 #include "quadsim/controllers/filtered_derivative.hpp"
+#include "quadsim/controllers/flatness.hpp"
 #include "quadsim/controllers/fuzzy.hpp"
 #include "quadsim/controllers/fuzzy_controller.hpp"
 #include "quadsim/controllers/interface.hpp"
 #include "quadsim/controllers/metrics.hpp"
 #include "quadsim/controllers/pd.hpp"
 #include "quadsim/controllers/reference.hpp"
+#include "quadsim/controllers/se3.hpp"
+#include "quadsim/controllers/thrust_vector.hpp"
 
 // world: what is in the world, meshes, geometry, assets, output files.
 #include "quadsim/world/assets.hpp"

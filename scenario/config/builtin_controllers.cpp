@@ -2,7 +2,8 @@
 //   pd         the paper's cascaded PD, from a design of poles (assets/rules/pd.yaml);
 //   fuzzy      the paper's Takagi-Sugeno controller (assets/rules/fuzzy.yaml and its tables);
 //   open_loop  rotor speeds from a table;
-//   cascaded_pid  a PID cascade in PX4's structure, with integral action (controllers/cascaded_pid.hpp).
+//   cascaded_pid  a PID cascade in PX4's structure, with integral action (controllers/cascaded_pid.hpp);
+//   se3        geometric tracking on SE(3) with a position integral (controllers/se3.hpp).
 // pd and fuzzy keep their config as the file it came from, so that an override reaches
 // inside it (--set controller.config.loops.z.poles_rad_s=[3,20]).
 
@@ -10,6 +11,7 @@
 #include <mutex>
 
 #include "quadsim/controllers/cascaded_pid.hpp"
+#include "quadsim/controllers/se3.hpp"
 #include "quadsim/scenario/config/config_files.hpp"
 #include "quadsim/scenario/config/detail/spec_io.hpp"
 #include "quadsim/scenario/config/spec.hpp"
@@ -170,6 +172,23 @@ ControllerType cascaded_pid_type() {
   return t;
 }
 
+ControllerType se3_type() {
+  ControllerType t;
+  t.name = "se3";
+  t.doc = "geometric tracking on SE(3) (Lee, Leok and McClamroch 2010) with a position integral and the reference's "
+          "jerk and snap fed forward";
+  t.default_params = [] { return ControllerParams(Se3Params{}); };
+  t.compile = [](const ControllerParams& params, const ControllerContext& c) {
+    const Se3Params& p = params.get<Se3Params>();
+    validate(p);
+    return cascade_design<Se3Config, Se3State>(
+        se3_config(p, c.airframe, c.gravity_m_s2),
+        [](const Reference& r, const FlightMeasurement& m, Se3State& s, const Se3Config& k, double dt,
+           AttitudeCommand* cmd) { return se3_step(r, m, s, k, dt, cmd); });
+  };
+  return t;
+}
+
 ControllerType open_loop_type() {
   ControllerType t;
   t.name = "open_loop";
@@ -200,6 +219,7 @@ void register_builtin_controllers(ControllerRegistry& registry) {
   registry.add(fuzzy_type());
   registry.add(open_loop_type());
   registry.add(cascaded_pid_type());
+  registry.add(se3_type());
 }
 
 }  // namespace quadsim

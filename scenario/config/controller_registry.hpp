@@ -1,7 +1,7 @@
 #pragma once
 // Who flies a vehicle, found by name (docs/controllers.md, "Your own controller"). A
 // scenario's `controller: {type: NAME, ...}` names a type in a registry; the built-in
-// `pd`, `fuzzy`, `open_loop` and `cascaded_pid` are registered the way a user's controller is. A type
+// `pd`, `fuzzy`, `open_loop`, `cascaded_pid` and `se3` are registered the way a user's controller is. A type
 // declares its parameters as typed fields (fields/fields.hpp), so their keys are read,
 // overridden, validated and documented like every other key, and it compiles them once
 // per scenario into a design that every run of it starts from, fresh.
@@ -121,7 +121,7 @@ class ControllerRegistry {
   std::vector<std::string_view> names_;
 };
 
-// The process's registry: the built-ins (pd, fuzzy, open_loop, cascaded_pid) and every type that
+// The process's registry: the built-ins (pd, fuzzy, open_loop, cascaded_pid, se3) and every type that
 // register_controller() added. Scenarios read without a registry of their own use it.
 std::shared_ptr<ControllerRegistry> default_controllers();
 

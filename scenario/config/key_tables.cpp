@@ -218,9 +218,11 @@ std::vector<Section> sections() {
                                       "key tables"});
                  },
                  false});
-  const auto cascaded_pid = set({{"controller.type", std::string("cascaded_pid")}});
-  out.push_back({"cascaded_pid gains", "controller.gains", cascaded_pid, false});
-  out.push_back({"cascaded_pid limits", "controller.limits", cascaded_pid, false});
+  for (const char* type : {"cascaded_pid", "se3"}) {
+    const auto typed = set({{"controller.type", std::string(type)}});
+    out.push_back({std::string(type) + " gains", "controller.gains", typed, false});
+    out.push_back({std::string(type) + " limits", "controller.limits", typed, false});
+  }
   for (const char* type : {"axes", "waypoints", "circle", "helix", "figure_eight", "min_snap"}) {
     out.push_back({std::string("reference ") + type, "reference", set({{"reference.type", std::string(type)}}), false});
   }

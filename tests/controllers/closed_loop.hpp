@@ -43,6 +43,23 @@ FlightLog fly(const AirframeParams& airframe, const RigidBodyState& initial, con
 FlightLog fly(const AirframeParams& airframe, const RigidBodyState& initial, const ReferenceSpec& reference,
               const Controller& controller, const LoopTiming& timing = {});
 
+// A linear prediction's samples: y' = f(t, y) from y(0) = 0 by RK4 at step h, and y[0]
+// at each of the times t_s (ascending), for comparing a closed loop with its model.
+template <class State, class Rate>
+std::vector<double> predicted_first_state(Rate&& f, const std::vector<double>& t_s, double h = 1e-4) {
+  std::vector<double> out;
+  State y = State::Zero();
+  double t = 0.0;
+  for (const double until : t_s) {
+    for (; t < until - 1e-12; t += h) {
+      const State k1 = f(t, y), k2 = f(t, y + h / 2 * k1), k3 = f(t, y + h / 2 * k2), k4 = f(t, y + h * k3);
+      y += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    out.push_back(y[0]);
+  }
+  return out;
+}
+
 // Truth measurement of a rigid-body state at time t.
 FlightMeasurement truth_measurement(const RigidBodyState& s, double t_s);
 

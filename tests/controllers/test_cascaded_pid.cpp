@@ -57,11 +57,11 @@ TEST(CascadedPid, ThrustIsBoundedInTiltAndMagnitudeVerticalFirst) {
   // A horizontal demand beyond the tilt: cut to exactly tilt_max, the vertical kept.
   const Eigen::Vector3d F = bounded_thrust_W_N(Eigen::Vector3d(30.0, 40.0, 0.0), c);
   EXPECT_NEAR(F.z(), c.mass_kg * 9.81, 1e-12);
-  EXPECT_NEAR(std::atan2(F.head<2>().norm(), F.z()), c.limits.tilt_max_rad, 1e-12);
+  EXPECT_NEAR(std::atan2(F.head<2>().norm(), F.z()), c.thrust.tilt_max_rad, 1e-12);
   EXPECT_NEAR(F.y() / F.x(), 40.0 / 30.0, 1e-12) << "the direction kept";
   // A climb beyond the thrust band: the vertical at its top, nothing left to tilt with.
   const Eigen::Vector3d up = bounded_thrust_W_N(Eigen::Vector3d(5.0, 0.0, 1e3), c);
-  EXPECT_DOUBLE_EQ(up.z(), c.limits.thrust_max_fraction * c.thrust_max_N);
+  EXPECT_DOUBLE_EQ(up.z(), c.thrust.max_N);
   EXPECT_DOUBLE_EQ(up.x(), 0.0);
 }
 
@@ -76,7 +76,7 @@ TEST(CascadedPid, TheVelocityIntegralDoesNotWindUpWhileSaturated) {
   // dI/dt = ki (e - (a_unbounded - a_bounded) / kp) = ki (a_bounded - I) / kp: the
   // integral approaches the bound's acceleration, g tan(tilt_max), with time constant
   // kp / ki, not the clamp; by Euler's steps I_n = reach (1 - (1 - ki dt / kp)^n).
-  const double reach = 9.81 * std::tan(c.limits.tilt_max_rad);
+  const double reach = 9.81 * std::tan(c.thrust.tilt_max_rad);
   const double decay = std::pow(1.0 - c.gains.velocity_xy_ki_1_s2 * kDt_s / c.gains.velocity_xy_kp_1_s, kSteps);
   EXPECT_NEAR(s.velocity_integral_m_s2.x(), reach * (1.0 - decay), 1e-9);
   for (int i = 0; i < 10 * kSteps; ++i) velocity_loop_m_s2(Eigen::Vector3d(20.0, 0.0, 0.0), Eigen::Vector3d::Zero(), s, c, kDt_s);
@@ -96,24 +96,14 @@ std::vector<double> linear_x_step(const CascadedPidGains& g, double drag_1_s, do
                                   const std::vector<double>& t_s) {
   using State = Eigen::Vector4d;  // x, v, I, a
   const double lag_s = 1.0 / g.attitude_roll_pitch_kp_1_s + 1.0 / g.rate_roll_pitch_kp_1_s;
-  std::vector<double> x_out;
-  State s = State::Zero();
-  double t = 0.0;
-  const double h = 1e-4;
-  for (const double until : t_s) {
-    for (; t < until - 1e-12; t += h) {
-      const double r = t >= t_step_s ? step_m : 0.0;
-      const auto f = [&](const State& y) {
+  return predicted_first_state<State>(
+      [&](double t, const State& y) {
+        const double r = t >= t_step_s ? step_m : 0.0;
         const double e_v = g.position_xy_kp_1_s * (r - y[0]) - y[1];
         const double a_sp = g.velocity_xy_kp_1_s * e_v + y[2];
         return State(y[1], y[3] - drag_1_s * y[1], g.velocity_xy_ki_1_s2 * e_v, (a_sp - y[3]) / lag_s);
-      };
-      const State k1 = f(s), k2 = f(s + h / 2 * k1), k3 = f(s + h / 2 * k2), k4 = f(s + h * k3);
-      s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-    }
-    x_out.push_back(s[0]);
-  }
-  return x_out;
+      },
+      t_s);
 }
 
 TEST(CascadedPid, ASmallStepFollowsTheLinearPredictionOfItsGains) {

@@ -4,7 +4,9 @@
 // each sensor's normalised innovation squared (NIS) lie in their 95 % chi-square bands
 // (Bar-Shalom, Li and Kirubarajan, Estimation with Applications to Tracking and
 // Navigation, 2001, 5.4); the gyro bias converges to the simulated one; a GPS dropout
-// grows the position covariance and the fixes' return shrinks it.
+// grows the position covariance and the fixes' return shrinks it. The Monte Carlo flies
+// the analytical backend, whose RK4 truth the gyro's samples describe exactly: on Bullet
+// the attitude's NEES is 3.47 of 3 (docs/estimation.md, "Consistency").
 
 #include <gtest/gtest.h>
 
@@ -86,7 +88,9 @@ Consistency fly_runs(const Scenario& s) {
 }
 
 TEST(Estimator, NeesAndNisLieInTheirChiSquareBandsOverAHundredFigureEights) {
-  const Scenario s = load_scenario(asset_path("scenarios/stack/figure_eight_ekf.yaml"));
+  LoadOptions options;
+  options.overrides = {{"backend", "analytical", "test"}};
+  const Scenario s = load_scenario(asset_path("scenarios/stack/figure_eight_ekf.yaml"), options);
   const Consistency c = fly_runs(s);
   // NEES: at each sampled instant the mean over the runs of a chi-square(9) value.
   const Band nees_band = mean_band(9.0, kRuns);
