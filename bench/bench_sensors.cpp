@@ -68,34 +68,19 @@ void BM_Sensor(benchmark::State& state, Only sensor, ImuPart part) {
   benchmark::DoNotOptimize(readings);
 }
 
-Scenario full_tick() { return load_scenario(asset_path("scenarios/bench/full_tick.yaml")); }
+constexpr const char* kFullTick = "scenarios/bench/full_tick.yaml";
+constexpr const char* kFigureEight = "scenarios/stack/figure_eight_ekf.yaml";
 
-// Every sensor of the scenario at its default rate: the tick's step 1 alone.
-void BM_Sense(benchmark::State& state) {
-  const Scenario scenario = full_tick();
-  SimData data(*scenario.model);
-  for (auto _ : state) {
-    sense(*scenario.model, data);
-    ++data.tick;  // the next tick's sensors, at the same state
-  }
-  benchmark::DoNotOptimize(data.sensors);
-}
-
-void BM_FullTick(benchmark::State& state) {
-  const Scenario scenario = full_tick();
-  const SimModel& model = *scenario.model;
-  SimData data(model);
-  std::vector<InputSource> inputs = make_inputs(scenario);
-  for (auto _ : state) step(model, data, inputs);
-  if (data.status.reason != StopReason::none) state.SkipWithError(data.status.detail.c_str());
-}
-
-// The filter after 1 s of the figure-eight, so that its covariance is a flying one's.
-EkfState flying_filter() {
-  const Scenario scenario = load_scenario(asset_path("scenarios/stack/figure_eight_ekf.yaml"));
-  SimData data(*scenario.model);
+// The scenario's first second flown, so that a filter's covariance is a flying one's.
+void fly_first_second(const Scenario& scenario, SimData& data) {
   std::vector<InputSource> inputs = make_inputs(scenario);
   while (data.t_s < 1.0) step(*scenario.model, data, inputs);
+}
+
+EkfState flying_filter() {
+  const Scenario scenario = load_scenario(asset_path(kFigureEight));
+  SimData data(*scenario.model);
+  fly_first_second(scenario, data);
   return data.estimate[0].ekf;
 }
 
@@ -126,20 +111,23 @@ void BM_Ekf(benchmark::State& state, EkfStep which) {
   }
 }
 
-void BM_SenseOn(benchmark::State& state, const char* file) {
+// A scenario's sense() per tick after its first second: every sensor at its rate, the
+// filter's steps where it runs.
+void BM_Sense(benchmark::State& state, const char* file) {
   const Scenario scenario = load_scenario(asset_path(file));
   SimData data(*scenario.model);
-  std::vector<InputSource> inputs = make_inputs(scenario);
-  while (data.t_s < 1.0) step(*scenario.model, data, inputs);
+  fly_first_second(scenario, data);
   for (auto _ : state) {
     sense(*scenario.model, data);
-    ++data.tick;
+    ++data.tick;  // the next tick's sensors, at the same state
     data.t_s = static_cast<double>(data.tick) * scenario.model->dt_s;
   }
+  benchmark::DoNotOptimize(data.sensors);
   benchmark::DoNotOptimize(data.estimate);
 }
 
-void BM_FullTickOf(benchmark::State& state, const char* file) {
+// A scenario's whole tick, started again at its duration.
+void BM_FullTick(benchmark::State& state, const char* file) {
   const Scenario scenario = load_scenario(asset_path(file));
   SimData data(*scenario.model);
   std::vector<InputSource> inputs = make_inputs(scenario);
@@ -147,6 +135,7 @@ void BM_FullTickOf(benchmark::State& state, const char* file) {
     step(*scenario.model, data, inputs);
     if (data.t_s >= scenario.duration_s) reset(*scenario.model, data);
   }
+  if (data.status.reason != StopReason::none) state.SkipWithError(data.status.detail.c_str());
 }
 
 BENCHMARK_CAPTURE(BM_Sensor, imu_adis16448, Only::imu, ImuPart::adis16448)->Name("imu_adis16448");
@@ -154,17 +143,15 @@ BENCHMARK_CAPTURE(BM_Sensor, imu_icm42688p, Only::imu, ImuPart::icm42688p)->Name
 BENCHMARK_CAPTURE(BM_Sensor, barometer, Only::barometer, ImuPart::adis16448)->Name("barometer");
 BENCHMARK_CAPTURE(BM_Sensor, magnetometer, Only::magnetometer, ImuPart::adis16448)->Name("magnetometer");
 BENCHMARK_CAPTURE(BM_Sensor, gps, Only::gps, ImuPart::adis16448)->Name("gps_fix");
-BENCHMARK(BM_Sense)->Name("sense_default_rates");
-BENCHMARK(BM_FullTick)->Name("full_tick")->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_Sense, default_rates, kFullTick)->Name("sense_default_rates");
+BENCHMARK_CAPTURE(BM_FullTick, default_rates, kFullTick)->Name("full_tick")->MinTime(1.0);
 BENCHMARK_CAPTURE(BM_Ekf, integrate, EkfStep::integrate)->Name("ekf_imu_integration");
 BENCHMARK_CAPTURE(BM_Ekf, covariance, EkfStep::covariance)->Name("ekf_covariance_step");
 BENCHMARK_CAPTURE(BM_Ekf, gps, EkfStep::gps)->Name("ekf_gps_update");
 BENCHMARK_CAPTURE(BM_Ekf, baro, EkfStep::baro)->Name("ekf_baro_update");
 BENCHMARK_CAPTURE(BM_Ekf, mag, EkfStep::mag)->Name("ekf_mag_update");
-BENCHMARK_CAPTURE(BM_SenseOn, figure_eight, "scenarios/stack/figure_eight_ekf.yaml")->Name("sense_figure_eight_ekf");
-BENCHMARK_CAPTURE(BM_FullTickOf, figure_eight, "scenarios/stack/figure_eight_ekf.yaml")
-    ->Name("full_tick_figure_eight_ekf")
-    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_Sense, figure_eight, kFigureEight)->Name("sense_figure_eight_ekf");
+BENCHMARK_CAPTURE(BM_FullTick, figure_eight, kFigureEight)->Name("full_tick_figure_eight_ekf")->MinTime(1.0);
 
 }  // namespace
 

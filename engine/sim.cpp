@@ -162,6 +162,16 @@ void validate_dropouts(const GpsConfig& gps, const FieldPath& at) {
   }
 }
 
+// The soft iron S maps the field into what the chip reads: it must keep every direction
+// (flight software calibrates with S^-1).
+void validate_soft_iron(const MagnetometerConfig& mag, const FieldPath& at) {
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> S(mag.soft_iron.data());
+  const double det = S.determinant();
+  if (!(std::abs(det) >= 1e-6)) {
+    throw ConfigError(at / "soft_iron", "must be invertible (determinant " + number(det) + ")");
+  }
+}
+
 // The EKF's covariance step: a whole number of IMU samples.
 int filter_period_ticks(const SimConfig& c, const SensorsConfig& s, int imu_period_ticks, const FieldPath& at) {
   const int ticks = period_ticks(c.physics_rate_hz, s.estimator.filter_rate_hz, at / "filter_rate_hz");
@@ -184,6 +194,7 @@ SensorPeriods sensor_periods(const SimConfig& c, const SensorsConfig& s, double 
   p.magnetometer = period_ticks(f, s.magnetometer.rate_hz, at / "magnetometer" / "rate_hz");
   p.gps = period_ticks(f, s.gps.rate_hz, at / "gps" / "rate_hz");
   validate_dropouts(s.gps, at / "gps");
+  validate_soft_iron(s.magnetometer, at / "magnetometer");
   // A fix is delivered on the first tick at or after its latency.
   p.gps_latency = static_cast<std::int64_t>(std::ceil(s.gps.latency_s / dt_s - 1e-9));
   const double imu_period_s = p.imu * dt_s;
@@ -451,7 +462,11 @@ void restart(const SimModel& m, SimData& d, const std::vector<InitialCondition>&
     const SensorsConfig& sensors = m.config.vehicles[v].sensors;
     d.state.push_back(initial[v].state);
     d.sensor_state.emplace_back(sensors, seed, static_cast<int>(v));
-    d.estimate.push_back(start_estimate(m.vehicles[v].estimator, sensors, initial[v].state, seed, static_cast<int>(v)));
+    // A filter only for the vehicles that fly on it; the others keep an empty slot.
+    const bool on_estimate = m.config.vehicles[v].measurement == MeasurementSource::estimate;
+    d.estimate.push_back(on_estimate ? start_estimate(m.vehicles[v].estimator, sensors, initial[v].state, seed,
+                                                      static_cast<int>(v))
+                                     : VehicleEstimate{});
   }
   const std::size_t n = initial.size();
   d.a_W_m_s2.assign(n, Eigen::Vector3d::Zero());
@@ -563,9 +578,8 @@ void estimate(const SimModel& m, SimData& d, int v) {
   run_estimator(m.vehicles[i].estimator, m.config.vehicles[i].sensors.estimator, d.sensors[i], d.tick, d.t_s,
                 m.config.world.g_W_m_s2, m.config.site, e);
   if (!e.ekf.diverged || d.status.reason != StopReason::none) return;
-  const double p_std_m = std::sqrt(e.ekf.P.diagonal().segment<3>(EkfIndex::p).maxCoeff());
   d.status = {StopReason::diverged, d.t_s,
-              about(m, v) + "the estimator diverged (position std " + number(p_std_m) + " m)"};
+              about(m, v) + "the estimator diverged (position std " + number(ekf_position_std_m(e.ekf)) + " m)"};
 }
 
 }  // namespace

@@ -25,10 +25,14 @@ Eigen::Quaterniond exp_map(const Eigen::Vector3d& theta) {
 double decay(double dt_s, double tau_s) { return std::exp(-dt_s / tau_s); }
 double gm_variance(double sigma, double phi) { return sigma * sigma * (1.0 - phi * phi); }
 
-void check_divergence(EkfState& s, const EstimatorConfig* c) {
-  const double p_std = std::sqrt(s.P.diagonal().segment<3>(I::p).maxCoeff());
+void check_finite(EkfState& s) {
   const bool finite = s.P.allFinite() && s.p_W.allFinite() && s.v_W.allFinite() && s.q_WB.coeffs().allFinite();
-  if (!finite || (c && p_std > c->divergence_position_std_m)) s.diverged = true;
+  if (!finite) s.diverged = true;
+}
+
+void check_divergence(EkfState& s, const EstimatorConfig& c) {
+  check_finite(s);
+  if (ekf_position_std_m(s) > c.divergence_position_std_m) s.diverged = true;
 }
 
 // The normalised innovation squared r^T S^-1 r, S = H P H^T + R.
@@ -67,7 +71,7 @@ void correct(EkfState& s, const Eigen::Matrix<double, M, 1>& r, const Eigen::Mat
   s.accel_bias_B_m_s2 += dx.segment<3>(I::ba);
   s.gps_drift_W_m += dx.segment<3>(I::gps);
   s.baro_drift_m += dx[I::baro];
-  check_divergence(s, &c);
+  check_divergence(s, c);
 }
 
 template <int M>
@@ -143,7 +147,7 @@ void ekf_propagate_covariance(EkfState& s, const EkfNoise& n, double dt_s) {
   s.baro_drift_m *= phi_baro;
   s.delta_angle_B_rad.setZero();
   s.delta_velocity_B_m_s.setZero();
-  check_divergence(s, nullptr);
+  check_finite(s);
 }
 
 bool ekf_update_gps(EkfState& s, const EkfNoise& n, const EstimatorConfig& c, const Eigen::Vector3d& p_W_m,
@@ -192,6 +196,8 @@ bool ekf_update_mag(EkfState& s, const EkfNoise& n, const EstimatorConfig& c, co
   const Eigen::Matrix3d R = Eigen::Matrix3d::Identity() * n.mag_noise_uT * n.mag_noise_uT;
   return gated_update<3>(s, EkfSensor::mag, r, H, R, c);
 }
+
+double ekf_position_std_m(const EkfState& s) { return std::sqrt(s.P.diagonal().segment<3>(I::p).maxCoeff()); }
 
 Eigen::Matrix<double, 9, 1> ekf_error(const EkfState& s, const RigidBodyState& truth) {
   Eigen::Matrix<double, 9, 1> e;

@@ -78,8 +78,13 @@ struct EkfState {
   Eigen::Vector3d delta_velocity_B_m_s = Eigen::Vector3d::Zero();
   std::array<std::int64_t, kEkfSensors> accepted{}, rejected{};
   std::array<double, kEkfSensors> last_nis{};  // each sensor's latest normalised innovation squared [-]
+  // Set by a non-finite state or covariance, or (at a correction) a position std beyond
+  // divergence_position_std_m.
   bool diverged = false;
 };
+
+// The largest standard deviation of the position error over the three axes [m].
+double ekf_position_std_m(const EkfState& s);
 
 // The filter at truth plus an alignment error in position, velocity and attitude drawn
 // from P0 (9 standard normal deviates), biases and drifts at zero (their true values are

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -91,6 +93,50 @@ TEST(References, FigureEightIsAGeronoLemniscate) {
   EXPECT_DOUBLE_EQ(p.y(), 1.5 * std::sin(2.0 * wt));
   // Gerono: y^2 = (x^2 / a^2)(a^2 - x^2) / ... in this parametrisation 4 y^2 a^2 = 4 x^2 (a^2 - x^2)
   EXPECT_NEAR(p.y() * p.y() * 9.0, p.x() * p.x() * (9.0 - p.x() * p.x()), 1e-12);
+}
+
+// Each derivative the reference carries (velocity, acceleration, jerk, snap; the yaw's
+// rate and acceleration) is the central difference of the one below it.
+void expect_derivatives_chain(const ReferenceSpec& spec, const char* name) {
+  const std::array<Eigen::Vector3d Reference::*, 5> chain{&Reference::p_W, &Reference::v_W, &Reference::a_W,
+                                                          &Reference::j_W, &Reference::s_W};
+  constexpr double h = 1e-5;
+  double largest_snap = 0.0;
+  for (double t = 1.3; t < 9.0; t += 0.71) {
+    const Reference r = reference_at(spec, t), ahead = reference_at(spec, t + h), behind = reference_at(spec, t - h);
+    for (std::size_t n = 1; n < chain.size(); ++n) {
+      const Eigen::Vector3d differenced = (ahead.*chain[n - 1] - behind.*chain[n - 1]) / (2.0 * h);
+      EXPECT_NEAR((r.*chain[n] - differenced).norm(), 0.0, 1e-6 * (1.0 + (r.*chain[n]).norm())) << name << " order " << n
+                                                                                                   << " t " << t;
+    }
+    EXPECT_NEAR(r.psi_rate_rad_s, (ahead.psi_rad - behind.psi_rad) / (2.0 * h), 1e-7) << name;
+    EXPECT_NEAR(r.psi_accel_rad_s2, (ahead.psi_rate_rad_s - behind.psi_rate_rad_s) / (2.0 * h), 1e-6) << name;
+    largest_snap = std::max(largest_snap, r.s_W.norm());
+  }
+  EXPECT_GT(largest_snap, 0.01) << name << ": a reference that moves";
+}
+
+TEST(References, SmoothReferencesCarryTheirDerivativesToTheSnap) {
+  AxisReference axes;
+  axes.x = SineSignal{2.0, 0.9, 0.3, 1.0};
+  axes.y = RampSignal{0.0, 20.0, 0.0, 4.0};
+  axes.z = SineSignal{0.5, 1.7, 0.0, 2.0};
+  axes.psi = SineSignal{0.6, 0.8, 0.1, 0.0};
+  expect_derivatives_chain(axes, "axes");
+  expect_derivatives_chain(HelixReference{{1, 2, 3}, 2.0, 0.7, 0.4, 0.3, 1.0, 0.2}, "helix");
+  expect_derivatives_chain(CircleReference{{0, 0, 2}, 1.5, -0.9, 0.0, 0.5, 0.0}, "circle");
+  expect_derivatives_chain(FigureEightReference{{0, 0, 2}, 3.0, 0.6, 0.5, 0.0}, "figure_eight");
+  MinSnapReference snap;
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(3, 1, 2), Eigen::Vector3d(1, -2, 1)}) {
+    snap.points.push_back({p});
+  }
+  snap.speed_m_s = 0.5;
+  snap.t_start_s = 1.0;
+  expect_derivatives_chain(snap, "min_snap");
+  // Before a circle's start it is held, and nothing is fed forward.
+  const Reference held = reference_at(CircleReference{{0, 0, 2}, 1.5, 0.9, 0.0, 5.0, 0.0}, 4.0);
+  EXPECT_EQ(held.v_W, Eigen::Vector3d::Zero());
+  EXPECT_EQ(held.s_W, Eigen::Vector3d::Zero());
 }
 
 TEST(References, ParsedFromYaml) {
