@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "quadsim/controllers/cascade.hpp"
 #include "quadsim/scenario/run/monitors.hpp"
 
 namespace quadsim {
@@ -56,6 +57,34 @@ void plot_rotor_speeds(const std::string& title, std::span<const LogRow> rows, c
   render_figure(f, png);
 }
 
+// estimate.png: the estimate's error against the truth and the filter's three-sigma
+// bounds, per position axis and Euler angle (the angles' bounds are the body rotation
+// vector's, close to the angles' own at the tilts flown): a consistent filter keeps the
+// error inside them. Nothing for a vehicle not on the estimate.
+void plot_estimate(const std::string& title, std::span<const LogRow> rows, const std::filesystem::path& png) {
+  if (rows.empty() || !rows.front().estimate) return;
+  const char* labels[] = {"x error [m]", "y error [m]", "z error [m]", "phi error [rad]", "theta error [rad]",
+                          "psi error [rad]"};
+  Figure f;
+  f.title = title;
+  f.panel_height_px = 200;
+  for (int k = 0; k < 6; ++k) {
+    const bool angle = k >= 3;
+    const int sigma = angle ? k + 3 : k;  // three_sigma holds p, v, then the rotation vector
+    PlotSeries error{"estimate - truth", {}, {}, false};
+    PlotSeries upper{"+3 sigma", {}, {}, true}, lower{"-3 sigma", {}, {}, true};
+    for (const LogRow& row : rows) {
+      const double e = angle ? wrap_angle(row.estimate->eta[k - 3] - row.eta[k - 3]) : row.estimate->p_W[k] - row.state.p_W[k];
+      for (PlotSeries* s : {&error, &upper, &lower}) s->x.push_back(row.t_s);
+      error.y.push_back(e);
+      upper.y.push_back(row.estimate->three_sigma[sigma]);
+      lower.y.push_back(-row.estimate->three_sigma[sigma]);
+    }
+    f.panels.push_back({labels[k], {error, upper, lower}, angle ? kMinAngleSpan_rad : kMinPositionSpan_m});
+  }
+  render_figure(f, png);
+}
+
 void plot_flight(const std::string& name, std::span<const LogRow> rows, const std::filesystem::path& dir,
                  const std::string& suffix) {
   const std::pair<TrackedSignal, const char*> signals[] = {
@@ -76,6 +105,8 @@ void plot_flight(const std::string& name, std::span<const LogRow> rows, const st
   }
   render_figure(f, dir / ("tracking" + suffix + ".png"));
   plot_rotor_speeds(std::string(name).append(": rotor speeds"), rows, dir / ("rotors" + suffix + ".png"));
+  plot_estimate(std::string(name).append(": the estimate's error and its three-sigma bounds"), rows,
+                dir / ("estimate" + suffix + ".png"));
 }
 
 }  // namespace quadsim

@@ -22,9 +22,14 @@ double min_tracking_span(TrackedSignal signal);
 // rotors.png: w1..w4 over time.
 void plot_rotor_speeds(const std::string& title, std::span<const LogRow> rows, const std::filesystem::path& png);
 
+// estimate.png: the estimate's error against the truth and its three-sigma bounds per
+// axis; nothing unless the rows carry the filter's estimate (measurement: estimate).
+void plot_estimate(const std::string& title, std::span<const LogRow> rows, const std::filesystem::path& png);
+
 // tracking<suffix>.png (x, y, z, phi, theta, psi against their references, and the
-// attitude the controller commanded, where it says) and
-// rotors<suffix>.png in dir; the suffix names the vehicle (vehicle_file_suffix).
+// attitude the controller commanded, where it says), rotors<suffix>.png and, for a
+// vehicle on the estimate, estimate<suffix>.png in dir; the suffix names the vehicle
+// (vehicle_file_suffix).
 void plot_flight(const std::string& name, std::span<const LogRow> rows, const std::filesystem::path& dir,
                  const std::string& suffix);
 

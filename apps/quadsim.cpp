@@ -159,7 +159,8 @@ void print_report(const RunReport& r, const std::optional<fs::path>& out_dir, co
   std::cout << "outputs in " << out_dir->string() << ":";
   for (const VehicleReport& v : r.vehicles) {
     std::cout << ' ' << v.telemetry_file << ',' << (v.estimate_file.empty() ? "" : " " + v.estimate_file + ",")
-              << (args.no_plots ? "" : " tracking" + v.file_suffix + ".png, rotors" + v.file_suffix + ".png,");
+              << (args.no_plots ? "" : " tracking" + v.file_suffix + ".png, rotors" + v.file_suffix + ".png,")
+              << (args.no_plots || v.estimate_file.empty() ? "" : " estimate" + v.file_suffix + ".png,");
   }
   std::cout << " summary.json" << (args.video ? ", flight.mp4" : "") << "\n";
 }
@@ -342,7 +343,7 @@ void add_run(CLI::App& app, RunArgs& args) {
       ->type_name("DIR");
   args.options.add_to(*run);
   run->add_flag("-q,--quiet", args.quiet, "No progress bar and no report; errors still go to stderr");
-  run->add_flag("--no-plots", args.no_plots, "Skip DIR/tracking.png and DIR/rotors.png (gnuplot)");
+  run->add_flag("--no-plots", args.no_plots, "Skip DIR/tracking.png, DIR/rotors.png and DIR/estimate.png (gnuplot)");
   run->add_flag("--video", args.video, "Also render DIR/flight.mp4 (H.264, 30 fps of sim time)");
   run->add_option("--follow", args.follow, "The vehicle the --video camera follows [default: the first]")
       ->type_name("NAME");

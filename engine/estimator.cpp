@@ -54,6 +54,7 @@ VehicleEstimate start_estimate(const EstimatorConstants& k, const SensorsConfig&
     for (double& x : deviates) x = rng();
   }
   VehicleEstimate e;
+  e.running = true;
   e.ekf = ekf_start(truth, k.noise, deviates);
   e.history.push_back({0.0, e.ekf.p_W, e.ekf.v_W});
   return e;
@@ -118,6 +119,12 @@ void run_estimator(const EstimatorConstants& k, const EstimatorConfig& c, const 
     const Eigen::Vector3d calibrated = k.soft_iron_inverse * (r.mag.field_B_uT - k.hard_iron_B_uT);
     correcting_history(e, [&] { return ekf_update_mag(f, k.noise, c, calibrated, k.earth_field_W_uT); });
   }
+}
+
+EstimateSample estimate_sample(const EkfState& f) {
+  EstimateSample s{f.p_W, f.v_W, euler_from_rotation(f.q_WB.toRotationMatrix()), {}};
+  s.three_sigma = 3.0 * f.P.diagonal().head<9>().cwiseSqrt();
+  return s;
 }
 
 FlightMeasurement estimate_measurement(const VehicleEstimate& e, const SensorReadings& r, double t_s) {

@@ -40,10 +40,22 @@ struct NominalSample {
 // A vehicle's filter, which fix it used last, and its nominal states over the GPS's
 // latency (at most latency / IMU period + 2 samples), to compare late fixes with.
 struct VehicleEstimate {
+  bool running = false;  // false: the vehicle does not fly on the estimate, and this slot is empty
   EkfState ekf;
   double gps_t_s = -1.0;  // the last fix fused (its measurement time) [s]
   std::deque<NominalSample> history;
 };
+
+// What the filter believes at an instant, as estimate.csv and the plots show it.
+struct EstimateSample {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  // [m/s]
+  EulerAngles eta = EulerAngles::Zero();          // ZYX of the estimated attitude [rad]
+  // Three standard deviations of the position, velocity and attitude errors (the last the
+  // body-frame rotation vector's) [m], [m/s], [rad].
+  Eigen::Matrix<double, 9, 1> three_sigma = Eigen::Matrix<double, 9, 1>::Zero();
+};
+EstimateSample estimate_sample(const EkfState& f);
 
 // The filter at t = 0: truth plus an alignment error drawn from its own stream of the
 // seed (none with the sensors' noise off).

@@ -11,9 +11,11 @@ LogRow log_row(const SimData& d, int vehicle) {
     return e.vehicle == vehicle && e.phase != ContactPhase::end;
   });
   const ControlInput U = d.command[v] == CommandKind::control_input ? d.U[v] : ControlInput::Zero();
-  return {d.t_s,          d.state[v],       euler_from_rotation(d.state[v].q_WB.toRotationMatrix()),
-          d.w_rad_s[v],   d.w_cmd_rad_s[v], U,
-          d.reference[v], d.commanded[v],   touching};
+  LogRow row{d.t_s,          d.state[v],       euler_from_rotation(d.state[v].q_WB.toRotationMatrix()),
+             d.w_rad_s[v],   d.w_cmd_rad_s[v], U,
+             d.reference[v], d.commanded[v],   touching, std::nullopt};
+  if (d.estimate[v].running) row.estimate = estimate_sample(d.estimate[v].ekf);
+  return row;
 }
 
 Recorder::Recorder(int period_ticks, std::vector<RowSink*> sinks)

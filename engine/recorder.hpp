@@ -4,9 +4,11 @@
 // that writes a file or computes a metric streams, so a run of any length is recorded in
 // bounded memory.
 
+#include <optional>
 #include <span>
 #include <vector>
 
+#include "quadsim/engine/estimator.hpp"
 #include "quadsim/engine/observer.hpp"
 #include "quadsim/engine/sim.hpp"
 
@@ -23,6 +25,7 @@ struct LogRow {
   Reference reference;                            // the set point (default for rotor-speed commands)
   AttitudeCommand commanded;                      // the controller's attitude and thrust set point (NaN: none)
   bool in_contact = false;                        // touching anything at the end of the tick
+  std::optional<EstimateSample> estimate;         // the filter's, for a vehicle on measurement: estimate
 };
 
 LogRow log_row(const SimData& data, int vehicle);

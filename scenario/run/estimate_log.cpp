@@ -1,7 +1,5 @@
 #include "quadsim/scenario/run/estimate_log.hpp"
 
-#include <cmath>
-
 namespace quadsim {
 
 std::string estimate_file_name(const SimModel& model, int vehicle) {
@@ -18,17 +16,17 @@ const char* estimate_columns() {
 
 std::int64_t EstimateWriter::observe(const SimModel&, const SimData& data) {
   const EkfState& f = data.estimate[static_cast<std::size_t>(vehicle_)].ekf;
-  const EulerAngles eta = euler_from_rotation(f.q_WB.toRotationMatrix());
+  const EstimateSample e = estimate_sample(f);
   line_.clear();
   append_number(line_, data.t_s);
   const auto add = [this](double v) {
     line_ += ',';
     append_number(line_, v);
   };
-  for (int i = 0; i < 3; ++i) add(f.p_W[i]);
-  for (int i = 0; i < 3; ++i) add(f.v_W[i]);
-  for (int i = 0; i < 3; ++i) add(eta[i]);
-  for (int i = 0; i < 9; ++i) add(3.0 * std::sqrt(f.P(i, i)));
+  for (int i = 0; i < 3; ++i) add(e.p_W[i]);
+  for (int i = 0; i < 3; ++i) add(e.v_W[i]);
+  for (int i = 0; i < 3; ++i) add(e.eta[i]);
+  for (int i = 0; i < 9; ++i) add(e.three_sigma[i]);
   for (int i = 0; i < 3; ++i) add(f.gyro_bias_B_rad_s[i]);
   for (int i = 0; i < 3; ++i) add(f.accel_bias_B_m_s2[i]);
   line_ += '\n';

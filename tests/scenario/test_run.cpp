@@ -115,8 +115,12 @@ TEST(Run, ARunOfAnyLengthHoldsBoundedMemory) {
   const long grown_kib = static_cast<long>((g_heap_peak_bytes - before_bytes) / 1024);
   EXPECT_EQ(r.outcome, Outcome::interrupted);
   EXPECT_GE(r.sim_time_s, 300.0);
-  // 300 s at 1 kHz is 300,000 rows (100 MB as LogRows, 60 MB as text); none are kept.
-  EXPECT_LT(grown_kib, 8 * 1024) << "the heap peaked " << grown_kib << " KiB above its start";
+  // 300 s at 1 kHz is 300,000 rows (187 MB as 624-byte LogRows, 60 MB as text); none are kept but
+  // the plots' trace, at most 8192 rows: its vector while it grows (1.5 times that) and
+  // the report's copy, plus 2 MiB for the rest.
+  const long bound_kib = static_cast<long>(3 * 8192 * sizeof(LogRow) / 1024) + 2048;
+  EXPECT_LT(grown_kib, bound_kib) << "the heap peaked " << grown_kib << " KiB above its start; LogRow is "
+                                  << sizeof(LogRow) << " B";
   std::ifstream csv(out / "telemetry.csv");
   const auto rows = std::count(std::istreambuf_iterator<char>(csv), {}, '\n') - 1;
   EXPECT_EQ(rows, std::llround(r.sim_time_s * 1000.0) + 1) << "every row, whole (t = 0, then one per tick)";
