@@ -4,7 +4,7 @@
 
 namespace quadsim {
 
-EstimatorConstants estimator_constants(const SensorsConfig& s, const SiteParams& site, double dt_s,
+EstimatorConstants estimator_constants(const SensorsConfig& s, const SiteParams& site, double ground_z_m, double dt_s,
                                        int imu_period_ticks, int filter_period_ticks) {
   EstimatorConstants k;
   EkfNoise& n = k.noise;
@@ -24,6 +24,7 @@ EstimatorConstants estimator_constants(const SensorsConfig& s, const SiteParams&
   n.baro_drift_m = s.barometer.drift_Pa / Pa_per_m;
   n.baro_drift_time_s = s.barometer.drift_time_s;
   n.mag_noise_uT = s.magnetometer.noise_uT;
+  n.range_noise_m = s.rangefinder.noise_m;
   using I = EkfIndex;
   const EstimatorConfig& c = s.estimator;
   n.initial_std.segment<3>(I::p).setConstant(c.initial_position_std_m);
@@ -41,6 +42,8 @@ EstimatorConstants estimator_constants(const SensorsConfig& s, const SiteParams&
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> S(s.magnetometer.soft_iron.data());
   k.soft_iron_inverse = S.inverse();
   k.hard_iron_B_uT = s.magnetometer.hard_iron_B_uT;
+  k.rangefinder_p_B_m = s.rangefinder.p_B_m;
+  k.ground_z_m = ground_z_m;
   k.earth_field_W_uT =
       earth_field_W_uT(site.declination_deg * kDegToRad, site.inclination_deg * kDegToRad, site.intensity_uT);
   return k;
@@ -113,6 +116,9 @@ void run_estimator(const EstimatorConstants& k, const EstimatorConfig& c, const 
   }
   if (r.baro.t_s == t_s) {
     correcting_history(e, [&] { return ekf_update_baro(f, k.noise, c, r.baro.altitude_m - site.altitude_m); });
+  }
+  if (c.fuse_rangefinder && r.range.valid && r.range.t_s == t_s) {
+    correcting_history(e, [&] { return ekf_update_range(f, k.noise, c, r.range.range_m, k.rangefinder_p_B_m, k.ground_z_m); });
   }
   if (r.mag.t_s == t_s) {
     // Calibrated as flight software does with its stored soft and hard iron.

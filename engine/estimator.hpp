@@ -24,11 +24,13 @@ struct EstimatorConstants {
   Eigen::Matrix3d soft_iron_inverse = Eigen::Matrix3d::Identity();  // with the hard iron, calibrates the magnetometer
   Eigen::Vector3d hard_iron_B_uT = Eigen::Vector3d::Zero();
   Eigen::Vector3d earth_field_W_uT = Eigen::Vector3d::Zero();       // the field the filter assumes (no anomalies)
+  Eigen::Vector3d rangefinder_p_B_m = Eigen::Vector3d::Zero();      // its mount [m]
+  double ground_z_m = 0.0;                                          // the flat ground it assumes [m]
 };
 
 // The filter's noise model and initial spread from the sensors it fuses, at the site.
-EstimatorConstants estimator_constants(const SensorsConfig& sensors, const SiteParams& site, double dt_s,
-                                       int imu_period_ticks, int filter_period_ticks);
+EstimatorConstants estimator_constants(const SensorsConfig& sensors, const SiteParams& site, double ground_z_m,
+                                       double dt_s, int imu_period_ticks, int filter_period_ticks);
 
 // The filter's nominal position and velocity at one IMU sample.
 struct NominalSample {

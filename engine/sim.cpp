@@ -236,7 +236,7 @@ VehicleConstants vehicle_constants(const SimConfig& c, std::size_t v, double dt_
   k.radius_m = bounding_radius_m(*k.mesh);
   k.sensor_periods = sensor_periods(c, vc.sensors, dt_s, (FieldPath() / "vehicles")[v]);
   if (vc.measurement == MeasurementSource::estimate) {  // its keys are checked only when it runs
-    k.estimator = estimator_constants(vc.sensors, c.site, dt_s, k.sensor_periods.imu,
+    k.estimator = estimator_constants(vc.sensors, c.site, c.world.ground.height_m, dt_s, k.sensor_periods.imu,
                                       filter_period_ticks(c, vc.sensors, k.sensor_periods.imu,
                                                           (FieldPath() / "vehicles")[v] / "sensors" / "estimator"));
   }

@@ -93,6 +93,8 @@ void describe(Binder& b, EstimatorConfig& c) {
   b(c.gate_sigma, {"gate_sigma", "-", kPositive, "innovations beyond this Mahalanobis distance are rejected"});
   b(c.divergence_position_std_m,
     {"divergence_position_std_m", "m", kPositive, "a position std beyond this stops the run as diverged"});
+  b(c.fuse_rangefinder, {"fuse_rangefinder", "-", kAny, "fuse the rangefinder as the height above flat ground at "
+                                                        "world.ground.height_m"});
 }
 
 EkfState ekf_start(const RigidBodyState& truth, const EkfNoise& noise, const Eigen::Matrix<double, 9, 1>& deviates) {
@@ -195,6 +197,24 @@ bool ekf_update_mag(EkfState& s, const EkfNoise& n, const EstimatorConfig& c, co
   H.block<3, 3>(0, I::theta) = skew(predicted);
   const Eigen::Matrix3d R = Eigen::Matrix3d::Identity() * n.mag_noise_uT * n.mag_noise_uT;
   return gated_update<3>(s, EkfSensor::mag, r, H, R, c);
+}
+
+bool ekf_update_range(EkfState& s, const EkfNoise& n, const EstimatorConfig& c, double range_m,
+                      const Eigen::Vector3d& p_B_m, double ground_z_m) {
+  const Eigen::Matrix3d R_nom = s.q_WB.toRotationMatrix();
+  const double cos_tilt = R_nom(2, 2);
+  if (cos_tilt < 0.5) return false;
+  // With R = R_nom Exp(dtheta): R_zz = c0 - u^T [e_z]x dtheta and (R p_B)_z = a0 - u^T [p_B]x
+  // dtheta, u = R_nom^T e_z (up, in B); h = a / c, so dh = (da c - a dc) / c^2.
+  const Eigen::Vector3d u = R_nom.row(2).transpose();
+  const double a = s.p_W.z() + (R_nom * p_B_m).z() - ground_z_m;
+  const Eigen::RowVector3d da = -u.transpose() * skew(p_B_m), dc = -u.transpose() * skew(Eigen::Vector3d::UnitZ());
+  const Eigen::Matrix<double, 1, 1> r(range_m - a / cos_tilt);
+  Eigen::Matrix<double, 1, I::n> H = Eigen::Matrix<double, 1, I::n>::Zero();
+  H(0, I::p + 2) = 1.0 / cos_tilt;
+  H.block<1, 3>(0, I::theta) = (da * cos_tilt - a * dc) / (cos_tilt * cos_tilt);
+  const Eigen::Matrix<double, 1, 1> R(n.range_noise_m * n.range_noise_m);
+  return gated_update<1>(s, EkfSensor::range, r, H, R, c);
 }
 
 double ekf_position_std_m(const EkfState& s) { return std::sqrt(s.P.diagonal().segment<3>(I::p).maxCoeff()); }

@@ -43,6 +43,7 @@ struct EkfNoise {
   double baro_drift_m = 0.0;                     // Gauss-Markov std [m]
   double baro_drift_time_s = 1.0;                // [s]
   double mag_noise_uT = 0.0;                     // [uT]
+  double range_noise_m = 0.0;                    // the rangefinder's [m]
   EkfVector initial_std = EkfVector::Ones();     // per error state, in its unit
 };
 
@@ -54,11 +55,12 @@ struct EstimatorConfig {
   double initial_attitude_std_rad = 0.02;       // per axis [rad]
   double gate_sigma = 5.0;                      // innovations beyond this Mahalanobis distance are rejected [-]
   double divergence_position_std_m = 1000.0;    // beyond this the filter reports divergence [m]
+  bool fuse_rangefinder = false;               // the range to flat ground at the world's ground height
 };
 void describe(Binder& b, EstimatorConfig& c);
 
-enum class EkfSensor { gps_position, gps_velocity, baro, mag };
-inline constexpr int kEkfSensors = 4;
+enum class EkfSensor { gps_position, gps_velocity, baro, mag, range };
+inline constexpr int kEkfSensors = 5;
 
 struct EkfState {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
@@ -111,6 +113,12 @@ bool ekf_update_baro(EkfState& s, const EkfNoise& noise, const EstimatorConfig& 
 // in W that the filter assumes.
 bool ekf_update_mag(EkfState& s, const EkfNoise& noise, const EstimatorConfig& c, const Eigen::Vector3d& field_B_uT,
                     const Eigen::Vector3d& earth_W_uT);
+
+// The rangefinder's range along -z_B from its mount p_B to flat ground at ground_z [m]:
+// h = (p_z + (R p_B)_z - ground_z) / R_zz. Not fused beyond 60 deg of tilt, where the
+// flat-ground model is poor.
+bool ekf_update_range(EkfState& s, const EkfNoise& noise, const EstimatorConfig& c, double range_m,
+                      const Eigen::Vector3d& p_B_m, double ground_z_m);
 
 // The filter's error against the truth in its own coordinates (p, v, theta): for NEES.
 Eigen::Matrix<double, 9, 1> ekf_error(const EkfState& s, const RigidBodyState& truth);

@@ -44,6 +44,15 @@ Band mean_band(double dof, double n) {
 }
 
 constexpr int kRuns = 100;
+
+// The Monte Carlo tests are statistics, which the Release stage of CI checks; under
+// AddressSanitizer (its second stage, ten times slower) the same code is covered by the
+// other tests here and by the shipped scenarios' runs (cli.scenario.stack.*).
+#ifdef __SANITIZE_ADDRESS__
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
 constexpr int kNeesEveryTicks = 500;  // 0.5 s
 
 struct Consistency {
@@ -55,10 +64,10 @@ struct Consistency {
 
 Eigen::Matrix<double, 9, 9> pva_covariance(const EkfState& f) { return f.P.topLeftCorner<9, 9>(); }
 
-Consistency fly_runs(const Scenario& s) {
+Consistency fly_runs(const Scenario& s, int runs) {
   Consistency c;
   SimData d(*s.model);
-  for (int run = 0; run < kRuns; ++run) {
+  for (int run = 0; run < runs; ++run) {
     const auto seed = static_cast<std::uint64_t>(1000 + run);
     reset(*s.model, d, {.seed = seed});
     std::vector<InputSource> inputs = make_inputs(s, seed);
@@ -87,11 +96,27 @@ Consistency fly_runs(const Scenario& s) {
   return c;
 }
 
+// NIS: a consistent filter's innovations are white, so every one is an independent
+// chi-square(dof) value and their mean over all the runs has the band of that many.
+void expect_nis_in_bands(const Consistency& c, const std::vector<EkfSensor>& sensors) {
+  const std::array<double, kEkfSensors> dof{3.0, 3.0, 1.0, 3.0, 1.0};
+  const std::array<const char*, kEkfSensors> name{"gps position", "gps velocity", "baro", "mag", "range"};
+  for (const EkfSensor sensor : sensors) {
+    const auto k = static_cast<std::size_t>(sensor);
+    const double mean = c.nis_sum[k] / c.nis_count[k];
+    const Band band = mean_band(dof[k], c.nis_count[k]);
+    std::printf("NIS %-12s: mean %.4f over %.0f innovations, band [%.4f, %.4f] for %g dof, %lld rejected\n", name[k],
+                mean, c.nis_count[k], band.lo, band.hi, dof[k], static_cast<long long>(c.rejected[k]));
+    EXPECT_TRUE(band.contains(mean)) << name[k];
+  }
+}
+
 TEST(Estimator, NeesAndNisLieInTheirChiSquareBandsOverAHundredFigureEights) {
+  if (kSanitized) GTEST_SKIP() << "statistics: the Release build's";
   LoadOptions options;
   options.overrides = {{"backend", "analytical", "test"}};
   const Scenario s = load_scenario(asset_path("scenarios/stack/figure_eight_ekf.yaml"), options);
-  const Consistency c = fly_runs(s);
+  const Consistency c = fly_runs(s, kRuns);
   // NEES: at each sampled instant the mean over the runs of a chi-square(9) value.
   const Band nees_band = mean_band(9.0, kRuns);
   int inside = 0;
@@ -104,17 +129,15 @@ TEST(Estimator, NeesAndNisLieInTheirChiSquareBandsOverAHundredFigureEights) {
   std::printf("NEES: band [%.3f, %.3f] for 9 dof, %d of %zu instants inside (%.1f %%), mean %.3f\n", nees_band.lo,
               nees_band.hi, inside, c.nees_sum.size(), 100.0 * share, mean_nees);
   EXPECT_GE(share, 0.9);
-  // NIS: a consistent filter's innovations are white, so every one is an independent
-  // chi-square(dof) value and their mean over all the runs has the band of that many.
-  const std::array<double, kEkfSensors> dof{3.0, 3.0, 1.0, 3.0};
-  const std::array<const char*, kEkfSensors> name{"gps position", "gps velocity", "baro", "mag"};
-  for (std::size_t k = 0; k < kEkfSensors; ++k) {
-    const double mean = c.nis_sum[k] / c.nis_count[k];
-    const Band band = mean_band(dof[k], c.nis_count[k]);
-    std::printf("NIS %-12s: mean %.4f over %.0f innovations, band [%.4f, %.4f] for %g dof, %lld rejected\n", name[k],
-                mean, c.nis_count[k], band.lo, band.hi, dof[k], static_cast<long long>(c.rejected[k]));
-    EXPECT_TRUE(band.contains(mean)) << name[k];
-  }
+  expect_nis_in_bands(c, {EkfSensor::gps_position, EkfSensor::gps_velocity, EkfSensor::baro, EkfSensor::mag});
+}
+
+TEST(Estimator, TheRangefinderSNisLiesInItsBandOnAGpsDeniedDescent) {
+  if (kSanitized) GTEST_SKIP() << "statistics: the Release build's";
+  const Scenario s = load_scenario(asset_path("scenarios/stack/gps_denied_descent.yaml"));
+  const Consistency c = fly_runs(s, 40);
+  EXPECT_EQ(c.nis_count[static_cast<std::size_t>(EkfSensor::gps_position)], 0.0) << "no fix in the dropout";
+  expect_nis_in_bands(c, {EkfSensor::baro, EkfSensor::mag, EkfSensor::range});
 }
 
 // A hover on the ICM-42688-P, whose gyro turns on with a bias (0.17 deg/s std per axis),
