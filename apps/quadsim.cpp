@@ -228,7 +228,7 @@ int run_command(const RunArgs& args) {
   for (const VehicleReport& v : request.trace ? std::span(r.vehicles) : std::span<const VehicleReport>()) {
     plot_flight(r.vehicles.size() == 1 ? r.name : r.name + " / " + v.name, v.trace, *out_dir, v.file_suffix);
   }
-  if (r.outcome == Outcome::diverged || r.outcome == Outcome::interrupted) {
+  if (ended_early(r.outcome)) {
     std::cerr << r.name << ": " << name_of(r.outcome) << " at t = " << r.status.t_s << " s: " << r.status.detail
               << (out_dir ? "; telemetry up to then is in " + out_dir->string() : std::string()) << '\n';
   }
@@ -355,7 +355,7 @@ void add_run(CLI::App& app, RunArgs& args) {
       ->type_name("FILE");
   add_allow_large_output(*run, args.allow_large_output);
   run->footer(exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input, ExitCode::diverged,
-                               ExitCode::interrupted},
+                               ExitCode::controller_lost, ExitCode::interrupted},
                               "failed expectations"));
 }
 
@@ -527,8 +527,8 @@ void add_keys(CLI::App& app, KeysArgs& args) {
       ->type_name("FILE.md");
   keys->add_option("--update", args.update, "Rewrite a file's marked key tables from the fields")->type_name("FILE.md");
   keys->footer(
-      "The tables come from the fields each struct lists (fields/fields.hpp): docs/scenarios.md's and "
-      "docs/controllers.md's are marked <!-- keys: NAME --> ... <!-- /keys -->.\n" +
+      "The tables come from the fields each struct lists (fields/fields.hpp): docs/scenarios.md's, "
+      "docs/controllers.md's and docs/sitl.md's are marked <!-- keys: NAME --> ... <!-- /keys -->.\n" +
       exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::bad_input}, "--check found a stale table"));
 }
 

@@ -40,7 +40,7 @@ if [ "$mode" = fuzz ]; then
   build=${QUADSIM_BUILD_DIR:-build-fuzz}
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DQUADSIM_FUZZ=ON -DQUADSIM_APPS=OFF -DQUADSIM_TESTS=OFF -DQUADSIM_BENCH=OFF ${QUADSIM_CMAKE_ARGS:-}
-  cmake --build "$build" -j "$(nproc)" --target fuzz_scenario fuzz_dispatch
+  cmake --build "$build" -j "$(nproc)" --target fuzz_scenario fuzz_dispatch fuzz_sitl
   # A crash, a leak, an uncaught exception or a sanitizer report fails, leaving the input
   # in $build/crash-* (a scenario: add it to tests/data/bad/ with its message).
   secs=${2:-60}
@@ -52,6 +52,7 @@ if [ "$mode" = fuzz ]; then
   }
   fuzz fuzz_scenario tests/data/bad assets/scenarios
   fuzz fuzz_dispatch tests/data/fuzz_dispatch
+  fuzz fuzz_sitl tests/data/fuzz_sitl
   exit 0
 fi
 

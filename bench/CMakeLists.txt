@@ -34,3 +34,7 @@ target_link_libraries(bench_sweep PRIVATE quadsim_scenario CLI11::CLI11)
 # env: the C++ side of bench/bench_python.py (HoverEnv's loop without Python).
 add_executable(bench_env bench_env.cpp)
 target_link_libraries(bench_env PRIVATE quadsim_scenario CLI11::CLI11)
+
+# sitl: the SITL bridge's codec and its lockstep exchange over loopback UDP, beside the tick.
+add_executable(bench_sitl bench_sitl.cpp)
+target_link_libraries(bench_sitl PRIVATE quadsim_scenario benchmark::benchmark)

@@ -19,24 +19,28 @@ class NullSink final : public RowSink {
 };
 
 // CPU time per iteration [ns] of each benchmark (the median with --benchmark_repetitions).
-// CPU time, because the machine is shared: wall time counts waiting.
+// CPU time, because the machine is shared: wall time counts waiting. Wall time too, for a
+// benchmark whose cost is waiting (a round trip to another thread or process).
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
       ns_per_iteration_[run.run_name.function_name] = run.GetAdjustedCPUTime();
+      wall_ns_per_iteration_[run.run_name.function_name] = run.GetAdjustedRealTime();
     }
     ConsoleReporter::ReportRuns(runs);
   }
   // 0 for a benchmark that did not run (filtered out).
-  double ns(const std::string& name) const {
-    const auto it = ns_per_iteration_.find(name);
-    return it == ns_per_iteration_.end() ? 0.0 : it->second;
-  }
+  double ns(const std::string& name) const { return find(ns_per_iteration_, name); }
+  double wall_ns(const std::string& name) const { return find(wall_ns_per_iteration_, name); }
 
  private:
-  std::map<std::string, double> ns_per_iteration_;
+  static double find(const std::map<std::string, double>& m, const std::string& name) {
+    const auto it = m.find(name);
+    return it == m.end() ? 0.0 : it->second;
+  }
+  std::map<std::string, double> ns_per_iteration_, wall_ns_per_iteration_;
 };
 
 // Initializes Google Benchmark and runs every benchmark into `reporter`; false, having run

@@ -52,9 +52,14 @@ void apply_input(const SimModel& m, SimData& d, int vehicle, InputSource& input)
   std::visit(Overloaded{[&](ClosedLoop& loop) {
                           if (d.tick % m.control_period_ticks != 0) return;
                           d.reference[v] = loop.reference(d.t_s);
-                          const ControllerOutput out =
-                              loop.controller({d.t_s, m.control_period_ticks * m.dt_s, d.reference[v],
-                                               measurement(m, d, vehicle), &d.sensors[v]});
+                          ControllerOutput out;
+                          try {
+                            out = loop.controller({d.t_s, m.control_period_ticks * m.dt_s, d.reference[v],
+                                                   measurement(m, d, vehicle), &d.sensors[v]});
+                          } catch (const ControllerLost& e) {
+                            d.status = {StopReason::controller_lost, d.t_s, e.what()};
+                            return;
+                          }
                           d.command[v] = out.kind;
                           d.commanded[v] = out.commanded;
                           if (out.kind == CommandKind::control_input) {

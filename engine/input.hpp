@@ -7,6 +7,9 @@
 #include <atomic>
 #include <functional>
 #include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -39,10 +42,22 @@ struct ControllerOutput {
 // The controller of one vehicle for one run: it may keep state (filters, integrators).
 using ControllerFn = std::function<ControllerOutput(const ControllerInput&)>;
 
+// What a controller throws when it cannot command this tick because another process that
+// computes its commands (a SITL firmware) stopped answering: the run stops cleanly with
+// StopReason::controller_lost and this message, and the tick is not stepped.
+struct ControllerLost : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Named counts a controller keeps about itself (a SITL link's exchanges and bad packets),
+// reported with the run's results (summary.json).
+using ControllerCounters = std::vector<std::pair<std::string, std::int64_t>>;
+
 // Closed loop: on every control tick, reference(t) and the controller's command.
 struct ClosedLoop {
   ReferenceFn reference;
   ControllerFn controller;
+  std::function<ControllerCounters()> counters = {};  // empty: it keeps none
 };
 
 struct RotorSpeedRow {

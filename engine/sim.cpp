@@ -605,7 +605,10 @@ FlightMeasurement measurement(const SimModel& m, const SimData& d, int vehicle) 
 
 void act(const SimModel& m, SimData& d) {
   if (d.status.reason != StopReason::none) {
-    if (d.status.reason == StopReason::diverged || d.status.reason == StopReason::contact) return;
+    if (d.status.reason == StopReason::diverged || d.status.reason == StopReason::contact ||
+        d.status.reason == StopReason::controller_lost) {
+      return;
+    }
     d.status = {};  // a run that reached its duration or a stop request goes on
   }
   const std::size_t n = m.vehicles.size();

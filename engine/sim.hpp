@@ -133,10 +133,12 @@ enum class CommandKind {
   control_input,  // data.U, mixed into data.w_cmd_rad_s every tick
 };
 
-enum class StopReason { none, duration, stop_requested, contact, diverged };
+// controller_lost: a controller in another process (SITL) stopped answering (ControllerLost).
+enum class StopReason { none, duration, stop_requested, contact, diverged, controller_lost };
 template <>
 struct EnumNames<StopReason> {
-  static constexpr std::array<std::string_view, 5> names{"none", "duration", "stop_requested", "contact", "diverged"};
+  static constexpr std::array<std::string_view, 6> names{"none",     "duration", "stop_requested",
+                                                         "contact", "diverged", "controller_lost"};
 };
 
 struct RunStatus {

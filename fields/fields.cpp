@@ -1,5 +1,6 @@
 #include "quadsim/fields/fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -245,6 +246,21 @@ std::optional<FieldValue> value_of(const Field& field) {
                                },
                                [](const auto&) -> Out { return std::nullopt; }},
                     field.ref);
+}
+
+std::vector<double> values_at(const TimedTable& table, double t_s) {
+  const auto& rows = table.rows;
+  if (rows.empty()) return {};
+  const auto after = std::upper_bound(rows.begin(), rows.end(), t_s,
+                                      [](double t, const std::vector<double>& row) { return t < row.front(); });
+  const auto values = [](const std::vector<double>& row) { return std::vector<double>(row.begin() + 1, row.end()); };
+  if (after == rows.begin()) return values(rows.front());
+  if (after == rows.end()) return values(rows.back());
+  const std::vector<double>& a = *(after - 1);
+  const double s = (t_s - a.front()) / (after->front() - a.front());
+  std::vector<double> out(a.size() - 1);
+  for (std::size_t i = 1; i < a.size(); ++i) out[i - 1] = a[i] + s * ((*after)[i] - a[i]);
+  return out;
 }
 
 }  // namespace quadsim

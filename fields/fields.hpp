@@ -105,6 +105,9 @@ struct TimedTable {
   std::vector<std::vector<double>> rows;   // [t_s, values...]
   friend bool operator==(const TimedTable&, const TimedTable&) = default;
 };
+// The values at t_s (the row without its time): linear between rows, the first row's
+// before them and the last row's after; none for an empty table.
+std::vector<double> values_at(const TimedTable& table, double t_s);
 
 struct Field;
 using Fields = std::vector<Field>;
@@ -172,6 +175,10 @@ struct GroupRef {
   // A default instance of what the mapping holds (of its alternative, its type), as a
   // mapping: what a writer leaves out. Empty: write every field.
   std::function<DefaultGroup()> defaults;
+  // Where `defaults` follows the mapping's tags (the default of its type, its preset), the
+  // default of the mapping itself, whose tags are the ones a writer leaves out. Empty:
+  // `defaults` is that default.
+  std::function<DefaultGroup()> untagged_defaults;
   // Back to a default instance: an override replaces a whole mapping.
   std::function<void()> reset;
   // An optional mapping, absent unless a file writes it (world.wind.turbulence).

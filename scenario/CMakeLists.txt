@@ -14,8 +14,8 @@
 quadsim_add_library(config
   config/error.cpp config/schema.cpp config/spec.cpp config/spec_yaml.cpp config/compile.cpp config/controller_registry.cpp
   config/builtin_controllers.cpp config/key_tables.cpp config/reference_reader.cpp config/controller_config.cpp
-  config/csv_table.cpp config/rule_table.cpp config/table_files.cpp)
-target_link_libraries(quadsim_config PUBLIC quadsim_engine quadsim_controllers PRIVATE yaml-cpp)
+  config/csv_table.cpp config/rule_table.cpp config/table_files.cpp config/sitl_controller.cpp)
+target_link_libraries(quadsim_config PUBLIC quadsim_engine quadsim_controllers quadsim_sitl PRIVATE yaml-cpp)
 
 quadsim_add_library(run
   run/monitors.cpp run/telemetry.cpp run/estimate_log.cpp run/json_output.cpp run/summary.cpp run/run.cpp run/session.cpp run/input_export.cpp

@@ -20,6 +20,7 @@ add_subdirectory(world)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(scenario)
+add_subdirectory(sitl)
 add_subdirectory(cli)
 
 # The Python module's tests (pytest from Debian), where it is built.

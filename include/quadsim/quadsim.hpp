@@ -56,6 +56,11 @@
 #include "quadsim/engine/sensors.hpp"
 #include "quadsim/engine/sim.hpp"
 
+// sitl: flight software in another process, in lockstep (docs/sitl.md).
+#include "quadsim/sitl/betaflight.hpp"
+#include "quadsim/sitl/link.hpp"
+#include "quadsim/sitl/udp.hpp"
+
 // render: OSMesa rendering, cameras, MP4 and PNG writers.
 #include "quadsim/render/camera.hpp"
 #include "quadsim/render/frame_clock.hpp"

@@ -62,7 +62,7 @@ detail::JUnitCase junit_case(const SuiteEntry& e) {
 std::string first_problem(const SuiteEntry& e) {
   if (!e.report) return e.error;
   const RunReport& r = *e.report;
-  if (r.outcome == Outcome::diverged || r.outcome == Outcome::interrupted) {
+  if (ended_early(r.outcome)) {
     std::ostringstream out;
     out << r.status.detail << " at t = " << r.status.t_s << " s";
     return out.str();
@@ -84,6 +84,8 @@ std::string result_word(const SuiteEntry& e) {
       return "DIVERGED";
     case Outcome::interrupted:
       return "INTERRUPTED";
+    case Outcome::controller_lost:
+      return "LOST";
   }
   return "?";
 }

@@ -411,6 +411,7 @@ void write_sweep_junit(const SweepSpec& spec, const std::vector<SampleResult>& r
                         spec.bases[d.base].label, std::nullopt, {}, std::nullopt};
     if (r.outcome == Outcome::failed_expectations) c.failure.emplace("failed expectations", r.problem);
     if (r.outcome == Outcome::diverged) c.error.emplace("DIVERGED", r.problem);
+    if (r.outcome == Outcome::controller_lost) c.error.emplace("CONTROLLER LOST", r.problem);
     cases.push_back(std::move(c));
   }
   detail::write_junit_file(file, "quadsim sweep " + spec.name, cases);

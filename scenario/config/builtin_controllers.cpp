@@ -3,7 +3,8 @@
 //   fuzzy      the paper's Takagi-Sugeno controller (assets/rules/fuzzy.yaml and its tables);
 //   open_loop  rotor speeds from a table;
 //   cascaded_pid  a PID cascade in PX4's structure, with integral action (controllers/cascaded_pid.hpp);
-//   se3        geometric tracking on SE(3) with a position integral (controllers/se3.hpp).
+//   se3        geometric tracking on SE(3) with a position integral (controllers/se3.hpp);
+//   sitl       flight software in another process, in lockstep (scenario/config/sitl_controller.cpp).
 // pd and fuzzy keep their config as the file it came from, so that an override reaches
 // inside it (--set controller.config.loops.z.poles_rad_s=[3,20]).
 
@@ -214,12 +215,15 @@ ControllerSpec open_loop_controller(TimedTable table) {
   return c;
 }
 
+ControllerType sitl_type();  // scenario/config/sitl_controller.cpp
+
 void register_builtin_controllers(ControllerRegistry& registry) {
   registry.add(pd_type());
   registry.add(fuzzy_type());
   registry.add(open_loop_type());
   registry.add(cascaded_pid_type());
   registry.add(se3_type());
+  registry.add(sitl_type());
 }
 
 }  // namespace quadsim

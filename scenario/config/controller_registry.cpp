@@ -80,9 +80,11 @@ class FactoryDesign final : public ControllerDesign {
     const std::shared_ptr<Controller> controller = make_();
     if (!controller) throw std::invalid_argument("a controller factory returned no controller");
     controller->reset(seed);
-    return ClosedLoop{std::move(reference), [controller, inertia = inertia_kg_m2_](const ControllerInput& in) {
+    return ClosedLoop{std::move(reference),
+                      [controller, inertia = inertia_kg_m2_](const ControllerInput& in) {
                         return output_of(controller->update(in), inertia, in.measurement.w_B);
-                      }};
+                      },
+                      [controller] { return controller->counters(); }};
   }
 
  private:

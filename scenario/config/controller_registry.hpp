@@ -151,8 +151,11 @@ class Controller {
   // own seeds it from this, so that reruns give the same bytes).
   virtual void reset(std::uint64_t /*seed*/) {}
   // Called on every control tick with the set point, the measurement (the scenario's
-  // sensors.measurement) and every sensor's latest reading.
+  // sensors.measurement) and every sensor's latest reading. Throws ControllerLost
+  // (engine/input.hpp) when another process that computes the command stopped answering.
   virtual Command update(const ControllerInput& input) = 0;
+  // What it counted of itself over the run, for summary.json (a SITL link's packets).
+  virtual ControllerCounters counters() const { return {}; }
 };
 
 template <class P>

@@ -223,6 +223,7 @@ std::vector<Section> sections() {
     out.push_back({std::string(type) + " gains", "controller.gains", typed, false});
     out.push_back({std::string(type) + " limits", "controller.limits", typed, false});
   }
+  out.push_back({"sitl timeout", "controller.timeout", set({{"controller.type", std::string("sitl")}}), false});
   for (const char* type : {"axes", "waypoints", "circle", "helix", "figure_eight", "min_snap"}) {
     out.push_back({std::string("reference ") + type, "reference", set({{"reference.type", std::string(type)}}), false});
   }

@@ -24,14 +24,15 @@ std::size_t index_of(std::span<const std::string_view> names, std::string_view n
 // on what it holds: the controller type, the airframe preset, the expectation kind).
 template <class T, class Make, class Bind>
 GroupRef group_with_defaults(T& t, Make make, Bind bind) {
-  GroupRef g;
-  g.fields = [&t, bind] { return bind(t); };
-  g.defaults = [make, bind] {
-    auto d = std::make_shared<T>(make());
+  const auto bound = [bind](std::shared_ptr<T> d) {
     GroupRef of_default;
     of_default.fields = [d, bind] { return bind(*d); };
     return DefaultGroup{d, of_default};
   };
+  GroupRef g;
+  g.fields = [&t, bind] { return bind(t); };
+  g.defaults = [make, bound] { return bound(std::make_shared<T>(make())); };
+  g.untagged_defaults = [bound] { return bound(std::make_shared<T>()); };
   g.reset = [&t] { t = T{}; };
   return g;
 }

@@ -98,8 +98,11 @@ class Reader {
     }
     if (g.set_present) g.set_present(true);
     if (g.prepare) g.prepare(v.keys());
+    // A tag's alternative may have tags of its own (a sitl controller's stack): read until
+    // the fields hold no tag not yet read.
     Fields fields = g.fields();
-    if (read_tags(v, fields, at)) fields = g.fields();
+    std::vector<std::string> tags_read;
+    while (read_tags(v, fields, at, tags_read)) fields = g.fields();
     const Map m(v, keys_of(fields), g.misplaced);  // unknown and duplicate keys
     for (const Field& f : fields) {
       if (is_tag(f)) continue;
@@ -117,11 +120,15 @@ class Reader {
     if (positions_ && !at.empty()) positions_->insert_or_assign(at, v.source());
   }
 
-  // The tags first: they choose the mapping's other keys. Whether any was read.
-  bool read_tags(const Value& v, const Fields& fields, const FieldPath& at) {
+  // The tags first: they choose the mapping's other keys. Whether any not in `read_already`
+  // was read (it is added there).
+  bool read_tags(const Value& v, const Fields& fields, const FieldPath& at, std::vector<std::string>& read_already) {
     bool read = false;
     for (const Field& f : fields) {
       if (!is_tag(f)) continue;
+      const std::string key(f.info.key);
+      if (std::find(read_already.begin(), read_already.end(), key) != read_already.end()) continue;
+      read_already.push_back(key);
       const Value tag = v.child(f.info.key);
       if (tag.present()) {
         field(tag, f, at / f.info.key);
@@ -317,6 +324,9 @@ std::optional<Written> write_group(const GroupRef& g, bool force) {
   }
   if (g.file && !g.file->empty() && g.unchanged_since_read()) return Written{scalar(absolute_name(*g.file)), true};
   const Fields defaults = d.group.fields ? d.group.fields() : Fields{};
+  // A tag that is not the untagged default's differs, though the type's own default holds it.
+  const DefaultGroup untagged = g.untagged_defaults ? g.untagged_defaults() : DefaultGroup{};
+  const Fields untagged_fields = untagged.group.fields ? untagged.group.fields() : Fields{};
   Written out{YAML::Node(YAML::NodeType::Map), !g.keyed.empty()};
   for (const Field& f : g.fields()) {
     const bool always = is_tag(f) || f.info.presence == Presence::required || !g.keyed.empty();
@@ -330,7 +340,8 @@ std::optional<Written> write_group(const GroupRef& g, bool force) {
       if ((*list)->size() > 0) value = write_leaf(f);
       out.differs = out.differs || (*list)->size() > 0;
     } else {
-      const bool differs = !as_default(f, defaults);
+      const bool differs =
+          !as_default(f, defaults) || (is_tag(f) && g.untagged_defaults && !as_default(f, untagged_fields));
       if (differs || always) value = write_leaf(f);
       out.differs = out.differs || differs;
     }

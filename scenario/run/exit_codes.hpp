@@ -17,6 +17,7 @@ enum class ExitCode : int {
   failed = 1,         // an expectation, a suite's scenario, a sweep's pass rate, a specification, a tolerance
   bad_input = 2,      // a file, key, value, option or output path: one message, and nothing ran
   diverged = 3,       // a run left the divergence limits
+  controller_lost = 4,  // a controller in another process (SITL) stopped answering
   // Stopped early by a signal, 128 + its number; what ran is written and complete.
   hung_up = 129,      // SIGHUP: the terminal or ssh session closed
   interrupted = 130,  // SIGINT: Ctrl-C
@@ -30,11 +31,12 @@ struct ExitCodeRow {
   std::string_view meaning;  // for --help and the docs
 };
 
-inline constexpr std::array<ExitCodeRow, 7> kExitCodes{{
+inline constexpr std::array<ExitCodeRow, 8> kExitCodes{{
     {ExitCode::ok, "ok"},
     {ExitCode::failed, "failed"},
     {ExitCode::bad_input, "bad input (one message naming the file, key or option; nothing runs)"},
     {ExitCode::diverged, "diverged"},
+    {ExitCode::controller_lost, "controller lost (a SITL firmware stopped answering; the outputs hold what ran)"},
     {ExitCode::hung_up, "hung up (SIGHUP)"},
     {ExitCode::interrupted, "interrupted (SIGINT, Ctrl-C)"},
     {ExitCode::terminated, "terminated (SIGTERM; after any of the three the outputs hold what ran, complete)"},

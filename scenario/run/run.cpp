@@ -50,9 +50,15 @@ std::vector<std::unique_ptr<EstimateWriter>> open_estimates(const Scenario& s, c
   return writers;
 }
 
+ControllerCounters counters_of(const InputSource& input) {
+  const auto* loop = std::get_if<ClosedLoop>(&input);
+  return loop && loop->counters ? loop->counters() : ControllerCounters{};
+}
+
 Outcome outcome_of(const RunStatus& status, const std::vector<ExpectationResult>& results) {
   if (status.reason == StopReason::stop_requested) return Outcome::interrupted;
   if (status.reason == StopReason::diverged) return Outcome::diverged;
+  if (status.reason == StopReason::controller_lost) return Outcome::controller_lost;
   const bool all_passed = std::all_of(results.begin(), results.end(), [](const auto& r) { return r.passed; });
   return all_passed ? Outcome::ok : Outcome::failed_expectations;
 }
@@ -108,6 +114,8 @@ int exit_code(Outcome outcome, int stop_signal) {
       return code(ExitCode::diverged);
     case Outcome::interrupted:
       return code(stopped_by(stop_signal));
+    case Outcome::controller_lost:
+      return code(ExitCode::controller_lost);
   }
   return code(ExitCode::failed);
 }
@@ -164,7 +172,8 @@ RunReport run_scenario(const Scenario& s, const RunRequest& request) {
     r.vehicles.push_back({m.config.vehicles[i].name, vehicle_file_suffix(m, v), telemetry_file_name(m, v),
                           logs_estimate(m, v) ? estimate_file_name(m, v) : "", s.pilots[i].controller,
                           m.vehicles[i].radius_m,
-                          w.metrics.results(v), std::vector<LogRow>(trace.begin(), trace.end())});
+                          w.metrics.results(v), std::vector<LogRow>(trace.begin(), trace.end()),
+                          counters_of(inputs[i])});
   }
   r.duration_s = s.duration_s;
   r.sim_time_s = data.t_s;

@@ -18,11 +18,17 @@
 namespace quadsim {
 
 // How a run ended.
-enum class Outcome { ok, failed_expectations, diverged, interrupted };
+enum class Outcome { ok, failed_expectations, diverged, interrupted, controller_lost };
 template <>
 struct EnumNames<Outcome> {
-  static constexpr std::array<std::string_view, 4> names{"ok", "failed_expectations", "diverged", "interrupted"};
+  static constexpr std::array<std::string_view, 5> names{"ok", "failed_expectations", "diverged", "interrupted",
+                                                         "controller_lost"};
 };
+
+// Whether the run stopped before its end (nothing to judge its expectations on).
+constexpr bool ended_early(Outcome o) {
+  return o == Outcome::diverged || o == Outcome::interrupted || o == Outcome::controller_lost;
+}
 
 // The run's exit code (exit_codes.hpp): ok, failed (an expectation), diverged, or the
 // code of the signal that stopped it (stopped_by); bad input never gets this far.
@@ -46,6 +52,7 @@ struct VehicleReport {
   double radius_m = 0.0;               // bounding sphere about the centre of mass [m]
   std::vector<SignalMetrics> metrics;  // over the whole run
   std::vector<LogRow> trace;           // every 10th logged row, thinned for long runs (RunRequest::trace)
+  ControllerCounters controller_counters;  // what its controller counted of itself (a SITL link's packets)
 };
 
 struct RunReport {

@@ -64,6 +64,13 @@ Json expectations(const std::vector<ExpectationResult>& results) {
   return out;
 }
 
+// {"exchanges": 5000, ...}: what the vehicle's controller counted of itself (ClosedLoop::counters).
+Json counters(const ControllerCounters& counted) {
+  Json out = Json::object();
+  for (const auto& [name, count] : counted) out[name] = count;
+  return out;
+}
+
 // With several vehicles, "vehicles" holds what one vehicle's summary has at its top level.
 Json vehicles(const RunReport& r) {
   Json out = Json::array();
@@ -75,6 +82,7 @@ Json vehicles(const RunReport& r) {
                    {"vehicle_radius_m", vehicle.radius_m},
                    {"collisions", contacts(r.contacts, static_cast<int>(v))},
                    {"metrics", metrics(vehicle.metrics)}});
+    if (!vehicle.controller_counters.empty()) out.back()["controller_counters"] = counters(vehicle.controller_counters);
   }
   return out;
 }
@@ -92,6 +100,7 @@ Json summary(const RunReport& r) {
             {"backend", name_of(r.backend)},
             {"quadsim", build_id()}};
   if (only) j["controller"] = only->controller;
+  if (only && !only->controller_counters.empty()) j["controller_counters"] = counters(only->controller_counters);
   j["seed"] = r.seed;
   j["duration_s"] = r.duration_s;
   j["sim_time_s"] = r.sim_time_s;

@@ -15,7 +15,11 @@ function(cli_test name)
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endfunction()
 
+# The SITL scenarios need a firmware on the other end: cli.sitl flies them against the stand-in.
 file(GLOB_RECURSE SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${SCENARIOS}/*.yaml)
+list(FILTER SHIPPED_SCENARIOS EXCLUDE REGEX "/scenarios/sitl/")
+file(GLOB SCENARIO_FOLDERS LIST_DIRECTORIES true ${SCENARIOS}/*)
+list(FILTER SCENARIO_FOLDERS EXCLUDE REGEX "/scenarios/sitl$")
 foreach(file ${SHIPPED_SCENARIOS})
   file(RELATIVE_PATH rel ${SCENARIOS} ${file})
   string(REGEX REPLACE "\\.yaml$" "" rel ${rel})
@@ -60,7 +64,7 @@ endif()
 # The swarm scenarios as a suite, the way a CI job would run them.
 add_test(NAME cli.check.swarm COMMAND quadsim check ${SCENARIOS}/swarm)
 add_test(NAME cli.check.wind COMMAND quadsim check ${SCENARIOS}/wind)
-cli_test(check_jobs ${CLI_TESTS}/check_jobs.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/check_jobs ${SCENARIOS}
+cli_test(check_jobs ${CLI_TESTS}/check_jobs.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/check_jobs ${SCENARIO_FOLDERS}
          ${CLI_DATA}/cli/arch_too_high.yaml ${CLI_DATA}/cli/diverge.yaml)
 # It flies every shipped scenario twice more, whose flights cli.scenario.* sanitize: not
 # under the sanitizers (.ci/run).
@@ -120,3 +124,10 @@ cli_test(compare_against ${CLI_TESTS}/compare_against.sh $<TARGET_FILE:quadsim> 
 cli_test(octave_round_trip ${CLI_TESTS}/octave_round_trip.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/octave_round_trip
          ${SCENARIOS}/paper/s2_x_pd.yaml ${PROJECT_SOURCE_DIR}/examples/octave/quadcopter_ne.m 8)
 set_tests_properties(cli.octave_round_trip PROPERTIES LABELS octave COST 1000)  # first, beside the rest
+
+# SITL: every scenario of assets/scenarios/sitl against the stand-in firmware, twice (the
+# same bytes), and two vehicles on two stand-ins; a silent firmware and one gone in
+# mid-flight (exit 4, controller_lost, the telemetry up to then); a port already taken
+# (exit 2, one message).
+cli_test(sitl ${CLI_TESTS}/sitl.sh $<TARGET_FILE:quadsim> $<TARGET_FILE:standin_betaflight> ${CLI_WORK}/sitl
+         ${SCENARIOS}/sitl ${CLI_DATA}/cli/sitl_two_vehicles.yaml)

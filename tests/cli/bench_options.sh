@@ -8,7 +8,7 @@ bench=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || fail "no $work"
-for program in bench_engine bench_env bench_models bench_render bench_swarm bench_sweep; do
+for program in bench_engine bench_env bench_models bench_render bench_sensors bench_sitl bench_swarm bench_sweep; do
   err=$("$bench/$program" --no-such-option 2>&1 >/dev/null)
   rc=$?
   [ "$rc" != 0 ] || fail "$program accepted --no-such-option"

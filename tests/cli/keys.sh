@@ -1,14 +1,14 @@
 #!/bin/bash
 # keys.sh QUADSIM DOCS_DIR WORK_DIR
-# The key tables of docs/scenarios.md and docs/controllers.md are the fields' own
+# The key tables of docs/scenarios.md, docs/controllers.md and docs/sitl.md are the fields' own
 # (quadsim keys --check); a stale table is found and named, --update mends it, and a
 # marker that names no table is bad input.
 set -u
 source "$(dirname "$0")/common.sh"
 quadsim=$1 docs=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-"$quadsim" keys --check "$docs/scenarios.md" "$docs/controllers.md" ||
-  fail "the docs' key tables differ from the fields: run quadsim keys --update docs/scenarios.md docs/controllers.md"
+"$quadsim" keys --check "$docs/scenarios.md" "$docs/controllers.md" "$docs/sitl.md" ||
+  fail "the docs' key tables differ from the fields: run quadsim keys --update docs/scenarios.md docs/controllers.md docs/sitl.md"
 # A table edited by hand (a default changed) is stale.
 sed 's/| `mass_kg` | kg | 0.468 |/| `mass_kg` | kg | 0.5 |/' "$docs/scenarios.md" > "$work/stale.md"
 cmp -s "$docs/scenarios.md" "$work/stale.md" && fail "the edit did not change the copy"

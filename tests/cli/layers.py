@@ -34,8 +34,9 @@ GROUPS = {
     "controllers": ["controller_interface"],
     "world": ["fields"],
     "engine": ["models", "estimation", "world", "controller_interface"],
+    "sitl": ["engine"],
     "render": ["models", "world"],
-    "scenario/config": ["controllers", "engine"],
+    "scenario/config": ["controllers", "sitl"],
     "scenario/run": ["scenario/config"],
     "scenario/batch": ["scenario/run"],
     "scenario/learn": ["scenario/run"],
@@ -67,13 +68,14 @@ THIRD_PARTY = [
     ("Open MPI", ["/usr/lib/x86_64-linux-gnu/openmpi/", "/usr/include/x86_64-linux-gnu/openmpi/"],
      r"apps/quadsim_mpi\.cpp"),
     ("Google Benchmark", ["/usr/include/benchmark/"], r"bench/.*"),
+    ("POSIX sockets", ["/usr/include/arpa/", "/usr/include/netinet/"], r"sitl/[a-z0-9_]+\.cpp"),
 ]
 # The C and C++ standard libraries, POSIX and the kernel's headers: anyone may.
 SYSTEM = re.compile(r"/usr/(include/c\+\+/|lib/gcc/|include/x86_64-linux-gnu/(bits|sys|gnu|asm|c\+\+)/|"
                     r"include/(linux|asm-generic)/|include/[a-z0-9_-]+\.h$)")
 NOT_SYSTEM = {"/usr/include/png.h", "/usr/include/pngconf.h", "/usr/include/zlib.h", "/usr/include/mpi.h"}
 
-CHECKED = ("fields", "models", "estimation", "controllers", "world", "engine", "render", "scenario", "apps",
+CHECKED = ("fields", "models", "estimation", "controllers", "world", "engine", "sitl", "render", "scenario", "apps",
            "python", "bench", "include")
 
 

@@ -72,7 +72,7 @@ def test_parameters_are_the_scenarios_keys(tmp_path):
     assert str(e.value) == f"{tmp_path / 'hold.yaml'}:3:30: 'controller.kp' must be a finite number, got 'fast'"
     with pytest.raises(quadsim.ScenarioError) as e:
         quadsim.run(hold_scenario(tmp_path), controllers={"other": factory})
-    assert "'controller.type' must be one of 'pd', 'fuzzy', 'open_loop', 'cascaded_pid', 'se3', 'other', got 'hold'" in str(e.value)
+    assert "'controller.type' must be one of 'pd', 'fuzzy', 'open_loop', 'cascaded_pid', 'se3', 'sitl', 'other', got 'hold'" in str(e.value)
 
 
 def test_reset_gets_the_runs_seed_and_each_run_its_own_object(tmp_path):

@@ -93,3 +93,20 @@ TEST(Loader, InlinePdDesignIsTheFilesDesign) {
 
 }  // namespace
 }  // namespace quadsim
+
+namespace quadsim {
+namespace {
+
+// The writer leaves out what a reader would default to: a controller type whose
+// parameters are all its own defaults is still not the default type, so it is written.
+TEST(Loader, AWrittenSpecKeepsAControllerTypeWithItsDefaults) {
+  for (const char* type : {"se3", "cascaded_pid"}) {
+    const Scenario s = parse_scenario(std::string("controller: {type: ") + type + "}\n", "typed.yaml");
+    const std::string yaml = resolved_scenario_yaml(s);
+    EXPECT_NE(yaml.find(std::string("controller:\n  type: ") + type + "\n"), std::string::npos) << yaml;
+    EXPECT_EQ(parse_scenario(yaml, "again.yaml").pilots.front().controller, type);
+  }
+}
+
+}  // namespace
+}  // namespace quadsim

@@ -52,7 +52,7 @@ TEST(Overrides, AnInvalidValueIsReportedAtItsOrigin) {
             "sweep.yaml:3:5: 'duration_s' must be a finite number, got 'ten'");
   EXPECT_EQ(error_of({{"initial.p_W_m", "[1, 2]", "--set"}}), "--set: 'initial.p_W_m' must be a list of 3 numbers");
   EXPECT_EQ(error_of({{"controller", "{type: lqr}", "--controller lqr"}}),
-            "--controller lqr: 'controller.type' must be one of 'pd', 'fuzzy', 'open_loop', 'cascaded_pid', 'se3', got 'lqr'; did you mean "
+            "--controller lqr: 'controller.type' must be one of 'pd', 'fuzzy', 'open_loop', 'cascaded_pid', 'se3', 'sitl', got 'lqr'; did you mean "
             "'pd'?");
   EXPECT_EQ(error_of({{"name", "[", "--set name=["}}).rfind("--set name=[: the value '[' of 'name' is not YAML", 0),
             0u);

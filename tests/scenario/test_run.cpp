@@ -62,6 +62,7 @@ TEST(ExitCodes, AreTheDocumentedNumbersAndTheirHelpLine) {
   EXPECT_EQ(exit_code(Outcome::failed_expectations), 1);
   EXPECT_EQ(code(ExitCode::bad_input), 2);
   EXPECT_EQ(exit_code(Outcome::diverged), 3);
+  EXPECT_EQ(exit_code(Outcome::controller_lost), 4);
   EXPECT_EQ(exit_code(Outcome::interrupted), 130);
   EXPECT_EQ(exit_codes_help({ExitCode::ok, ExitCode::failed, ExitCode::diverged}, "a tolerance is exceeded"),
             "Exit codes: 0 ok, 1 a tolerance is exceeded, 3 diverged.");

@@ -1,0 +1,120 @@
+// The SITL bridge's own cost (Release build), beside the physics tick, in one run:
+//   the codec: the sensors into fdm_packet's frames and bytes, and a servo_packet decoded;
+//   one lockstep exchange over loopback UDP (rc_packet and fdm_packet out, servo_packet
+//   back) against a peer thread that answers each fdm_packet at once: the bridge's round
+//   trip with a firmware that takes no time, wall time;
+//   the full tick of assets/scenarios/bench/full_tick.yaml (bench_engine's (b0)).
+// A real firmware adds its own time to the exchange (docs/sitl.md gives Betaflight's).
+
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+#include "bench_support.hpp"
+#include "quadsim/engine/input.hpp"
+#include "quadsim/scenario/config/scenario.hpp"
+#include "quadsim/sitl/link.hpp"
+#include "quadsim/world/assets.hpp"
+
+namespace {
+
+using namespace quadsim;
+
+SensorReadings flying() {
+  SensorReadings s;
+  s.imu.gyro_B_rad_s = {0.01, -0.02, 0.1};
+  s.imu.accel_B_m_s2 = {0.1, 0.2, 9.8};
+  s.truth.state.q_WB = quaternion_from_euler({0.1, -0.05, 0.3});
+  s.gps.fix = GpsFix::fix_3d;
+  s.gps.latitude_deg = 47.4, s.gps.longitude_deg = 8.5;
+  s.baro.altitude_m = 410.0, s.baro.pressure_Pa = 96500.0;
+  return s;
+}
+
+void BM_Codec(benchmark::State& state) {
+  const SensorReadings s = flying();
+  GpsMirror mirror;
+  const std::array<std::uint8_t, kBetaflightMotorBytes> servo{0, 0, 128, 62, 0, 0, 0, 63, 0, 0, 64, 63, 0, 0, 128, 63};
+  double t = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(encode_fdm(betaflight_fdm(t, s, mirror)));
+    benchmark::DoNotOptimize(decode_motors(servo, servo.size()));
+    t += 1e-3;
+  }
+}
+
+// A firmware that answers every fdm_packet with a servo_packet at once.
+class EchoPeer {
+ public:
+  EchoPeer(std::int64_t listen_port, std::int64_t motor_port)
+      : socket_({"127.0.0.1", listen_port}), thread_([this, motor_port] { serve(motor_port); }) {}
+  ~EchoPeer() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  void serve(std::int64_t motor_port) {
+    std::array<std::uint8_t, 256> in{};
+    const std::array<std::uint8_t, kBetaflightMotorBytes> servo{};
+    while (!stop_) {
+      if (socket_.receive(in, 0.05) == kBetaflightFdmBytes) socket_.send_to({"127.0.0.1", motor_port}, servo);
+    }
+  }
+  UdpSocket socket_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+void BM_Exchange(benchmark::State& state) {
+  BetaflightLinkParams p;
+  p.state_port = p.rc_port = 19501;
+  p.motor_port = 19502;
+  p.rc_us.rows = {{0, 1500, 1500, 1000, 1500, 2000, 1000, 1000, 1000}};
+  const EchoPeer peer(p.state_port, p.motor_port);
+  BetaflightLink link(p, {});
+  const SensorReadings s = flying();
+  double t = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(link.exchange(t, s));
+    t += 1e-3;
+  }
+  const LinkCounters& c = link.counters();
+  if (c.resends + c.stale > 0) state.SkipWithError("the echo peer missed an exchange");
+}
+
+void BM_FullTick(benchmark::State& state) {
+  const Scenario scenario = load_scenario(asset_path("scenarios/bench/full_tick.yaml"));
+  SimData data(*scenario.model);
+  std::vector<InputSource> inputs = make_inputs(scenario);
+  for (auto _ : state) {
+    step(*scenario.model, data, inputs);
+    if (data.t_s >= scenario.duration_s) reset(*scenario.model, data);
+  }
+}
+
+BENCHMARK(BM_Codec)->Name("betaflight_codec");
+BENCHMARK(BM_Exchange)->Name("betaflight_exchange_udp")->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_FullTick)->Name("full_tick")->UseRealTime()->MinTime(1.0);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bench::SummaryReporter reporter;
+  if (!bench::run_benchmarks(argc, argv, reporter)) return 2;
+  const double tick = reporter.wall_ns("full_tick"), exchange = reporter.wall_ns("betaflight_exchange_udp");
+  const double codec = reporter.wall_ns("betaflight_codec");
+  std::printf("\nWall time, one run:\n");
+  std::printf("codec (sensors to fdm_packet, servo_packet decoded)  %9.1f ns\n", codec);
+  std::printf("exchange over loopback UDP, peer answering at once   %9.1f ns\n", exchange);
+  std::printf("physics tick (bench/full_tick.yaml)                  %9.1f ns\n", tick);
+  if (tick > 0.0 && exchange > 0.0) {
+    std::printf("an exchange costs %.1f physics ticks; exchanging every tick caps a run at %.0fx real time (1 kHz)\n",
+                exchange / tick, 1e6 / (exchange + tick));
+  }
+  benchmark::Shutdown();
+  return 0;
+}

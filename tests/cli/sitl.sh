@@ -1,0 +1,114 @@
+#!/bin/bash
+# sitl.sh QUADSIM STANDIN WORK_DIR SITL_SCENARIOS TWO_VEHICLES
+# Every SITL scenario against the stand-in firmware: exit 0, status ok, every exchange
+# answered with no bad packet, and a rerun gives the same telemetry bytes; two vehicles on
+# two stand-ins likewise. Then a firmware that never answers (exit 4 at t = 0), one that
+# goes away in mid-flight (exit 4, the telemetry up to then complete), and a motor port
+# already taken (exit 2 and one message, nothing written).
+set -u
+source "$(dirname "$0")/common.sh"
+quadsim=$1 standin=$2 work=$3 scenarios=$4 two=$5
+rm -rf "$work" && mkdir -p "$work"
+# Each scenario on ports of its own, as fast as the stand-in answers.
+link_options() {
+  echo --set controller.state_port=$(($1 + 1)) --set controller.rc_port=$(($1 + 2)) \
+    --set controller.motor_port=$1 --set controller.real_time_factor=0
+}
+
+base=19300
+for scenario in "$scenarios"/*.yaml; do
+  name=$(basename "$scenario" .yaml)
+  base=$((base + 10))
+  "$standin" --state-port $((base + 1)) --rc-port $((base + 2)) --motor-port $base --idle-exit-s 60 &
+  standin_pid=$!
+  for run in 1 2; do
+    # shellcheck disable=SC2046
+    bash "$(dirname "$0")/run_expect.sh" "$quadsim" 0 ok "$work/$name$run" "$scenario" $(link_options $base) > /dev/null ||
+      { kill $standin_pid; fail "$name, run $run"; }
+  done
+  kill $standin_pid
+  wait $standin_pid
+  summary=$work/${name}1/summary.json
+  duration=$(json_field "$summary" duration_s)
+  rate=$(sed -n 's/^control_rate_hz: //p' "$scenario")
+  grep -q "\"exchanges\": $((${duration%.*} * rate))," "$summary" || fail "$name: not one exchange per control tick"
+  for counter in resends stale short_packet oversized non_finite; do
+    grep -q "\"$counter\": 0" "$summary" || fail "$name: $counter is not 0"
+  done
+  cmp -s "$work/${name}1/telemetry.csv" "$work/${name}2/telemetry.csv" || fail "$name: reruns differ"
+  echo "ok: $name against the stand-in, twice, the same bytes"
+done
+
+# Two vehicles, two stand-ins, one world in lockstep: twice, the same bytes for each.
+"$standin" --state-port 19431 --rc-port 19432 --motor-port 19430 --idle-exit-s 60 &
+red_pid=$!
+"$standin" --state-port 19441 --rc-port 19442 --motor-port 19440 --idle-exit-s 60 &
+blue_pid=$!
+for run in 1 2; do
+  bash "$(dirname "$0")/run_expect.sh" "$quadsim" 0 ok "$work/two$run" "$two" > /dev/null ||
+    { kill $red_pid $blue_pid; fail "two vehicles, run $run"; }
+done
+kill $red_pid $blue_pid
+wait $red_pid $blue_pid
+for vehicle in red blue; do
+  cmp -s "$work/two1/telemetry_$vehicle.csv" "$work/two2/telemetry_$vehicle.csv" || fail "two vehicles: $vehicle's reruns differ"
+done
+[ "$(grep -c '"exchanges": 4000,' "$work/two1/summary.json")" = 2 ] || fail "two vehicles: not 4000 exchanges each"
+echo "ok: two vehicles on two stand-ins in lockstep, twice, the same bytes"
+
+# Nobody on the other end.
+scenario=$scenarios/betaflight_takeoff_hover_land.yaml
+# shellcheck disable=SC2046
+"$quadsim" run "$scenario" --out "$work/lost" --quiet $(link_options 19400) --set controller.timeout.connect_s=0.3 \
+  2> "$work/lost.err"
+rc=$?
+[ "$rc" = 4 ] || fail "a silent firmware: exit $rc, expected 4"
+[ "$(json_field "$work/lost/summary.json" status)" = controller_lost ] || fail "a silent firmware: not controller_lost"
+expected="betaflight sent no servo_packet to 127.0.0.1:19400 within 0.3 s of wall time (fdm_packet to 127.0.0.1:19401, after 0 exchanges)"
+[ "$(json_field "$work/lost/summary.json" stop_detail)" = "$expected" ] || fail "stop_detail: $(json_field "$work/lost/summary.json" stop_detail)"
+[ "$(wc -l < "$work/lost/telemetry.csv")" = 2 ] || fail "a silent firmware: not the header and the t = 0 row"
+grep -q "controller_lost at t = 0 s: $expected" "$work/lost.err" || fail "a silent firmware: $(cat "$work/lost.err")"
+echo "ok: a silent firmware stops the run at t = 0: exit 4, controller_lost"
+
+# The firmware gone in mid-flight: the run stops there, its telemetry complete up to then.
+"$standin" --state-port 19421 --rc-port 19422 --motor-port 19420 --idle-exit-s 60 &
+standin_pid=$!
+# shellcheck disable=SC2046
+"$quadsim" run "$scenario" --out "$work/gone" --quiet $(link_options 19420) --set controller.timeout.reply_s=0.3 \
+  2> /dev/null &
+quadsim_pid=$!
+for _ in $(seq 400); do [ -n "$(find "$work/gone" -name '.telemetry*.partial' 2>/dev/null)" ] && break; sleep 0.01; done
+sleep 0.05
+kill $standin_pid
+wait $quadsim_pid
+rc=$?
+[ "$rc" = 4 ] || fail "a firmware gone: exit $rc, expected 4"
+detail=$(json_field "$work/gone/summary.json" stop_detail)
+case $detail in
+  "betaflight sent no servo_packet to 127.0.0.1:19420 within 0.3 s of wall time (fdm_packet to 127.0.0.1:19421, after "*" exchanges)") ;;
+  *) fail "a firmware gone: $detail" ;;
+esac
+exchanges=${detail##*after }
+exchanges=${exchanges%% *}
+stopped=$(json_field "$work/gone/summary.json" sim_time_s)
+[ "$exchanges" -gt 0 ] || fail "a firmware gone before the first exchange"
+# One row per 1 ms tick (decimation 1) up to the stop, the header and t = 0.
+rows=$(($(wc -l < "$work/gone/telemetry.csv") - 2))
+[ "$rows" = "$(awk -v t="$stopped" 'BEGIN { printf "%d", t * 1000 + 0.5 }')" ] ||
+  fail "a firmware gone at t = $stopped s: $rows rows after t = 0"
+tail -c 1 "$work/gone/telemetry.csv" | od -c | grep -q '\\n' || fail "a firmware gone: the last row is cut"
+echo "ok: a firmware gone after $exchanges exchanges stops the run at t = $stopped s, its $rows rows complete"
+
+# The motor port taken (by the stand-in's state socket).
+"$standin" --state-port 19410 --rc-port 19411 --motor-port 19412 --idle-exit-s 5 &
+standin_pid=$!
+sleep 0.2
+# shellcheck disable=SC2046
+"$quadsim" run "$scenario" --out "$work/taken" --quiet $(link_options 19410) 2> "$work/taken.err"
+rc=$?
+kill $standin_pid
+[ "$rc" = 2 ] || fail "a taken port: exit $rc, expected 2"
+[ "$(cat "$work/taken.err")" = "controller (sitl, betaflight): cannot bind UDP 127.0.0.1:19410: Address already in use" ] ||
+  fail "a taken port: $(cat "$work/taken.err")"
+[ ! -e "$work/taken/telemetry.csv" ] || fail "a taken port wrote telemetry"
+echo "ok: a motor port already in use: exit 2, one message"

@@ -1,0 +1,3 @@
+controller:
+  type: sitl
+  stack: betaflight
