@@ -57,7 +57,7 @@ void apply_input(const SimModel& m, SimData& d, int vehicle, InputSource& input)
                             out = loop.controller({d.t_s, m.control_period_ticks * m.dt_s, d.reference[v],
                                                    measurement(m, d, vehicle), &d.sensors[v]});
                           } catch (const ControllerLost& e) {
-                            d.status = {StopReason::controller_lost, d.t_s, e.what()};
+                            if (d.status.reason == StopReason::none) d.status = {StopReason::controller_lost, d.t_s, e.what()};
                             return;
                           }
                           d.command[v] = out.kind;
@@ -91,6 +91,12 @@ const RunStatus& run(const SimModel& m, SimData& d, std::span<InputSource> input
       d.status = {StopReason::duration, d.t_s, "duration reached"};
     } else {
       step(m, d, inputs);
+    }
+    // A controller that was waiting on another process when a stop was asked for ends
+    // its wait (or waits out its timeout, on a thread the signal did not reach): a stop.
+    if (d.status.reason == StopReason::controller_lost && options.stop_flag &&
+        options.stop_flag->load(std::memory_order_relaxed) != 0) {
+      d.status = {StopReason::stop_requested, d.t_s, "stop requested"};
     }
   }
   return d.status;

@@ -5,6 +5,7 @@
 // know who drives it.
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <stdexcept>

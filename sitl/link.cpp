@@ -69,6 +69,16 @@ void BetaflightLink::send_request(double t_s, const BetaflightFdmPacket& fdm) co
 }
 
 BetaflightMotors BetaflightLink::exchange(double t_s, const SensorReadings& sensors) {
+  try {
+    return lockstep(t_s, sensors);
+  } catch (const WaitInterrupted& e) {
+    // The run is being stopped (run() reports it so, not as a lost controller).
+    throw ControllerLost(std::string(e.what()) + " while waiting for betaflight's servo_packet on " +
+                         to_string(motors_at_));
+  }
+}
+
+BetaflightMotors BetaflightLink::lockstep(double t_s, const SensorReadings& sensors) {
   std::array<std::uint8_t, kBetaflightMotorBytes> buffer{};
   while (socket_.receive(buffer, 0.0)) ++counters_.stale;  // late answers to a resend: not this tick's
   const BetaflightFdmPacket fdm = encode_fdm(betaflight_fdm(t_s, sensors, first_fix_));

@@ -65,6 +65,7 @@ class BetaflightLink {
   const LinkCounters& counters() const { return counters_; }
 
  private:
+  BetaflightMotors lockstep(double t_s, const SensorReadings& sensors);
   void send_request(double t_s, const BetaflightFdmPacket& fdm) const;
   BetaflightRc rc_at(double t_s) const;
 

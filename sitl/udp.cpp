@@ -64,12 +64,12 @@ std::optional<std::size_t> UdpSocket::receive(std::span<std::uint8_t> buffer, do
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     pollfd p{fd_, POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(std::max<long long>(left, 0)));
-    if (ready < 0 && errno == EINTR) continue;  // a signal: the run's stop flag is checked between ticks
+    if (ready < 0 && errno == EINTR) throw WaitInterrupted();
     if (ready <= 0) return std::nullopt;
     // MSG_TRUNC: the datagram's real length, though only buffer.size() bytes are copied.
     const ssize_t n = ::recv(fd_, buffer.data(), buffer.size(), MSG_TRUNC | MSG_DONTWAIT);
     if (n >= 0) return static_cast<std::size_t>(n);
-    if (errno != EAGAIN && errno != EWOULDBLOCK && errno != ECONNREFUSED && errno != EINTR) return std::nullopt;
+    if (errno != EAGAIN && errno != EWOULDBLOCK && errno != ECONNREFUSED) return std::nullopt;
     if (Clock::now() >= deadline) return std::nullopt;
   }
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 
 namespace quadsim {
@@ -18,6 +19,10 @@ struct Endpoint {
   std::int64_t port = 0;
 };
 std::string to_string(const Endpoint& e);  // "127.0.0.1:9003"
+
+struct WaitInterrupted : std::runtime_error {
+  WaitInterrupted() : std::runtime_error("interrupted by a signal") {}
+};
 
 class UdpSocket {
  public:
@@ -33,6 +38,8 @@ class UdpSocket {
   // The next datagram's length, its first buffer.size() bytes copied into buffer (a longer
   // one is cut there but its full length returned, so the caller sees it was oversized);
   // nullopt when none arrives within timeout_s of wall time (0: only one already queued).
+  // Throws WaitInterrupted when a signal arrives while it waits (SIGINT, SIGTERM: the run
+  // is being stopped; the wait is not resumed).
   std::optional<std::size_t> receive(std::span<std::uint8_t> buffer, double timeout_s) const;
 
  private:

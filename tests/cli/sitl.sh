@@ -99,6 +99,17 @@ rows=$(($(wc -l < "$work/gone/telemetry.csv") - 2))
 tail -c 1 "$work/gone/telemetry.csv" | od -c | grep -q '\\n' || fail "a firmware gone: the last row is cut"
 echo "ok: a firmware gone after $exchanges exchanges stops the run at t = $stopped s, its $rows rows complete"
 
+# Ctrl-C while waiting for a firmware that is not there ends the wait at once: exit 130,
+# interrupted, not controller_lost, and long before connect_s (30 s).
+mkdir -p "$work/sigint"
+start=$(date +%s)
+# shellcheck disable=SC2046
+signal_once_writing INT "$work/sigint" 0.2 "$quadsim" run "$scenario" --out "$work/sigint" --quiet $(link_options 19450)
+[ "$rc" = 130 ] || fail "SIGINT while waiting: exit $rc, expected 130"
+[ "$(json_field "$work/sigint/summary.json" status)" = interrupted ] || fail "SIGINT while waiting: not interrupted"
+[ $(($(date +%s) - start)) -lt 10 ] || fail "SIGINT while waiting: the wait went on"
+echo "ok: SIGINT while waiting for the firmware stops the run at once: exit 130"
+
 # The motor port taken (by the stand-in's state socket).
 "$standin" --state-port 19410 --rc-port 19411 --motor-port 19412 --idle-exit-s 5 &
 standin_pid=$!
