@@ -1,14 +1,17 @@
 // The SITL bridge's own cost (Release build), beside the physics tick, in one run:
-//   the codec: the sensors into fdm_packet's frames and bytes, and a servo_packet decoded;
-//   one lockstep exchange over loopback UDP (rc_packet and fdm_packet out, servo_packet
-//   back) against a peer thread that answers each fdm_packet at once: the bridge's round
-//   trip with a firmware that takes no time, wall time;
+//   the codecs: the sensors into Betaflight's fdm_packet and its servo_packet decoded;
+//   the sensors into ArduPilot's JSON line and its servo packet decoded;
+//   one lockstep exchange over loopback UDP for each (the RC and the state out, the motors
+//   back) against a peer thread that answers at once: the bridge's round trip with a
+//   firmware that takes no time, wall time;
 //   the full tick of assets/scenarios/bench/full_tick.yaml (bench_engine's (b0)).
 // A real firmware adds its own time to the exchange (docs/sitl.md gives Betaflight's).
 
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <cstring>
+#include <functional>
 #include <cstdio>
 #include <thread>
 #include <vector>
@@ -46,44 +49,89 @@ void BM_Codec(benchmark::State& state) {
   }
 }
 
-// A firmware that answers every fdm_packet with a servo_packet at once.
+void BM_ArduPilotCodec(benchmark::State& state) {
+  const SensorReadings s = flying();
+  std::array<std::uint8_t, 40> servo{0x1a, 0x48, 0xe8, 0x03};
+  double t = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(encode_state(ardupilot_state(t, s)));
+    benchmark::DoNotOptimize(decode_servo(servo, servo.size()));
+    t += 1e-3;
+  }
+}
+
+// A firmware in a thread of its own that answers at once: `step` (one wait, and the
+// answer) runs until the benchmark ends.
 class EchoPeer {
  public:
-  EchoPeer(std::int64_t listen_port, std::int64_t motor_port)
-      : socket_({"127.0.0.1", listen_port}), thread_([this, motor_port] { serve(motor_port); }) {}
+  EchoPeer(const Endpoint& local, std::function<void(const UdpSocket&)> step)
+      : socket_(local), thread_([this, step] {
+          while (!stop_) step(socket_);
+        }) {}
   ~EchoPeer() {
     stop_ = true;
     thread_.join();
   }
 
  private:
-  void serve(std::int64_t motor_port) {
-    std::array<std::uint8_t, 256> in{};
-    const std::array<std::uint8_t, kBetaflightMotorBytes> servo{};
-    while (!stop_) {
-      if (socket_.receive(in, 0.05) == kBetaflightFdmBytes) socket_.send_to({"127.0.0.1", motor_port}, servo);
-    }
-  }
   UdpSocket socket_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
 
-void BM_Exchange(benchmark::State& state) {
-  BetaflightLinkParams p;
-  p.state_port = p.rc_port = 19501;
-  p.motor_port = 19502;
-  p.rc_us.rows = {{0, 1500, 1500, 1000, 1500, 2000, 1000, 1000, 1000}};
-  const EchoPeer peer(p.state_port, p.motor_port);
-  BetaflightLink link(p, {});
+// Betaflight: a servo_packet for each fdm_packet.
+EchoPeer betaflight_peer(std::int64_t state_port, std::int64_t motor_port) {
+  return EchoPeer({"127.0.0.1", state_port}, [motor_port](const UdpSocket& socket) {
+    std::array<std::uint8_t, 256> in{};
+    const std::array<std::uint8_t, kBetaflightMotorBytes> servo{};
+    if (socket.receive(in, 0.05).value_or(Datagram{}).length == kBetaflightFdmBytes) {
+      socket.send_to({"127.0.0.1", motor_port}, servo);
+    }
+  });
+}
+
+// ArduPilot: its next frame as soon as a state line arrives (the same one again after 50 ms).
+EchoPeer ardupilot_peer(std::int64_t physics_port) {
+  return EchoPeer({"127.0.0.1", 0}, [physics_port, frame = std::uint32_t{0}](const UdpSocket& socket) mutable {
+    std::array<std::uint8_t, 1024> in{};
+    std::array<std::uint8_t, 40> servo{0x1a, 0x48, 0xe8, 0x03};
+    std::memcpy(servo.data() + 4, &frame, 4);
+    socket.send_to({"127.0.0.1", physics_port}, servo);
+    if (socket.receive(in, 0.05)) ++frame;
+  });
+}
+
+// Exchanges at 1 kHz of simulated time, each answered by the peer.
+template <class Link>
+void exchange_every_tick(benchmark::State& state, Link& link) {
   const SensorReadings s = flying();
   double t = 0.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(link.exchange(t, s));
     t += 1e-3;
   }
-  const LinkCounters& c = link.counters();
-  if (c.resends + c.stale > 0) state.SkipWithError("the echo peer missed an exchange");
+  for (const auto& [name, n] : link.counters()) {
+    if ((name == "resends" || name == "stale") && n > 0) state.SkipWithError("the echo peer missed an exchange");
+  }
+}
+
+void BM_ArduPilotExchange(benchmark::State& state) {
+  ArduPilotLinkParams p;
+  p.physics_port = 19511, p.rc_port = 19512;
+  p.rc_us.rows = {{0, 1500, 1500, 1000, 1500, 2000, 1000, 1000, 1000}};
+  ArduPilotLink link(p, {});
+  const EchoPeer peer = ardupilot_peer(p.physics_port);
+  exchange_every_tick(state, link);
+}
+
+void BM_Exchange(benchmark::State& state) {
+  BetaflightLinkParams p;
+  p.state_port = p.rc_port = 19501;
+  p.motor_port = 19502;
+  p.rc_us.rows = {{0, 1500, 1500, 1000, 1500, 2000, 1000, 1000, 1000}};
+  const EchoPeer peer = betaflight_peer(p.state_port, p.motor_port);
+  BetaflightLink link(p, {});
+  exchange_every_tick(state, link);
 }
 
 void BM_FullTick(benchmark::State& state) {
@@ -98,6 +146,8 @@ void BM_FullTick(benchmark::State& state) {
 
 BENCHMARK(BM_Codec)->Name("betaflight_codec");
 BENCHMARK(BM_Exchange)->Name("betaflight_exchange_udp")->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_ArduPilotCodec)->Name("ardupilot_codec");
+BENCHMARK(BM_ArduPilotExchange)->Name("ardupilot_exchange_udp")->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_FullTick)->Name("full_tick")->UseRealTime()->MinTime(1.0);
 
 }  // namespace
@@ -108,9 +158,13 @@ int main(int argc, char** argv) {
   const double tick = reporter.wall_ns("full_tick"), exchange = reporter.wall_ns("betaflight_exchange_udp");
   const double codec = reporter.wall_ns("betaflight_codec");
   std::printf("\nWall time, one run:\n");
-  std::printf("codec (sensors to fdm_packet, servo_packet decoded)  %9.1f ns\n", codec);
-  std::printf("exchange over loopback UDP, peer answering at once   %9.1f ns\n", exchange);
-  std::printf("physics tick (bench/full_tick.yaml)                  %9.1f ns\n", tick);
+  std::printf("betaflight codec (sensors to fdm_packet, servo_packet decoded)  %9.1f ns\n", codec);
+  std::printf("betaflight exchange over loopback UDP, peer answering at once   %9.1f ns\n", exchange);
+  std::printf("ardupilot codec (sensors to the JSON line, servo packet decoded) %9.1f ns\n",
+              reporter.wall_ns("ardupilot_codec"));
+  std::printf("ardupilot exchange over loopback UDP, peer answering at once    %9.1f ns\n",
+              reporter.wall_ns("ardupilot_exchange_udp"));
+  std::printf("physics tick (bench/full_tick.yaml)                             %9.1f ns\n", tick);
   if (tick > 0.0 && exchange > 0.0) {
     std::printf("an exchange costs %.1f physics ticks; exchanging every tick caps a run at %.0fx real time (1 kHz)\n",
                 exchange / tick, 1e6 / (exchange + tick));

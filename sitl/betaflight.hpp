@@ -11,13 +11,13 @@
 #include <array>
 #include <cstdint>
 #include <span>
-#include <string_view>
 #include <variant>
 
 #include <Eigen/Geometry>
 
 #include "quadsim/engine/sensors.hpp"
 #include "quadsim/models/mixer.hpp"
+#include "quadsim/sitl/packets.hpp"
 
 namespace quadsim {
 
@@ -56,12 +56,9 @@ using BetaflightRc = std::array<std::uint16_t, kBetaflightRcChannels>;  // AETR 
 BetaflightFdmPacket encode_fdm(const BetaflightFdm& fdm);
 BetaflightRcPacket encode_rc(double timestamp_s, const BetaflightRc& channels_us);
 
-// Why a datagram on the motor port was not a servo_packet. Named in a link's counters.
-enum class PacketFault { short_packet, oversized, non_finite };
-template <>
-struct EnumNames<PacketFault> {
-  static constexpr std::array<std::string_view, 3> names{"short_packet", "oversized", "non_finite"};
-};
+// The faults decode_motors finds, in the order the link counts them.
+inline constexpr std::array<PacketFault, 3> kBetaflightFaults{PacketFault::short_packet, PacketFault::oversized,
+                                                              PacketFault::non_finite};
 
 using BetaflightMotors = std::array<double, 4>;  // throttle of motors 1..4, as sent (3D mode: [-1, 1])
 // A datagram of `length` bytes whose first bytes are `bytes` (at most kBetaflightMotorBytes

@@ -9,12 +9,14 @@
 #include <chrono>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <utility>
 #include <string>
 #include <vector>
 
 #include "quadsim/engine/input.hpp"
 #include "quadsim/fields/fields.hpp"
+#include "quadsim/sitl/ardupilot.hpp"
 #include "quadsim/sitl/betaflight.hpp"
 #include "quadsim/sitl/udp.hpp"
 
@@ -24,7 +26,8 @@ namespace quadsim {
 struct LinkTimeouts {
   double connect_s = 30.0;  // for its first answer: the firmware may still be starting [s]
   double reply_s = 5.0;     // for every later one [s]
-  double resend_s = 0.5;    // a request unanswered this long is sent again (a lost datagram) [s]
+  double resend_s = 0.5;    // a request unanswered this long is sent again (a lost datagram) [s];
+                            // ArduPilot repeats its own frame instead, and is answered again
 };
 void describe(Binder& b, LinkTimeouts& t);
 
@@ -46,13 +49,29 @@ struct BetaflightLinkParams {
 };
 void describe(Binder& b, BetaflightLinkParams& p);
 
+// ArduPilot's ports (its SITL_cmdline.cpp; instance N adds 10 N to each), and the RC
+// sticks quadsim plays to its simulated receiver.
+struct ArduPilotLinkParams {
+  std::string bind_address = "127.0.0.1";  // where quadsim listens for the servo packets
+  std::int64_t physics_port = 9002;        // --sim-port-out: where the firmware sends them
+  std::string firmware_address = "127.0.0.1";
+  std::int64_t rc_port = 5501;  // --rc-in-port: its RC receiver
+  double pwm_min_us = 1000.0;   // MOT_PWM_MIN: an output at this width stops the rotor [us]
+  double pwm_max_us = 2000.0;   // MOT_PWM_MAX: full speed, w_max [us]
+  // Rows [t_s, ch1..ch8] in microseconds (roll, pitch, throttle, yaw, then ch5..ch8: the
+  // flight mode and the switches the firmware's parameters give them), linear between rows.
+  TimedTable rc_us;
+};
+void describe(Binder& b, ArduPilotLinkParams& p);
+
 // The counters of a link, in summary.json's controller_counters.
 struct LinkCounters {
   std::int64_t exchanges = 0;  // answers taken, one per control tick
-  std::int64_t resends = 0;    // requests sent again after resend_s without an answer
+  std::int64_t resends = 0;    // requests sent again (Betaflight: after resend_s; ArduPilot: to a repeated frame)
   std::int64_t stale = 0;      // datagrams already waiting before a request (late answers to a resend)
-  std::array<std::int64_t, 3> faults{};  // by PacketFault: short, oversized, non-finite
-  ControllerCounters named() const;
+  std::array<std::int64_t, EnumNames<PacketFault>::names.size()> faults{};  // by PacketFault
+  // The counters, with the faults that the stack's decoder and link can find.
+  ControllerCounters named(std::span<const PacketFault> kinds) const;
 };
 
 class BetaflightLink {
@@ -62,7 +81,7 @@ class BetaflightLink {
   // One exchange at t: the RC channels and the sensors out, the motors' throttles back.
   // Throws ControllerLost when no servo_packet answers within the timeout.
   BetaflightMotors exchange(double t_s, const SensorReadings& sensors);
-  const LinkCounters& counters() const { return counters_; }
+  ControllerCounters counters() const { return counters_.named(kBetaflightFaults); }
 
  private:
   BetaflightMotors lockstep(double t_s, const SensorReadings& sensors);
@@ -76,6 +95,34 @@ class BetaflightLink {
   GpsMirror first_fix_;
   LinkCounters counters_;
   std::optional<std::pair<double, std::chrono::steady_clock::time_point>> last_sent_;  // (t_s, when)
+};
+
+// ArduPilot's link: the firmware is the client. Its first servo packet (it sends one a
+// second until someone answers) names its address; each exchange then sends the RC and
+// the state at t, and takes the next frame as the answer. A repeated frame means the state
+// was lost: it is sent again. A frame count that goes back means the firmware restarted:
+// the flight is over (ControllerLost).
+class ArduPilotLink {
+ public:
+  // Binds the physics port; throws std::runtime_error naming the endpoint it cannot bind.
+  ArduPilotLink(const ArduPilotLinkParams& params, const LinkTimeouts& timeouts);
+  ArduPilotServo exchange(double t_s, const SensorReadings& sensors);
+  ControllerCounters counters() const { return counters_.named(kArduPilotFaults); }
+
+ private:
+  void connect();
+  ArduPilotServo lockstep(double t_s, const SensorReadings& sensors);
+  // The next servo packet from the firmware within timeout_s, the faults on the way
+  // counted; nullopt when none comes.
+  std::optional<ArduPilotServo> next_servo(double timeout_s);
+
+  ArduPilotLinkParams params_;
+  LinkTimeouts timeouts_;
+  Endpoint physics_at_, rc_to_;
+  UdpSocket socket_;
+  std::optional<Endpoint> firmware_;  // where its servo packets come from, once one has
+  std::uint32_t last_frame_ = 0;
+  LinkCounters counters_;
 };
 
 }  // namespace quadsim

@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -25,6 +26,12 @@ sockaddr_in socket_address(const Endpoint& e) {
     throw std::runtime_error("'" + e.address + "' is not an IPv4 address (dotted decimal, such as 127.0.0.1)");
   }
   return a;
+}
+
+Endpoint endpoint_of(const sockaddr_in& a) {
+  std::array<char, INET_ADDRSTRLEN> text{};
+  ::inet_ntop(AF_INET, &a.sin_addr, text.data(), text.size());
+  return {text.data(), ntohs(a.sin_port)};
 }
 
 std::runtime_error socket_error(const std::string& what, const Endpoint& e) {
@@ -56,7 +63,7 @@ void UdpSocket::send_to(const Endpoint& to, std::span<const std::uint8_t> bytes)
   if (sent < 0 && errno != ECONNREFUSED) throw socket_error("cannot send to", to);
 }
 
-std::optional<std::size_t> UdpSocket::receive(std::span<std::uint8_t> buffer, double timeout_s) const {
+std::optional<Datagram> UdpSocket::receive(std::span<std::uint8_t> buffer, double timeout_s) const {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
@@ -67,8 +74,11 @@ std::optional<std::size_t> UdpSocket::receive(std::span<std::uint8_t> buffer, do
     if (ready < 0 && errno == EINTR) throw WaitInterrupted();
     if (ready <= 0) return std::nullopt;
     // MSG_TRUNC: the datagram's real length, though only buffer.size() bytes are copied.
-    const ssize_t n = ::recv(fd_, buffer.data(), buffer.size(), MSG_TRUNC | MSG_DONTWAIT);
-    if (n >= 0) return static_cast<std::size_t>(n);
+    sockaddr_in from{};
+    socklen_t from_length = sizeof from;
+    const ssize_t n = ::recvfrom(fd_, buffer.data(), buffer.size(), MSG_TRUNC | MSG_DONTWAIT,
+                                 reinterpret_cast<sockaddr*>(&from), &from_length);
+    if (n >= 0) return Datagram{static_cast<std::size_t>(n), endpoint_of(from)};
     if (errno != EAGAIN && errno != EWOULDBLOCK && errno != ECONNREFUSED) return std::nullopt;
     if (Clock::now() >= deadline) return std::nullopt;
   }

@@ -20,6 +20,13 @@ struct Endpoint {
 };
 std::string to_string(const Endpoint& e);  // "127.0.0.1:9003"
 
+// One datagram received: its full length (it may be longer than the buffer it was read
+// into) and where it came from.
+struct Datagram {
+  std::size_t length = 0;
+  Endpoint from;
+};
+
 struct WaitInterrupted : std::runtime_error {
   WaitInterrupted() : std::runtime_error("interrupted by a signal") {}
 };
@@ -35,12 +42,12 @@ class UdpSocket {
 
   // Sends one datagram; throws std::runtime_error when the kernel refuses it.
   void send_to(const Endpoint& to, std::span<const std::uint8_t> bytes) const;
-  // The next datagram's length, its first buffer.size() bytes copied into buffer (a longer
-  // one is cut there but its full length returned, so the caller sees it was oversized);
-  // nullopt when none arrives within timeout_s of wall time (0: only one already queued).
+  // The next datagram, its first buffer.size() bytes copied into buffer (a longer one is cut
+  // there but its full length returned, so the caller sees it was oversized); nullopt when
+  // none arrives within timeout_s of wall time (0: only one already queued).
   // Throws WaitInterrupted when a signal arrives while it waits (SIGINT, SIGTERM: the run
   // is being stopped; the wait is not resumed).
-  std::optional<std::size_t> receive(std::span<std::uint8_t> buffer, double timeout_s) const;
+  std::optional<Datagram> receive(std::span<std::uint8_t> buffer, double timeout_s) const;
 
  private:
   int fd_ = -1;

@@ -57,8 +57,10 @@
 #include "quadsim/engine/sim.hpp"
 
 // sitl: flight software in another process, in lockstep (docs/sitl.md).
+#include "quadsim/sitl/ardupilot.hpp"
 #include "quadsim/sitl/betaflight.hpp"
 #include "quadsim/sitl/link.hpp"
+#include "quadsim/sitl/packets.hpp"
 #include "quadsim/sitl/udp.hpp"
 
 // render: OSMesa rendering, cameras, MP4 and PNG writers.

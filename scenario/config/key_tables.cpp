@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <functional>
+#include <map>
 #include <stdexcept>
 
 #include "quadsim/scenario/config/spec.hpp"
@@ -139,9 +140,27 @@ const Field* named(const Fields& fields, std::string_view key) {
   return nullptr;
 }
 
+// A default instance's tags set as the shown mapping's (an inline variant's `stack`), so
+// that each row's default is its own alternative's, not the first alternative's.
+void align_tags(const Fields& shown, const GroupRef& defaults) {
+  for (const Field& f : shown) {
+    const auto* choice = std::get_if<ChoiceRef>(&f.ref);
+    if (!choice || !choice->tag) continue;
+    const Fields now = defaults.fields();
+    const Field* same = named(now, f.info.key);
+    const auto* other = same ? std::get_if<ChoiceRef>(&same->ref) : nullptr;
+    if (other && other->get() != choice->get()) other->set(choice->get());
+  }
+}
+
 // The rows of a mapping: its fields as shown, their defaults from its default instance.
 void rows(const GroupRef& g, const std::string& prefix, bool flatten, std::vector<KeyRow>& out) {
   const DefaultGroup d = g.defaults ? g.defaults() : DefaultGroup{};
+  std::map<std::string_view, std::string> tag_defaults;  // before align_tags sets them
+  for (const Field& f : d.group.fields ? d.group.fields() : Fields{}) {
+    if (const auto* c = std::get_if<ChoiceRef>(&f.ref); c && c->tag) tag_defaults[f.info.key] = default_of(f);
+  }
+  if (d.group.fields) align_tags(g.fields(), d.group);
   const Fields defaults = d.group.fields ? d.group.fields() : Fields{};
   for (const Field& f : g.fields()) {
     const std::string key = prefix + std::string(f.info.key);
@@ -151,7 +170,9 @@ void rows(const GroupRef& g, const std::string& prefix, bool flatten, std::vecto
       continue;
     }
     const Field* shown = named(defaults, f.info.key);
-    out.push_back({key, std::string(f.info.unit), default_of(shown ? *shown : f), range_of(f), std::string(f.info.doc)});
+    const auto tag = tag_defaults.find(f.info.key);
+    const std::string default_text = tag != tag_defaults.end() ? tag->second : default_of(shown ? *shown : f);
+    out.push_back({key, std::string(f.info.unit), default_text, range_of(f), std::string(f.info.doc)});
   }
 }
 
@@ -224,6 +245,8 @@ std::vector<Section> sections() {
     out.push_back({std::string(type) + " limits", "controller.limits", typed, false});
   }
   out.push_back({"sitl timeout", "controller.timeout", set({{"controller.type", std::string("sitl")}}), false});
+  out.push_back({"sitl ardupilot", "controller",
+                 set({{"controller.type", std::string("sitl")}, {"controller.stack", std::string("ardupilot")}}), false});
   for (const char* type : {"axes", "waypoints", "circle", "helix", "figure_eight", "min_snap"}) {
     out.push_back({std::string("reference ") + type, "reference", set({{"reference.type", std::string(type)}}), false});
   }

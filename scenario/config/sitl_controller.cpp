@@ -2,6 +2,7 @@
 // (sitl/link.hpp, docs/sitl.md). Each run opens its own link, so that a suite's or a
 // sweep's runs each talk to their firmware from the start.
 
+#include <functional>
 #include <stdexcept>
 
 #include "quadsim/scenario/config/controller_registry.hpp"
@@ -11,7 +12,7 @@ namespace quadsim {
 
 namespace {
 
-using SitlStack = std::variant<BetaflightLinkParams>;
+using SitlStack = std::variant<BetaflightLinkParams, ArduPilotLinkParams>;
 
 struct SitlParams {
   SitlStack stack;
@@ -23,8 +24,8 @@ struct SitlParams {
 template <>
 struct VariantNames<SitlStack> {
   static constexpr std::string_view tag = "stack";
-  static constexpr std::string_view doc = "the flight software: betaflight (docs/sitl.md)";
-  static constexpr std::array<std::string_view, 1> names{"betaflight"};
+  static constexpr std::string_view doc = "the flight software: betaflight or ardupilot (docs/sitl.md)";
+  static constexpr std::array<std::string_view, 2> names{"betaflight", "ardupilot"};
 };
 
 namespace {
@@ -34,28 +35,49 @@ void describe(Binder& b, SitlParams& p) {
   b(p.timeout, {"timeout", "-", kAny, "how long to wait for the firmware, in wall time"});
 }
 
-class BetaflightController final : public Controller {
+// One link per run; each control tick is one exchange, its answer turned into rotor speeds.
+template <class Link>
+class LinkController final : public Controller {
  public:
-  BetaflightController(const BetaflightLinkParams& link, const LinkTimeouts& timeouts, double w_max_rad_s)
-      : link_(open(link, timeouts)), w_max_rad_s_(w_max_rad_s) {}
+  using Answer = decltype(std::declval<Link&>().exchange(0.0, std::declval<const SensorReadings&>()));
+  using ToRotors = std::function<RotorVector(const Answer&)>;
+
+  template <class Params>
+  LinkController(std::string_view stack, const Params& params, const LinkTimeouts& timeouts, ToRotors to_rotors)
+      : link_(open(stack, params, timeouts)), to_rotors_(std::move(to_rotors)) {}
 
   Command update(const ControllerInput& in) override {
-    return Command::rotor_speeds(rotor_speeds_from_motors(link_.exchange(in.t_s, *in.sensors), w_max_rad_s_));
+    return Command::rotor_speeds(to_rotors_(link_.exchange(in.t_s, *in.sensors)));
   }
-  ControllerCounters counters() const override { return link_.counters().named(); }
+  ControllerCounters counters() const override { return link_.counters(); }
 
  private:
-  static BetaflightLink open(const BetaflightLinkParams& link, const LinkTimeouts& timeouts) {
+  template <class Params>
+  static Link open(std::string_view stack, const Params& params, const LinkTimeouts& timeouts) {
     try {
-      return BetaflightLink(link, timeouts);
+      return Link(params, timeouts);
     } catch (const std::runtime_error& e) {
-      throw std::runtime_error(std::string("controller (sitl, betaflight): ") + e.what());
+      throw std::runtime_error("controller (sitl, " + std::string(stack) + "): " + e.what());
     }
   }
 
-  BetaflightLink link_;
-  double w_max_rad_s_;
+  Link link_;
+  ToRotors to_rotors_;
 };
+
+std::unique_ptr<Controller> make_link(const SitlParams& p, double w_max_rad_s) {
+  const std::string_view stack = VariantNames<SitlStack>::names[p.stack.index()];
+  if (const auto* betaflight = std::get_if<BetaflightLinkParams>(&p.stack)) {
+    return std::make_unique<LinkController<BetaflightLink>>(
+        stack, *betaflight, p.timeout,
+        [w_max_rad_s](const BetaflightMotors& m) { return rotor_speeds_from_motors(m, w_max_rad_s); });
+  }
+  const auto& ardupilot = std::get<ArduPilotLinkParams>(p.stack);
+  return std::make_unique<LinkController<ArduPilotLink>>(
+      stack, ardupilot, p.timeout, [w_max_rad_s, ardupilot](const ArduPilotServo& servo) {
+        return rotor_speeds_from_pwm(servo, ardupilot.pwm_min_us, ardupilot.pwm_max_us, w_max_rad_s);
+      });
+}
 
 }  // namespace
 
@@ -63,10 +85,9 @@ ControllerType sitl_type() {
   return controller_type<SitlParams>(
       "sitl",
       [](const SitlParams& p, const ControllerContext& c) -> std::unique_ptr<Controller> {
-        return std::make_unique<BetaflightController>(std::get<BetaflightLinkParams>(p.stack), p.timeout,
-                                                      c.airframe.motor.w_max_rad_s);
+        return make_link(p, c.airframe.motor.w_max_rad_s);
       },
-      "flight software in another process, in lockstep (docs/sitl.md): Betaflight's SITL");
+      "flight software in another process, in lockstep (docs/sitl.md): Betaflight's or ArduPilot's SITL");
 }
 
 }  // namespace quadsim

@@ -1,29 +1,49 @@
 #!/bin/bash
-# sitl.sh QUADSIM STANDIN WORK_DIR SITL_SCENARIOS TWO_VEHICLES
-# Every SITL scenario against the stand-in firmware: exit 0, status ok, every exchange
-# answered with no bad packet, and a rerun gives the same telemetry bytes; two vehicles on
-# two stand-ins likewise. Then a firmware that never answers (exit 4 at t = 0), one that
-# goes away in mid-flight (exit 4, the telemetry up to then complete), and a motor port
-# already taken (exit 2 and one message, nothing written).
+# sitl.sh QUADSIM STANDIN_BETAFLIGHT STANDIN_ARDUPILOT WORK_DIR SITL_SCENARIOS TWO_VEHICLES
+# Every SITL scenario against its stack's stand-in firmware: exit 0, status ok, every
+# exchange answered with no bad packet, and a rerun gives the same telemetry bytes; two
+# vehicles, one on each stand-in, likewise. Then a firmware that never answers (exit 4 at
+# t = 0), one that goes away in mid-flight (exit 4, the telemetry up to then complete), an
+# ArduPilot that restarts in mid-flight (exit 4), and a port already taken (exit 2 and one
+# message, nothing written).
 set -u
 source "$(dirname "$0")/common.sh"
-quadsim=$1 standin=$2 work=$3 scenarios=$4 two=$5
+quadsim=$1 betaflight=$2 ardupilot=$3 work=$4 scenarios=$5 two=$6
 rm -rf "$work" && mkdir -p "$work"
-# Each scenario on ports of its own, as fast as the stand-in answers.
+# Each scenario on ports of its own (from $2), Betaflight's as fast as the stand-in answers.
 link_options() {
-  echo --set controller.state_port=$(($1 + 1)) --set controller.rc_port=$(($1 + 2)) \
-    --set controller.motor_port=$1 --set controller.real_time_factor=0
+  case $1 in
+    betaflight) echo --set controller.state_port=$(($2 + 1)) --set controller.rc_port=$(($2 + 2)) \
+      --set controller.motor_port="$2" --set controller.real_time_factor=0 ;;
+    ardupilot) echo --set controller.physics_port="$2" --set controller.rc_port=$(($2 + 1)) ;;
+  esac
 }
+# The stand-in for stack $1 on those ports, in the background.
+start_standin() {
+  case $1 in
+    betaflight) "$betaflight" --state-port $(($2 + 1)) --rc-port $(($2 + 2)) --motor-port "$2" --idle-exit-s 60 & ;;
+    ardupilot) "$ardupilot" --physics-port "$2" --rc-port $(($2 + 1)) --idle-exit-s 60 & ;;
+  esac
+}
+# The counters that must be 0 when the stand-in answers every exchange.
+clean_counters() {
+  case $1 in
+    betaflight) echo resends stale short_packet oversized non_finite ;;
+    ardupilot) echo resends stale short_packet oversized bad_magic other_sender ;;
+  esac
+}
+stack_of() { sed -n 's/^ *stack: //p' "$1" | head -1; }
 
 base=19300
 for scenario in "$scenarios"/*.yaml; do
   name=$(basename "$scenario" .yaml)
+  stack=$(stack_of "$scenario")
   base=$((base + 10))
-  "$standin" --state-port $((base + 1)) --rc-port $((base + 2)) --motor-port $base --idle-exit-s 60 &
+  start_standin "$stack" $base
   standin_pid=$!
   for run in 1 2; do
     # shellcheck disable=SC2046
-    bash "$(dirname "$0")/run_expect.sh" "$quadsim" 0 ok "$work/$name$run" "$scenario" $(link_options $base) > /dev/null ||
+    bash "$(dirname "$0")/run_expect.sh" "$quadsim" 0 ok "$work/$name$run" "$scenario" $(link_options "$stack" $base) > /dev/null ||
       { kill $standin_pid; fail "$name, run $run"; }
   done
   kill $standin_pid
@@ -32,17 +52,18 @@ for scenario in "$scenarios"/*.yaml; do
   duration=$(json_field "$summary" duration_s)
   rate=$(sed -n 's/^control_rate_hz: //p' "$scenario")
   grep -q "\"exchanges\": $((${duration%.*} * rate))," "$summary" || fail "$name: not one exchange per control tick"
-  for counter in resends stale short_packet oversized non_finite; do
+  for counter in $(clean_counters "$stack"); do
     grep -q "\"$counter\": 0" "$summary" || fail "$name: $counter is not 0"
   done
   cmp -s "$work/${name}1/telemetry.csv" "$work/${name}2/telemetry.csv" || fail "$name: reruns differ"
-  echo "ok: $name against the stand-in, twice, the same bytes"
+  echo "ok: $name against the $stack stand-in, twice, the same bytes"
 done
 
-# Two vehicles, two stand-ins, one world in lockstep: twice, the same bytes for each.
-"$standin" --state-port 19431 --rc-port 19432 --motor-port 19430 --idle-exit-s 60 &
+# Two vehicles, Betaflight's stand-in and ArduPilot's, one world in lockstep: twice, the
+# same bytes for each.
+start_standin betaflight 19430
 red_pid=$!
-"$standin" --state-port 19441 --rc-port 19442 --motor-port 19440 --idle-exit-s 60 &
+start_standin ardupilot 19440
 blue_pid=$!
 for run in 1 2; do
   bash "$(dirname "$0")/run_expect.sh" "$quadsim" 0 ok "$work/two$run" "$two" > /dev/null ||
@@ -54,12 +75,12 @@ for vehicle in red blue; do
   cmp -s "$work/two1/telemetry_$vehicle.csv" "$work/two2/telemetry_$vehicle.csv" || fail "two vehicles: $vehicle's reruns differ"
 done
 [ "$(grep -c '"exchanges": 4000,' "$work/two1/summary.json")" = 2 ] || fail "two vehicles: not 4000 exchanges each"
-echo "ok: two vehicles on two stand-ins in lockstep, twice, the same bytes"
+echo "ok: two vehicles, on Betaflight's and ArduPilot's stand-ins, in lockstep, twice, the same bytes"
 
 # Nobody on the other end.
 scenario=$scenarios/betaflight_takeoff_hover_land.yaml
 # shellcheck disable=SC2046
-"$quadsim" run "$scenario" --out "$work/lost" --quiet $(link_options 19400) --set controller.timeout.connect_s=0.3 \
+"$quadsim" run "$scenario" --out "$work/lost" --quiet $(link_options betaflight 19400) --set controller.timeout.connect_s=0.3 \
   2> "$work/lost.err"
 rc=$?
 [ "$rc" = 4 ] || fail "a silent firmware: exit $rc, expected 4"
@@ -71,10 +92,10 @@ grep -q "controller_lost at t = 0 s: $expected" "$work/lost.err" || fail "a sile
 echo "ok: a silent firmware stops the run at t = 0: exit 4, controller_lost"
 
 # The firmware gone in mid-flight: the run stops there, its telemetry complete up to then.
-"$standin" --state-port 19421 --rc-port 19422 --motor-port 19420 --idle-exit-s 60 &
+start_standin betaflight 19420
 standin_pid=$!
 # shellcheck disable=SC2046
-"$quadsim" run "$scenario" --out "$work/gone" --quiet $(link_options 19420) --set controller.timeout.reply_s=0.3 \
+"$quadsim" run "$scenario" --out "$work/gone" --quiet $(link_options betaflight 19420) --set controller.timeout.reply_s=0.3 \
   2> /dev/null &
 quadsim_pid=$!
 for _ in $(seq 400); do [ -n "$(find "$work/gone" -name '.telemetry*.partial' 2>/dev/null)" ] && break; sleep 0.01; done
@@ -104,18 +125,18 @@ echo "ok: a firmware gone after $exchanges exchanges stops the run at t = $stopp
 mkdir -p "$work/sigint"
 start=$(date +%s)
 # shellcheck disable=SC2046
-signal_once_writing INT "$work/sigint" 0.2 "$quadsim" run "$scenario" --out "$work/sigint" --quiet $(link_options 19450)
+signal_once_writing INT "$work/sigint" 0.2 "$quadsim" run "$scenario" --out "$work/sigint" --quiet $(link_options betaflight 19450)
 [ "$rc" = 130 ] || fail "SIGINT while waiting: exit $rc, expected 130"
 [ "$(json_field "$work/sigint/summary.json" status)" = interrupted ] || fail "SIGINT while waiting: not interrupted"
 [ $(($(date +%s) - start)) -lt 10 ] || fail "SIGINT while waiting: the wait went on"
 echo "ok: SIGINT while waiting for the firmware stops the run at once: exit 130"
 
 # The motor port taken (by the stand-in's state socket).
-"$standin" --state-port 19410 --rc-port 19411 --motor-port 19412 --idle-exit-s 5 &
+"$betaflight" --state-port 19410 --rc-port 19411 --motor-port 19412 --idle-exit-s 5 &
 standin_pid=$!
 sleep 0.2
 # shellcheck disable=SC2046
-"$quadsim" run "$scenario" --out "$work/taken" --quiet $(link_options 19410) 2> "$work/taken.err"
+"$quadsim" run "$scenario" --out "$work/taken" --quiet $(link_options betaflight 19410) 2> "$work/taken.err"
 rc=$?
 kill $standin_pid
 [ "$rc" = 2 ] || fail "a taken port: exit $rc, expected 2"
@@ -123,3 +144,41 @@ kill $standin_pid
   fail "a taken port: $(cat "$work/taken.err")"
 [ ! -e "$work/taken/telemetry.csv" ] || fail "a taken port wrote telemetry"
 echo "ok: a motor port already in use: exit 2, one message"
+
+# ArduPilot never heard from: exit 4 at t = 0, the message says what to check.
+scenario=$scenarios/ardupilot_takeoff_hover_land.yaml
+# shellcheck disable=SC2046
+"$quadsim" run "$scenario" --out "$work/ap_lost" --quiet $(link_options ardupilot 19460) \
+  --set controller.timeout.connect_s=0.3 2> /dev/null
+rc=$?
+[ "$rc" = 4 ] || fail "a silent ardupilot: exit $rc, expected 4"
+expected="ardupilot sent no servo packet to 127.0.0.1:19460 within 0.3 s of wall time (is it running with --model JSON, and its --sim-port-out 19460?)"
+[ "$(json_field "$work/ap_lost/summary.json" stop_detail)" = "$expected" ] ||
+  fail "a silent ardupilot: $(json_field "$work/ap_lost/summary.json" stop_detail)"
+echo "ok: a silent ardupilot stops the run at t = 0: exit 4, controller_lost"
+
+# ArduPilot restarted in mid-flight (a new process on the same ports): its frame count
+# starts again, and the run stops there: exit 4. Its stand-in repeats an unanswered frame
+# every 0.1 s, so that the first exchange is not a second's wait.
+restarting_standin() { "$ardupilot" --physics-port 19470 --rc-port 19471 --repeat-ms 100 --idle-exit-s 60 & }
+restarting_standin
+standin_pid=$!
+# shellcheck disable=SC2046
+"$quadsim" run "$scenario" --out "$work/ap_restart" --quiet $(link_options ardupilot 19470) 2> /dev/null &
+quadsim_pid=$!
+for _ in $(seq 400); do [ -n "$(find "$work/ap_restart" -name '.telemetry*.partial' 2>/dev/null)" ] && break; sleep 0.01; done
+sleep 0.5
+kill $standin_pid
+wait $standin_pid
+restarting_standin
+standin_pid=$!
+wait $quadsim_pid
+rc=$?
+kill $standin_pid
+[ "$rc" = 4 ] || fail "a restarted ardupilot: exit $rc, expected 4"
+detail=$(json_field "$work/ap_restart/summary.json" stop_detail)
+case $detail in
+  "ardupilot restarted: its frame_count went from "*" to 0 after "*" exchanges") ;;
+  *) fail "a restarted ardupilot: $detail" ;;
+esac
+echo "ok: an ardupilot restarted in mid-flight stops the run: $detail"

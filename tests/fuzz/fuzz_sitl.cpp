@@ -1,18 +1,29 @@
-// libFuzzer target on the SITL bridge's decoder of what a firmware sends (sitl/betaflight.hpp):
-// any datagram decodes to four finite throttles or is one PacketFault, and the rotor speeds
-// made of a decoded one stay in [0, w_max]. The first two bytes give the datagram's length
-// as the socket reported it (it may exceed the bytes copied, as for an oversized datagram);
-// tests/data/fuzz_sitl holds a good packet and one of each fault.
+// libFuzzer target on the SITL bridge's decoders of what a firmware sends: every datagram
+// goes through Betaflight's (sitl/betaflight.hpp: four finite throttles or one PacketFault)
+// and ArduPilot's (sitl/ardupilot.hpp: a servo packet or one PacketFault), and the rotor
+// speeds made of a decoded one stay in [0, w_max]. The first two bytes give the datagram's
+// length as the socket reported it (it may exceed the bytes copied, as for an oversized
+// datagram); tests/data/fuzz_sitl holds a good packet of each stack and one of each fault.
 //
 //   run: build-fuzz/tests/fuzz/fuzz_sitl corpus/ tests/data/fuzz_sitl -max_total_time=60
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <span>
 
+#include "quadsim/sitl/ardupilot.hpp"
 #include "quadsim/sitl/betaflight.hpp"
+
+namespace {
+
+void check(const quadsim::RotorVector& w) {
+  if (!w.allFinite() || (w.array() < 0.0).any() || (w.array() > 1000.0).any()) std::abort();
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
@@ -20,8 +31,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::span<const std::uint8_t> bytes(data + 2, size - 2);
   const auto decoded = quadsim::decode_motors(bytes, length);
   if (const auto* motors = std::get_if<quadsim::BetaflightMotors>(&decoded)) {
-    const quadsim::RotorVector w = quadsim::rotor_speeds_from_motors(*motors, 1000.0);
-    if (!w.allFinite() || (w.array() < 0.0).any() || (w.array() > 1000.0).any()) std::abort();
+    check(quadsim::rotor_speeds_from_motors(*motors, 1000.0));
   }
+  // At most the link's buffer is copied, as the socket does.
+  const auto servo = quadsim::decode_servo(bytes.first(std::min(bytes.size(), quadsim::kArduPilotServoMaxBytes)), length);
+  if (const auto* s = std::get_if<quadsim::ArduPilotServo>(&servo)) check(quadsim::rotor_speeds_from_pwm(*s, 1000, 2000, 1000.0));
   return 0;
 }

@@ -3,3 +3,4 @@
 # nothing of quadsim's: it is the other side of the protocol, written separately.
 quadsim_unit_tests(sitl quadsim_sitl quadsim_models)
 add_executable(standin_betaflight standin_betaflight.cpp)
+add_executable(standin_ardupilot standin_ardupilot.cpp)

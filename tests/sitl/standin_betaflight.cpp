@@ -19,48 +19,22 @@
 // (ch3 - 1000) / 1000, no lower than Betaflight's 5.5 % idle; roll and pitch sticks an
 // angle, 30 deg at full (+-50 us dead band); yaw holds the heading at arming.
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <poll.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <csignal>
-#include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
-#include <string>
+
+#include "standin_common.hpp"
 
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
+using namespace standin;
 
-constexpr double kPi = 3.14159265358979323846;
-
-// The default airframe (docs/conventions.md), as a pilot's tune would know it: each motor
-// gives T = k (u w_max)^2 at throttle u; the X arm is l / sqrt(2).
-constexpr double kThrustMaxPerMotorN = 2.980e-6 * 1000.0 * 1000.0;
-constexpr double kArmXm = 0.225 / 1.4142135623730951;
-constexpr double kYawPerThrustM = 1.140e-7 / 2.980e-6;  // b / k
-constexpr double kIxxKgM2 = 4.856e-3, kIzzKgM2 = 8.801e-3;
-
-int udp_socket(int port) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (fd < 0 || ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    std::fprintf(stderr, "standin_betaflight: cannot bind 127.0.0.1:%d: %s\n", port, std::strerror(errno));
-    std::exit(2);
-  }
-  return fd;
-}
+// Betaflight's quad-X: the arm from the centre to each motor, along F's axes.
+constexpr double kArmXm = kArmM / 1.4142135623730951;
 
 double double_at(const unsigned char* p, int index) {
   // Little-endian IEEE 754, assembled from bytes (not a struct cast).
@@ -93,11 +67,6 @@ struct Flight {
   double yaw_ref = 0.0;  // the heading at arming [rad]
   std::array<float, 4> motors{};
 };
-
-double stick(int us) {  // [-1, 1] with a 50 us dead band
-  const double d = (us - 1500) / 500.0;
-  return std::abs(d) < 0.1 ? 0.0 : std::clamp(d, -1.0, 1.0);
-}
 
 // One fdm_packet in, the motors out.
 void fly(const unsigned char* fdm, const Pilot& pilot, Flight& f) {
@@ -141,25 +110,14 @@ void fly(const unsigned char* fdm, const Pilot& pilot, Flight& f) {
   }
 }
 
-int option(int argc, char** argv, const char* name, int fallback) {
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], name) == 0) return std::atoi(argv[i + 1]);
-  }
-  return fallback;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const int state_port = option(argc, argv, "--state-port", 9003), rc_port = option(argc, argv, "--rc-port", 9004);
   const int motor_port = option(argc, argv, "--motor-port", 9002), idle_exit_s = option(argc, argv, "--idle-exit-s", 30);
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGINT, on_signal);
-  const int state = udp_socket(state_port), rc = udp_socket(rc_port);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(static_cast<std::uint16_t>(motor_port));
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  stop_on_signals();
+  const int state = udp_socket("standin_betaflight", state_port), rc = udp_socket("standin_betaflight", rc_port);
+  const sockaddr_in to = loopback(motor_port);
 
   Flight flight;
   Pilot pilot;
@@ -176,7 +134,7 @@ int main(int argc, char** argv) {
     if (flight.started && t < flight.last_t) flight = Flight{};  // a new flight
     if (!flight.started || t > flight.last_t) fly(fdm, pilot, flight);
     for (int i = 0; i < 4; ++i) put_float(servo, i, flight.motors[static_cast<std::size_t>(i)]);
-    ::sendto(state, servo, sizeof servo, 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+    ::sendto(state, servo, sizeof servo, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
   }
   ::close(state);
   ::close(rc);

@@ -2,11 +2,15 @@
 // Betaflight's own harness (src/test/sitl/sitl_harness.py: "<18d", "<d16H", "<4f"), the
 // frames as sitl.c reads them back, the motor table against the mixer's geometry and
 // Betaflight's quad-X mixer, and the link's lockstep, resends, bad packets and timeout
-// against a fake firmware on loopback.
+// against a fake firmware on loopback. ArduPilot's likewise: its servo packet against
+// struct.pack of SIM_JSON.h's layout, the JSON line read back the way SIM_JSON.cpp's
+// parser reads it (strstr and sscanf), its frames, its "+" motor table against
+// AP_MotorsMatrix, and its link's connect, repeats, restarts and strangers.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <future>
 #include <limits>
@@ -15,6 +19,7 @@
 #include <vector>
 
 #include "quadsim/models/mixer.hpp"
+#include "quadsim/sitl/ardupilot.hpp"
 #include "quadsim/sitl/betaflight.hpp"
 #include "quadsim/sitl/link.hpp"
 #include "quadsim/sitl/udp.hpp"
@@ -33,6 +38,14 @@ std::vector<std::uint8_t> from_hex(const std::string& h) {
   std::vector<std::uint8_t> out;
   for (std::size_t i = 0; i < h.size(); i += 2) out.push_back(static_cast<std::uint8_t>(std::stoi(h.substr(i, 2), nullptr, 16)));
   return out;
+}
+
+std::int64_t counter(const ControllerCounters& counters, std::string_view name) {
+  for (const auto& [n, value] : counters) {
+    if (n == name) return value;
+  }
+  ADD_FAILURE() << "no counter " << name;
+  return -1;
 }
 
 TEST(BetaflightPackets, FdmIsTheHarnessStructPackOf18LittleEndianDoubles) {
@@ -156,7 +169,7 @@ class FakeFirmware {
   // Waits for one fdm_packet (and its rc_packet) and sends `replies` to the motor port.
   void answer(const std::vector<std::vector<std::uint8_t>>& replies, std::int64_t motor_port) {
     std::array<std::uint8_t, 256> buffer{};
-    while (socket_.receive(buffer, 2.0).value_or(0) != kBetaflightFdmBytes) {
+    while (socket_.receive(buffer, 2.0).value_or(Datagram{}).length != kBetaflightFdmBytes) {
     }
     for (const auto& r : replies) socket_.send_to({"127.0.0.1", motor_port}, r);
   }
@@ -189,7 +202,7 @@ TEST(BetaflightLinkTest, BadPacketsAreCountedAndTheNextGoodOneIsTheAnswer) {
   replies.wait_for(std::chrono::milliseconds(50));  // the extra good answer is in flight
   EXPECT_EQ(link.exchange(0.001, SensorReadings{}), (BetaflightMotors{0.25, 0.5, 0.75, 1.0}));
   replies.get();
-  const ControllerCounters c = link.counters().named();
+  const ControllerCounters c = link.counters();
   const ControllerCounters expected{{"exchanges", 2}, {"resends", 0}, {"stale", 1},   {"short_packet", 1},
                                     {"oversized", 1}, {"non_finite", 1}};
   EXPECT_EQ(c, expected);
@@ -207,7 +220,7 @@ TEST(BetaflightLinkTest, AnUnansweredRequestIsSentAgainThenTheRunIsLost) {
                  "betaflight sent no servo_packet to 127.0.0.1:19212 within 0.35 s of wall time (fdm_packet to "
                  "127.0.0.1:19211, after 0 exchanges)");
   }
-  EXPECT_EQ(link.counters().resends, 3);  // at 0.1, 0.2 and 0.3 s
+  EXPECT_EQ(counter(link.counters(), "resends"), 3);  // at 0.1, 0.2 and 0.3 s
 }
 
 TEST(BetaflightLinkTest, APortInUseIsRefusedByName) {
@@ -231,6 +244,215 @@ TEST(BetaflightLinkTest, APortInUseIsRefusedByName) {
         }
       },
       std::runtime_error);
+}
+
+TEST(ArduPilotPackets, ServoPacketIsSimJsonsStruct) {
+  // python3 -c "import struct; print(struct.pack('<HHI16H', 18458, 1000, 7, 1100, 1200, 1300, 1400, *[0]*12).hex())"
+  const auto p16 = from_hex("1a48e803070000004c04b00414057805000000000000000000000000000000000000000000000000");
+  const auto servo = std::get<ArduPilotServo>(decode_servo(p16, p16.size()));
+  EXPECT_EQ(servo.frame_rate_hz, 1000);
+  EXPECT_EQ(servo.frame_count, 7U);
+  EXPECT_EQ(servo.pwm_us[0], 1100);
+  EXPECT_EQ(servo.pwm_us[3], 1400);
+  EXPECT_EQ(servo.pwm_us[4], 0);
+  // SERVO_32_ENABLE: struct.pack('<HHI32H', 29569, 400, 0x01020304, *range(1000, 1032))
+  const auto p32 = from_hex(
+      "8173900104030201e803e903ea03eb03ec03ed03ee03ef03f003f103f203f303f403f503f603f703f803f903fa03fb03fc03fd03fe03ff03"
+      "00040104020403040404050406040704");
+  const auto wide = std::get<ArduPilotServo>(decode_servo(p32, p32.size()));
+  EXPECT_EQ(wide.frame_count, 0x01020304U);
+  EXPECT_EQ(wide.pwm_us[31], 1031);
+  EXPECT_EQ(std::get<PacketFault>(decode_servo(p16, 1)), PacketFault::short_packet);
+  EXPECT_EQ(std::get<PacketFault>(decode_servo(p16, 39)), PacketFault::short_packet);
+  EXPECT_EQ(std::get<PacketFault>(decode_servo(p16, 41)), PacketFault::oversized);
+  EXPECT_EQ(std::get<PacketFault>(decode_servo(p32, 40)), PacketFault::short_packet);  // a 32-channel magic, 16 channels
+  auto wrong = p16;
+  wrong[0] = 0x1b;
+  EXPECT_EQ(std::get<PacketFault>(decode_servo(wrong, wrong.size())), PacketFault::bad_magic);
+}
+
+TEST(ArduPilotPackets, RcIsEightLittleEndianUint16) {
+  // struct.pack('<8H', 1500, 1400, 1000, 1600, 2000, 1000, 1800, 1000): AP_RCProtocol_UDP's 8 channels
+  EXPECT_EQ(hex(encode_rc(std::array<std::uint16_t, 8>{1500, 1400, 1000, 1600, 2000, 1000, 1800, 1000})),
+            "dc057805e8034006d007e8030807e803");
+}
+
+TEST(ArduPilotPackets, TheStateAtRestIsTheReadmesLineWithAQuaternion) {
+  EXPECT_EQ(encode_state(ArduPilotState{}),
+            "\n{\"timestamp\":0,\"imu\":{\"gyro\":[0,0,0],\"accel_body\":[0,0,0]},\"position\":[0,0,0],"
+            "\"velocity\":[0,0,0],\"quaternion\":[1,0,0,0]}\n");
+  ArduPilotState with_range;
+  with_range.range_valid = true, with_range.range_m = 2.5;
+  EXPECT_NE(encode_state(with_range).find(",\"rng_1\":2.5}\n"), std::string::npos);
+}
+
+// The way SIM_JSON.cpp's parse_sensors reads a key: strstr for the section, then for the
+// key, skip the key and two characters (":), then sscanf "[%f, %f, %f]".
+std::vector<float> read_like_sim_json(const std::string& line, const char* section, const char* key, int n) {
+  const char* p = std::strstr(line.c_str(), section);
+  if (p == nullptr) return {};
+  p += std::strlen(section) + 1;
+  p = std::strstr(p, key);
+  if (p == nullptr) return {};
+  p += std::strlen(key) + 2;
+  std::vector<float> v(4);
+  const int read = n == 1 ? std::sscanf(p, "%f", &v[0])
+                          : n == 3 ? std::sscanf(p, "[%f, %f, %f]", &v[0], &v[1], &v[2])
+                                   : std::sscanf(p, "[%f, %f, %f, %f]", &v[0], &v[1], &v[2], &v[3]);
+  if (read != n) return {};
+  v.resize(static_cast<std::size_t>(n));
+  return v;
+}
+
+TEST(ArduPilotFrames, NedAndForwardRightDownAsSimJsonReadsThem) {
+  SensorReadings s;
+  s.truth.state.p_W = {1.0, 2.0, 3.0};  // east, north, up
+  s.truth.state.v_W = {-0.5, 0.25, -1.0};
+  s.imu.gyro_B_rad_s = {0.1, 0.2, 0.3};
+  s.imu.accel_B_m_s2 = {0.0, 0.0, 9.80665};  // at rest: the specific force is up
+  const std::string line = encode_state(ardupilot_state(12.5, s));
+  EXPECT_EQ(read_like_sim_json(line, "", "timestamp", 1), std::vector<float>{12.5F});
+  // F's nose is y_B (north at rest), its right wing x_B, its down -z_B.
+  EXPECT_EQ(read_like_sim_json(line, "imu", "gyro", 3), (std::vector<float>{0.2F, 0.1F, -0.3F}));
+  EXPECT_EQ(read_like_sim_json(line, "imu", "accel_body", 3), (std::vector<float>{0.0F, 0.0F, -9.80665F}));
+  EXPECT_EQ(read_like_sim_json(line, "", "position", 3), (std::vector<float>{2.0F, 1.0F, -3.0F}));
+  EXPECT_EQ(read_like_sim_json(line, "", "velocity", 3), (std::vector<float>{0.25F, -0.5F, 1.0F}));
+  EXPECT_EQ(read_like_sim_json(line, "", "quaternion", 4), (std::vector<float>{1.0F, 0.0F, 0.0F, 0.0F}));
+}
+
+TEST(ArduPilotFrames, QuadsimsEulerAnglesAreArduPilotsTurnedAQuarter) {
+  // ArduPilot's ZYX roll, pitch, yaw of q_NED,FRD (its Quaternion::to_euler).
+  const auto euler = [](double phi, double theta, double psi) {
+    SensorReadings s;
+    s.truth.state.q_WB = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
+                         Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
+                         Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX());
+    const Eigen::Quaterniond q = ardupilot_state(0.0, s).q_NED_FRD;
+    return Eigen::Vector3d(std::atan2(2 * (q.w() * q.x() + q.y() * q.z()), 1 - 2 * (q.x() * q.x() + q.y() * q.y())),
+                           std::asin(2 * (q.w() * q.y() - q.z() * q.x())),
+                           std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z())));
+  };
+  // Yaw left (psi) is yaw right negative; a turn about x_B (F's right wing) is nose up;
+  // one about y_B (F's nose) is roll right.
+  EXPECT_TRUE(euler(0, 0, 0.5).isApprox(Eigen::Vector3d(0, 0, -0.5), 1e-12));
+  EXPECT_TRUE(euler(0.3, 0, 0).isApprox(Eigen::Vector3d(0, 0.3, 0), 1e-12));
+  EXPECT_TRUE(euler(0, 0.2, 0).isApprox(Eigen::Vector3d(0.2, 0, 0), 1e-12));
+}
+
+TEST(ArduPilotMotorTable, EachMotorActsAsAPMotorsMatrixsPlusSays) {
+  // libraries/AP_Motors/AP_MotorsMatrix.cpp, MOTOR_FRAME_TYPE_PLUS: motors 1..4 at 90, -90,
+  // 0 and 180 deg, yaw factors CCW +1, CCW, CW -1, CW; add_motor gives roll factor
+  // cos(angle + 90 deg) and pitch factor cos(angle); roll right, nose up and yaw right
+  // (clockwise) positive.
+  const double angle_deg[4] = {90, -90, 0, 180}, yaw_factor[4] = {1, 1, -1, -1};
+  const AirframeParams a;
+  const Eigen::Matrix4d M = allocation_matrix(a);
+  const Eigen::Matrix3d R_FRD_B = (Eigen::AngleAxisd(kArduPilotBoardYaw_rad, Eigen::Vector3d::UnitZ()) *
+                                   Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()))
+                                      .toRotationMatrix()
+                                      .transpose();
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector4d U = M.col(kArduPilotMotorRotor[static_cast<std::size_t>(k)] - 1);
+    const Eigen::Vector3d tau_FRD = R_FRD_B * U.tail<3>();
+    const double rad = angle_deg[k] * std::numbers::pi / 180.0;
+    const double arm = a.arm_length_m * a.thrust_coeff_N_s2;
+    SCOPED_TRACE("motor " + std::to_string(k + 1));
+    EXPECT_NEAR(tau_FRD.x(), std::cos(rad + std::numbers::pi / 2) * arm, 1e-18);
+    EXPECT_NEAR(tau_FRD.y(), std::cos(rad) * arm, 1e-18);
+    EXPECT_NEAR(tau_FRD.z(), yaw_factor[k] * a.drag_torque_coeff_Nm_s2, 1e-18);
+  }
+  ArduPilotServo servo;
+  servo.pwm_us = {1250, 1500, 2100, 900};
+  EXPECT_EQ(rotor_speeds_from_pwm(servo, 1000, 2000, 1000.0), RotorVector(250, 0, 500, 1000));
+}
+
+// A fake ArduPilot on loopback: the client, from `address` (127.0.0.x).
+class FakeArduPilot {
+ public:
+  FakeArduPilot(const std::string& address, std::int64_t physics_port)
+      : socket_({address, 0}), physics_{"127.0.0.1", physics_port} {}
+  void send(std::uint32_t frame_count, std::uint16_t motor1_us) {
+    std::array<std::uint8_t, 40> p{};
+    const std::uint16_t magic = kArduPilotMagic16;
+    std::memcpy(p.data(), &magic, 2);
+    std::memcpy(p.data() + 4, &frame_count, 4);
+    std::memcpy(p.data() + 8, &motor1_us, 2);
+    socket_.send_to(physics_, p);
+  }
+  void send_raw(std::span<const std::uint8_t> bytes) { socket_.send_to(physics_, bytes); }
+  // The next state line's timestamp.
+  double state() {
+    std::array<std::uint8_t, 1024> buffer{};
+    const auto d = socket_.receive(buffer, 2.0);
+    const std::string line(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(d ? d->length : 0));
+    const auto t = read_like_sim_json(line, "", "timestamp", 1);
+    return t.empty() ? -1.0 : t[0];
+  }
+
+ private:
+  UdpSocket socket_;
+  Endpoint physics_;
+};
+
+ArduPilotLinkParams ardupilot_ports(std::int64_t base) {
+  ArduPilotLinkParams p;
+  p.physics_port = base, p.rc_port = base + 1;
+  p.rc_us.rows = {{0, 1500, 1500, 1000, 1500, 1000, 1000, 1000, 1000}};
+  return p;
+}
+
+TEST(ArduPilotLinkTest, TheFirstPacketNamesTheFirmwareAndEachNextFrameAnswers) {
+  const ArduPilotLinkParams p = ardupilot_ports(19231);
+  ArduPilotLink link(p, {});
+  FakeArduPilot ap("127.0.0.1", p.physics_port), stranger("127.0.0.2", p.physics_port);
+  ap.send(0, 1000);
+  ap.send(0, 1000);  // its once-a-second repeat, queued before quadsim answered
+  auto firmware = std::async(std::launch::async, [&] {
+    EXPECT_EQ(ap.state(), 0.0);
+    stranger.send(1, 1999);
+    ap.send_raw(std::vector<std::uint8_t>(12, 0x55));
+    ap.send(1, 1100);
+    EXPECT_EQ(ap.state(), 0.001F);
+    ap.send(1, 1100);     // the state was lost: the same frame again
+    EXPECT_EQ(ap.state(), 0.001F);  // answered again
+    ap.send(2, 1200);
+  });
+  EXPECT_EQ(link.exchange(0.0, SensorReadings{}).pwm_us[0], 1100);
+  EXPECT_EQ(link.exchange(0.001, SensorReadings{}).pwm_us[0], 1200);
+  firmware.get();
+  const ControllerCounters expected{{"exchanges", 2},  {"resends", 1},   {"stale", 0},       {"short_packet", 0},
+                                    {"oversized", 0},  {"bad_magic", 1}, {"other_sender", 1}};
+  EXPECT_EQ(link.counters(), expected);
+}
+
+TEST(ArduPilotLinkTest, ARestartOrSilenceEndsTheRunByName) {
+  const ArduPilotLinkParams p = ardupilot_ports(19241);
+  ArduPilotLink link(p, {.connect_s = 2.0, .reply_s = 0.3, .resend_s = 0.5});
+  FakeArduPilot ap("127.0.0.1", p.physics_port);
+  auto firmware = std::async(std::launch::async, [&] {
+    ap.send(40, 1000);
+    ap.state();
+    ap.send(41, 1000);
+    ap.state();
+    ap.send(0, 1000);  // a new process's first frame
+  });
+  link.exchange(0.0, SensorReadings{});
+  try {
+    link.exchange(0.001, SensorReadings{});
+    FAIL() << "no ControllerLost";
+  } catch (const ControllerLost& e) {
+    EXPECT_STREQ(e.what(), "ardupilot restarted: its frame_count went from 41 to 0 after 1 exchanges");
+  }
+  firmware.get();
+  ArduPilotLink silent(ardupilot_ports(19251), {.connect_s = 0.2, .reply_s = 0.2, .resend_s = 0.5});
+  try {
+    silent.exchange(0.0, SensorReadings{});
+    FAIL() << "no ControllerLost";
+  } catch (const ControllerLost& e) {
+    EXPECT_STREQ(e.what(),
+                 "ardupilot sent no servo packet to 127.0.0.1:19251 within 0.2 s of wall time (is it running with "
+                 "--model JSON, and its --sim-port-out 19251?)");
+  }
 }
 
 }  // namespace
