@@ -22,7 +22,8 @@
 // ground until the throttle stick (ch3) first asks to climb; the stick is a climb rate,
 // 2.5 m/s at full (PILOT_SPEED_UP) outside 1400..1600 us (THR_DZ); roll and
 // pitch sticks (ch1, ch2; high is roll right, nose up) an angle, 30 deg at full (ANGLE_MAX);
-// yaw holds the heading at arming.
+// yaw holds the heading at arming. With ch5 above 1490 us (FLTMODE4..6: Loiter) the tilt
+// holds the position at take-off instead of following the sticks.
 
 #include <poll.h>
 #include <unistd.h>
@@ -89,20 +90,36 @@ bool parse(const std::string& line, State& s) {
 }
 
 struct Pilot {
-  int roll_us = 1500, pitch_us = 1500, throttle_us = 1000, yaw_us = 1500, arm_us = 1000;
+  int roll_us = 1500, pitch_us = 1500, throttle_us = 1000, yaw_us = 1500, mode_us = 1000, arm_us = 1000;
+  bool loiter() const { return mode_us > 1490; }  // FLTMODE4..6: Loiter; FLTMODE1..3: AltHold
 };
 
 // The RC packet: 8 (or 16) little-endian uint16 channels [us].
 void read_rc(const unsigned char* p, Pilot& pilot) {
   const auto channel = [p](int i) { return static_cast<int>(p[2 * i]) | (static_cast<int>(p[2 * i + 1]) << 8); };
-  pilot = {channel(0), channel(1), channel(2), channel(3), channel(6)};
+  pilot = {channel(0), channel(1), channel(2), channel(3), channel(4), channel(6)};
 }
 
 struct Flight {
   bool started = false, armed = false, landed = true;
   double last_t = 0.0;
   double height_ref = 0.0, yaw_ref = 0.0;  // [m] up, [rad] clockwise from north
+  double north_ref = 0.0, east_ref = 0.0;  // Loiter's position, set at take-off [m]
+  double north_i = 0.0, east_i = 0.0;      // its integrals, against a steady wind [m s]
 };
+
+// Loiter: the tilt (roll, pitch) that holds the position at take-off, a PID on north and
+// east (1.2 rad/s, the integral against the wind's drag), turned into the heading.
+std::array<double, 2> loiter_tilt(const State& s, double yaw, double dt, Flight& f) {
+  const double en = f.north_ref - s.position[0], ee = f.east_ref - s.position[1];
+  f.north_i += en * dt, f.east_i += ee * dt;
+  const double an = 1.5 * en + 0.4 * f.north_i - 1.8 * s.velocity[0];
+  const double ae = 1.5 * ee + 0.4 * f.east_i - 1.8 * s.velocity[1];
+  const double forward = std::cos(yaw) * an + std::sin(yaw) * ae, right = -std::sin(yaw) * an + std::cos(yaw) * ae;
+  const double limit = 30 * kPi / 180;
+  return {std::clamp(std::atan(right / kGravity_m_s2), -limit, limit),
+          std::clamp(-std::atan(forward / kGravity_m_s2), -limit, limit)};  // nose down to go forward
+}
 
 double climb_rate(int throttle_us) {  // AltHold's: 2.5 m/s at full stick, nothing in 1400..1600 us
   if (throttle_us > 1600) return 2.5 * std::min(1.0, (throttle_us - 1600) / 400.0);
@@ -127,7 +144,8 @@ void fly(const State& s, const Pilot& pilot, Flight& f, Servo& servo) {
   const double climb_ref = climb_rate(pilot.throttle_us);
   f.landed = f.landed && climb_ref <= 0.0;  // AltHold takes off when the stick asks to climb
   if (!f.armed || f.landed) {
-    f.height_ref = height;
+    f.height_ref = height, f.north_ref = s.position[0], f.east_ref = s.position[1];
+    f.north_i = f.east_i = 0.0;
     servo.pwm_us.fill(f.armed ? 1100 : 1000);  // MOT_SPIN_ARM once armed
     return;
   }
@@ -136,7 +154,10 @@ void fly(const State& s, const Pilot& pilot, Flight& f, Servo& servo) {
   const double up_m_s2 = kGravity_m_s2 + 4.0 * (f.height_ref - height) + 3.6 * (climb_ref - climb);
   const double collective = kMassKg * up_m_s2 / (std::cos(roll) * std::cos(pitch)) / (4 * kThrustMaxPerMotorN);
   // Attitude: 15 rad/s at damping 0.8 on roll and pitch, a 0.1 s rate loop on yaw.
-  const double roll_ref = 30 * kPi / 180 * stick(pilot.roll_us), pitch_ref = 30 * kPi / 180 * stick(pilot.pitch_us);
+  const std::array<double, 2> tilt = pilot.loiter() ? loiter_tilt(s, yaw, dt, f)
+                                                   : std::array<double, 2>{30 * kPi / 180 * stick(pilot.roll_us),
+                                                                           30 * kPi / 180 * stick(pilot.pitch_us)};
+  const double roll_ref = tilt[0], pitch_ref = tilt[1];
   const double to_roll = kIxxKgM2 / (2 * kArmM * kThrustMaxPerMotorN);
   const double to_yaw = kIzzKgM2 / (4 * kYawPerThrustM * kThrustMaxPerMotorN);
   const double cr = to_roll * (225 * (roll_ref - roll) - 24 * s.gyro[0]);
