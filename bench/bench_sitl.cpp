@@ -1,6 +1,8 @@
 // The SITL bridge's own cost (Release build), beside the physics tick, in one run:
 //   the codecs: the sensors into Betaflight's fdm_packet and its servo_packet decoded;
 //   the sensors into ArduPilot's JSON line and its servo packet decoded;
+//   the sensors into PX4's MAVLink 2 frames (HIL_SENSOR, HIL_STATE_QUATERNION, RC_CHANNELS)
+//   and a HIL_ACTUATOR_CONTROLS frame read back from a stream;
 //   one lockstep exchange over loopback UDP for each (the RC and the state out, the motors
 //   back) against a peer thread that answers at once: the bridge's round trip with a
 //   firmware that takes no time, wall time;
@@ -57,6 +59,23 @@ void BM_ArduPilotCodec(benchmark::State& state) {
     benchmark::DoNotOptimize(encode_state(ardupilot_state(t, s)));
     benchmark::DoNotOptimize(decode_servo(servo, servo.size()));
     t += 1e-3;
+  }
+}
+
+void BM_Px4Codec(benchmark::State& state) {
+  const SensorReadings s = flying();
+  const Geodetic origin = site_origin(SiteParams{});
+  Px4LinkParams p;
+  p.rc_us.rows = {{0, 1500, 1500, 1000, 1500, 2000, 1000, 1000, 1000}};
+  const std::vector<std::uint8_t> act = encode_frame({0, 1, 1, 93, std::vector<std::uint8_t>(81, 0x3f)});
+  MavlinkReader reader;
+  double t = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(encode_frame({0, 1, 51, 107, payload(px4_hil_sensor(t, s, true, true))}));
+    benchmark::DoNotOptimize(encode_frame({0, 1, 51, 115, payload(px4_hil_state(t, s, origin))}));
+    reader.feed(act);
+    benchmark::DoNotOptimize(decode_hil_actuator_controls(reader.next()->payload));
+    t += 4e-3;
   }
 }
 
@@ -148,6 +167,7 @@ BENCHMARK(BM_Codec)->Name("betaflight_codec");
 BENCHMARK(BM_Exchange)->Name("betaflight_exchange_udp")->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_ArduPilotCodec)->Name("ardupilot_codec");
 BENCHMARK(BM_ArduPilotExchange)->Name("ardupilot_exchange_udp")->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_Px4Codec)->Name("px4_codec");
 BENCHMARK(BM_FullTick)->Name("full_tick")->UseRealTime()->MinTime(1.0);
 
 }  // namespace
@@ -164,6 +184,8 @@ int main(int argc, char** argv) {
               reporter.wall_ns("ardupilot_codec"));
   std::printf("ardupilot exchange over loopback UDP, peer answering at once    %9.1f ns\n",
               reporter.wall_ns("ardupilot_exchange_udp"));
+  std::printf("px4 codec (HIL_SENSOR and HIL_STATE_QUATERNION framed, controls read) %9.1f ns\n",
+              reporter.wall_ns("px4_codec"));
   std::printf("physics tick (bench/full_tick.yaml)                             %9.1f ns\n", tick);
   if (tick > 0.0 && exchange > 0.0) {
     std::printf("an exchange costs %.1f physics ticks; exchanging every tick caps a run at %.0fx real time (1 kHz)\n",

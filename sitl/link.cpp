@@ -10,12 +10,46 @@ namespace quadsim {
 
 namespace {
 
-constexpr Range kPort{1.0, 65535.0};
 constexpr Range kMicroseconds{800.0, 2200.0};  // what an RC receiver reports, with margin
 
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+}  // namespace
+
+void describe(Binder& b, LinkTimeouts& t) {
+  b(t.connect_s, {"connect_s", "s", kPositive, "wall time to wait for the firmware's first answer (it may be starting)"});
+  b(t.reply_s, {"reply_s", "s", kPositive, "wall time to wait for each later answer; then the run stops, controller_lost"});
+  b(t.resend_s, {"resend_s", "s", kPositive, "a request unanswered this long (wall time) is sent again"});
+}
+
+void describe(Binder& b, BetaflightLinkParams& p) {
+  b(p.firmware_address, {"firmware_address", "-", kAny, "IPv4 address where betaflight_SITL listens"});
+  b(p.state_port, {"state_port", "-", kPortRange, "its fdm_packet port (sitl.c PORT_STATE)"});
+  b(p.rc_port, {"rc_port", "-", kPortRange, "its rc_packet port (PORT_RC)"});
+  b(p.bind_address, {"bind_address", "-", kAny, "IPv4 address quadsim listens on for the motors; 127.0.0.1: this machine only"});
+  b(p.motor_port, {"motor_port", "-", kPortRange, "where the firmware sends its servo_packet (PORT_PWM)"});
+  b(p.real_time_factor, {"real_time_factor", "-", kNonNegative,
+                         "send no faster than this many times real time, so that the firmware's clock (its wall clock "
+                         "scaled by the packets' rate) keeps simulated time; 0: as fast as it answers"});
+  describe_rc(b, p.rc_us,
+              "the sticks: rows [t_s, ch1..ch8] (AETR, AUX1..AUX4), or {file: CSV} with the header t,ch1,...,ch8; "
+              "linear between rows, held outside; channels 9..16 read 1000");
+}
+
+void describe(Binder& b, ArduPilotLinkParams& p) {
+  b(p.bind_address, {"bind_address", "-", kAny, "IPv4 address quadsim listens on for the servo packets; 127.0.0.1: this machine only"});
+  b(p.physics_port, {"physics_port", "-", kPortRange, "where the firmware sends its servo packets (--sim-port-out; 9002 + 10 x instance)"});
+  b(p.firmware_address, {"firmware_address", "-", kAny, "IPv4 address of the firmware's RC receiver"});
+  b(p.rc_port, {"rc_port", "-", kPortRange, "its RC receiver's port (--rc-in-port; 5501 + 10 x instance)"});
+  b(p.pwm_min_us, {"pwm_min_us", "us", kMicroseconds, "the output width that stops a rotor (MOT_PWM_MIN)"});
+  b(p.pwm_max_us, {"pwm_max_us", "us", kMicroseconds, "the output width for w_max (MOT_PWM_MAX)"});
+  describe_rc(b, p.rc_us,
+              "the sticks: rows [t_s, ch1..ch8] (roll, pitch, throttle, yaw, then the flight mode and switches "
+              "the firmware's parameters give ch5..ch8), or {file: CSV} with the header t,ch1,...,ch8; linear "
+              "between rows, held outside");
+}
 
 // The sticks: rows [t_s, ch1..ch8] [us], whatever the stack calls the channels.
 void describe_rc(Binder& b, TimedTable& rc_us, std::string_view doc) {
@@ -28,41 +62,6 @@ std::array<std::uint16_t, 8> sticks_at(const TimedTable& rc_us, double t_s) {
   const std::vector<double> sticks = values_at(rc_us, t_s);
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<std::uint16_t>(std::lround(sticks[i]));
   return out;
-}
-
-}  // namespace
-
-void describe(Binder& b, LinkTimeouts& t) {
-  b(t.connect_s, {"connect_s", "s", kPositive, "wall time to wait for the firmware's first answer (it may be starting)"});
-  b(t.reply_s, {"reply_s", "s", kPositive, "wall time to wait for each later answer; then the run stops, controller_lost"});
-  b(t.resend_s, {"resend_s", "s", kPositive, "a request unanswered this long (wall time) is sent again"});
-}
-
-void describe(Binder& b, BetaflightLinkParams& p) {
-  b(p.firmware_address, {"firmware_address", "-", kAny, "IPv4 address where betaflight_SITL listens"});
-  b(p.state_port, {"state_port", "-", kPort, "its fdm_packet port (sitl.c PORT_STATE)"});
-  b(p.rc_port, {"rc_port", "-", kPort, "its rc_packet port (PORT_RC)"});
-  b(p.bind_address, {"bind_address", "-", kAny, "IPv4 address quadsim listens on for the motors; 127.0.0.1: this machine only"});
-  b(p.motor_port, {"motor_port", "-", kPort, "where the firmware sends its servo_packet (PORT_PWM)"});
-  b(p.real_time_factor, {"real_time_factor", "-", kNonNegative,
-                         "send no faster than this many times real time, so that the firmware's clock (its wall clock "
-                         "scaled by the packets' rate) keeps simulated time; 0: as fast as it answers"});
-  describe_rc(b, p.rc_us,
-              "the sticks: rows [t_s, ch1..ch8] (AETR, AUX1..AUX4), or {file: CSV} with the header t,ch1,...,ch8; "
-              "linear between rows, held outside; channels 9..16 read 1000");
-}
-
-void describe(Binder& b, ArduPilotLinkParams& p) {
-  b(p.bind_address, {"bind_address", "-", kAny, "IPv4 address quadsim listens on for the servo packets; 127.0.0.1: this machine only"});
-  b(p.physics_port, {"physics_port", "-", kPort, "where the firmware sends its servo packets (--sim-port-out; 9002 + 10 x instance)"});
-  b(p.firmware_address, {"firmware_address", "-", kAny, "IPv4 address of the firmware's RC receiver"});
-  b(p.rc_port, {"rc_port", "-", kPort, "its RC receiver's port (--rc-in-port; 5501 + 10 x instance)"});
-  b(p.pwm_min_us, {"pwm_min_us", "us", kMicroseconds, "the output width that stops a rotor (MOT_PWM_MIN)"});
-  b(p.pwm_max_us, {"pwm_max_us", "us", kMicroseconds, "the output width for w_max (MOT_PWM_MAX)"});
-  describe_rc(b, p.rc_us,
-              "the sticks: rows [t_s, ch1..ch8] (roll, pitch, throttle, yaw, then the flight mode and switches "
-              "the firmware's parameters give ch5..ch8), or {file: CSV} with the header t,ch1,...,ch8; linear "
-              "between rows, held outside");
 }
 
 ControllerCounters LinkCounters::named(std::span<const PacketFault> kinds) const {

@@ -18,9 +18,13 @@
 #include "quadsim/fields/fields.hpp"
 #include "quadsim/sitl/ardupilot.hpp"
 #include "quadsim/sitl/betaflight.hpp"
-#include "quadsim/sitl/udp.hpp"
+#include "quadsim/sitl/mavlink.hpp"
+#include "quadsim/sitl/px4.hpp"
+#include "quadsim/sitl/sockets.hpp"
 
 namespace quadsim {
+
+inline constexpr Range kPortRange{1.0, 65535.0};
 
 // How long quadsim waits for a firmware, in wall time.
 struct LinkTimeouts {
@@ -63,6 +67,21 @@ struct ArduPilotLinkParams {
   TimedTable rc_us;
 };
 void describe(Binder& b, ArduPilotLinkParams& p);
+
+// PX4's simulator port (simulator_mavlink: PX4 connects to it; instance N to 4560 + N),
+// and the RC sticks quadsim plays to it as RC_CHANNELS.
+struct Px4LinkParams {
+  std::string bind_address = "127.0.0.1";  // where quadsim listens for PX4's connection
+  std::int64_t port = 4560;                // its TCP port
+  // Rows [t_s, ch1..ch8] in microseconds, as PX4's RC_MAP_* parameters map them (docs/sitl.md).
+  TimedTable rc_us;
+};
+void describe(Binder& b, Px4LinkParams& p);
+
+// The sticks, as every stack's `rc_us` has them: rows [t_s, ch1..ch8] [us], whatever the
+// stack calls the channels (`doc` says), and channels 1..8 at t, linear between rows.
+void describe_rc(Binder& b, TimedTable& rc_us, std::string_view doc);
+std::array<std::uint16_t, 8> sticks_at(const TimedTable& rc_us, double t_s);
 
 // The counters of a link, in summary.json's controller_counters.
 struct LinkCounters {
@@ -122,6 +141,42 @@ class ArduPilotLink {
   UdpSocket socket_;
   std::optional<Endpoint> firmware_;  // where its servo packets come from, once one has
   std::uint32_t last_frame_ = 0;
+  LinkCounters counters_;
+};
+
+// PX4's link: PX4 connects; each exchange sends HIL_SENSOR at t (PX4's lockstep clock
+// moves to it), HIL_GPS when the GPS has a new fix, HIL_STATE_QUATERNION, RC_CHANNELS, and
+// a HEARTBEAT each simulated second, then waits for the HIL_ACTUATOR_CONTROLS its loops
+// produce for that sample. Until PX4 has sent its first (its modules are starting), an
+// exchange waits at most one control period of wall time, and the rotors stay still.
+class Px4Link {
+ public:
+  // Listens on the port; throws std::runtime_error naming the endpoint it cannot bind.
+  Px4Link(const Px4LinkParams& params, const LinkTimeouts& timeouts, double control_period_s, Geodetic site_origin);
+  // The outputs for t; nullopt while PX4 is starting. Throws ControllerLost.
+  std::optional<HilActuatorControls> exchange(double t_s, const SensorReadings& sensors);
+  ControllerCounters counters() const;
+
+ private:
+  void connect();
+  void send(std::uint32_t message_id, std::vector<std::uint8_t> payload);
+  void send_sample(double t_s, const SensorReadings& sensors);
+  // The next HIL_ACTUATOR_CONTROLS within timeout_s (the other messages read on the way).
+  std::optional<HilActuatorControls> next_controls(double timeout_s);
+  [[noreturn]] void lost(const std::string& why) const;
+
+  Px4LinkParams params_;
+  LinkTimeouts timeouts_;
+  double control_period_s_;
+  Geodetic site_origin_;
+  Endpoint listen_at_;
+  TcpListener listener_;
+  std::optional<TcpStream> stream_;
+  MavlinkReader reader_;
+  std::uint8_t sequence_ = 0;
+  std::optional<std::chrono::steady_clock::time_point> connected_;
+  bool answering_ = false;  // PX4 has sent its first HIL_ACTUATOR_CONTROLS
+  double last_heartbeat_s_ = -1.0, last_gps_s_ = -1.0, last_mag_s_ = -1.0, last_baro_s_ = -1.0;
   LinkCounters counters_;
 };
 

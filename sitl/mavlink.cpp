@@ -35,17 +35,14 @@ std::vector<std::uint8_t> encode_frame(const MavlinkFrame& f) {
   const MavlinkMessageInfo& info = *mavlink_message(f.message_id);
   std::size_t length = std::min<std::size_t>(f.payload.size(), info.length);
   while (length > 1 && f.payload[length - 1] == 0) --length;  // MAVLink 2 cuts trailing zeros
-  std::vector<std::uint8_t> out{kMavlinkMagic,
-                                static_cast<std::uint8_t>(length),
-                                0,
-                                0,
-                                f.sequence,
-                                f.system_id,
-                                f.component_id,
-                                static_cast<std::uint8_t>(f.message_id & 0xFF),
-                                static_cast<std::uint8_t>((f.message_id >> 8) & 0xFF),
-                                static_cast<std::uint8_t>((f.message_id >> 16) & 0xFF)};
-  out.insert(out.end(), f.payload.begin(), f.payload.begin() + static_cast<std::ptrdiff_t>(length));
+  std::vector<std::uint8_t> out;
+  out.reserve(kMavlinkHeaderBytes + length + 2);
+  for (const std::uint32_t byte : {std::uint32_t{kMavlinkMagic}, std::uint32_t(length), 0U, 0U, std::uint32_t{f.sequence},
+                                   std::uint32_t{f.system_id}, std::uint32_t{f.component_id}, f.message_id & 0xFF,
+                                   (f.message_id >> 8) & 0xFF, (f.message_id >> 16) & 0xFF}) {
+    out.push_back(static_cast<std::uint8_t>(byte));
+  }
+  for (std::size_t i = 0; i < length; ++i) out.push_back(f.payload[i]);
   const std::uint16_t crc = frame_crc(out, info.crc_extra);
   out.push_back(static_cast<std::uint8_t>(crc & 0xFF));
   out.push_back(static_cast<std::uint8_t>(crc >> 8));
@@ -74,9 +71,12 @@ std::optional<MavlinkFrame> MavlinkReader::next() {
     if (unread.size() < total) return std::nullopt;
     const std::uint32_t id = unread[7] | (unread[8] << 8) | (static_cast<std::uint32_t>(unread[9]) << 16);
     const MavlinkMessageInfo* info = mavlink_message(id);
-    if (info == nullptr || (unread[2] & ~kMavlinkSigned) != 0) {  // not ours, or flags we cannot read
-      ++unknown_;
-      start_ += total;
+    if (info == nullptr || (unread[2] & ~kMavlinkSigned) != 0) {
+      // A message the bridge does not read, or flags it cannot: its CRC cannot be checked,
+      // so its length is not trusted either; resynchronise after the magic byte.
+      if ((unread[2] & ~kMavlinkSigned) == 0) ++unknown_;
+      ++skipped_bytes_;
+      ++start_;
       continue;
     }
     const std::uint16_t crc = unread[kMavlinkHeaderBytes + length] | (unread[kMavlinkHeaderBytes + length + 1] << 8);

@@ -59,9 +59,10 @@ struct MavlinkFrame {
 // kept). `frame.message_id` must be one of kMavlinkMessages.
 std::vector<std::uint8_t> encode_frame(const MavlinkFrame& frame);
 
-// Frames out of a byte stream (a TCP connection): bytes before a magic byte, frames whose
-// CRC fails, and frames of messages the bridge does not know are skipped and counted. A
-// bad CRC drops only its magic byte, so that a frame inside the bad one is still found.
+// Frames out of a byte stream (a TCP connection): bytes outside frames, frames whose CRC
+// fails and frames of messages the bridge does not know (their CRC cannot be checked) are
+// skipped and counted. Each drops only its magic byte, so that a frame inside it is still
+// found: every byte before a good frame is either in it or counted as skipped.
 class MavlinkReader {
  public:
   void feed(std::span<const std::uint8_t> bytes);

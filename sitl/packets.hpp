@@ -16,11 +16,13 @@ enum class PacketFault {
   non_finite,    // a NaN or an infinity where a number was due
   bad_magic,     // not the stack's magic number (ArduPilot's servo packet)
   other_sender,  // from an address other than the firmware's
+  bad_crc,       // a MAVLink frame whose checksum fails (PX4)
+  unknown_message,  // a MAVLink frame of a message the bridge does not read
 };
 template <>
 struct EnumNames<PacketFault> {
-  static constexpr std::array<std::string_view, 5> names{"short_packet", "oversized", "non_finite", "bad_magic",
-                                                         "other_sender"};
+  static constexpr std::array<std::string_view, 7> names{"short_packet", "oversized",  "non_finite",     "bad_magic",
+                                                         "other_sender", "bad_crc", "unknown_message"};
 };
 
 }  // namespace quadsim

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 
 #include "quadsim/engine/sensors.hpp"
+#include "quadsim/models/earth.hpp"
 #include "quadsim/models/mixer.hpp"
 
 namespace quadsim {
@@ -95,7 +96,8 @@ std::optional<HilActuatorControls> decode_hil_actuator_controls(const std::vecto
 // barometer (flagged in fields_updated when `fresh_mag`, `fresh_baro`), the GPS, the truth.
 HilSensor px4_hil_sensor(double t_s, const SensorReadings& sensors, bool fresh_mag, bool fresh_baro);
 HilGps px4_hil_gps(double t_s, const GpsReading& gps);
-HilStateQuaternion px4_hil_state(double t_s, const SensorReadings& sensors);
+// The truth, its position through W's geodetic origin.
+HilStateQuaternion px4_hil_state(double t_s, const SensorReadings& sensors, const Geodetic& origin);
 std::uint64_t px4_time_usec(double t_s);  // PX4's microseconds of simulated time
 
 // The rotor speeds that outputs 1..4 command: each clamped to [0, 1], times w_max, on the

@@ -61,7 +61,7 @@
 #include "quadsim/sitl/betaflight.hpp"
 #include "quadsim/sitl/link.hpp"
 #include "quadsim/sitl/packets.hpp"
-#include "quadsim/sitl/udp.hpp"
+#include "quadsim/sitl/sockets.hpp"
 
 // render: OSMesa rendering, cameras, MP4 and PNG writers.
 #include "quadsim/render/camera.hpp"

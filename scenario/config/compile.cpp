@@ -98,7 +98,7 @@ std::shared_ptr<const ControllerDesign> compile_controller(const ScenarioSpec& s
   const FieldPath at = vehicle_at(s, i) / "controller";
   if (!type) throw ConfigError(at / "type", "names no registered controller type (got " + in_quotes(c.type) + ")");
   const ControllerContext context{s.vehicles[i].airframe.params, s.world.g_W_m_s2.norm(), 1.0 / s.control_rate_hz,
-                                  static_cast<int>(i)};
+                                  static_cast<int>(i), site_origin(s.world.site)};
   std::shared_ptr<const ControllerDesign> design;
   below(at, [&] { design = type->compile(c.params, context); });
   return design;

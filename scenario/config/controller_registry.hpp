@@ -30,6 +30,7 @@
 #include "quadsim/engine/input.hpp"
 #include "quadsim/fields/fields.hpp"
 #include "quadsim/models/airframe.hpp"
+#include "quadsim/models/earth.hpp"
 
 namespace quadsim {
 
@@ -78,6 +79,7 @@ struct ControllerContext {
   double gravity_m_s2 = 9.81;     // [m/s^2]
   double control_period_s = 0.0;  // [s]
   int vehicle = 0;
+  Geodetic site_origin;           // W's origin on Earth (world.site), for geodetic truth
 };
 
 // What every run of one vehicle's controller starts from: the compiled parameters.

@@ -245,8 +245,10 @@ std::vector<Section> sections() {
     out.push_back({std::string(type) + " limits", "controller.limits", typed, false});
   }
   out.push_back({"sitl timeout", "controller.timeout", set({{"controller.type", std::string("sitl")}}), false});
-  out.push_back({"sitl ardupilot", "controller",
-                 set({{"controller.type", std::string("sitl")}, {"controller.stack", std::string("ardupilot")}}), false});
+  for (const char* stack : {"ardupilot", "px4"}) {
+    out.push_back({std::string("sitl ") + stack, "controller",
+                   set({{"controller.type", std::string("sitl")}, {"controller.stack", std::string(stack)}}), false});
+  }
   for (const char* type : {"axes", "waypoints", "circle", "helix", "figure_eight", "min_snap"}) {
     out.push_back({std::string("reference ") + type, "reference", set({{"reference.type", std::string(type)}}), false});
   }

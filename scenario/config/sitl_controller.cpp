@@ -12,7 +12,7 @@ namespace quadsim {
 
 namespace {
 
-using SitlStack = std::variant<BetaflightLinkParams, ArduPilotLinkParams>;
+using SitlStack = std::variant<BetaflightLinkParams, ArduPilotLinkParams, Px4LinkParams>;
 
 struct SitlParams {
   SitlStack stack;
@@ -24,8 +24,8 @@ struct SitlParams {
 template <>
 struct VariantNames<SitlStack> {
   static constexpr std::string_view tag = "stack";
-  static constexpr std::string_view doc = "the flight software: betaflight or ardupilot (docs/sitl.md)";
-  static constexpr std::array<std::string_view, 2> names{"betaflight", "ardupilot"};
+  static constexpr std::string_view doc = "the flight software: betaflight, ardupilot or px4 (docs/sitl.md)";
+  static constexpr std::array<std::string_view, 3> names{"betaflight", "ardupilot", "px4"};
 };
 
 namespace {
@@ -42,9 +42,10 @@ class LinkController final : public Controller {
   using Answer = decltype(std::declval<Link&>().exchange(0.0, std::declval<const SensorReadings&>()));
   using ToRotors = std::function<RotorVector(const Answer&)>;
 
-  template <class Params>
-  LinkController(std::string_view stack, const Params& params, const LinkTimeouts& timeouts, ToRotors to_rotors)
-      : link_(open(stack, params, timeouts)), to_rotors_(std::move(to_rotors)) {}
+  // `make` opens the link (it binds its port): a failure is named with the stack.
+  template <class Make>
+  LinkController(std::string_view stack, Make make, ToRotors to_rotors)
+      : link_(open(stack, make)), to_rotors_(std::move(to_rotors)) {}
 
   Command update(const ControllerInput& in) override {
     return Command::rotor_speeds(to_rotors_(link_.exchange(in.t_s, *in.sensors)));
@@ -52,10 +53,10 @@ class LinkController final : public Controller {
   ControllerCounters counters() const override { return link_.counters(); }
 
  private:
-  template <class Params>
-  static Link open(std::string_view stack, const Params& params, const LinkTimeouts& timeouts) {
+  template <class Make>
+  static Link open(std::string_view stack, Make make) {
     try {
-      return Link(params, timeouts);
+      return make();
     } catch (const std::runtime_error& e) {
       throw std::runtime_error("controller (sitl, " + std::string(stack) + "): " + e.what());
     }
@@ -65,17 +66,26 @@ class LinkController final : public Controller {
   ToRotors to_rotors_;
 };
 
-std::unique_ptr<Controller> make_link(const SitlParams& p, double w_max_rad_s) {
+std::unique_ptr<Controller> make_link(const SitlParams& p, const ControllerContext& c) {
   const std::string_view stack = VariantNames<SitlStack>::names[p.stack.index()];
+  const double w_max_rad_s = c.airframe.motor.w_max_rad_s;
   if (const auto* betaflight = std::get_if<BetaflightLinkParams>(&p.stack)) {
     return std::make_unique<LinkController<BetaflightLink>>(
-        stack, *betaflight, p.timeout,
+        stack, [&] { return BetaflightLink(*betaflight, p.timeout); },
         [w_max_rad_s](const BetaflightMotors& m) { return rotor_speeds_from_motors(m, w_max_rad_s); });
   }
-  const auto& ardupilot = std::get<ArduPilotLinkParams>(p.stack);
-  return std::make_unique<LinkController<ArduPilotLink>>(
-      stack, ardupilot, p.timeout, [w_max_rad_s, ardupilot](const ArduPilotServo& servo) {
-        return rotor_speeds_from_pwm(servo, ardupilot.pwm_min_us, ardupilot.pwm_max_us, w_max_rad_s);
+  if (const auto* ardupilot = std::get_if<ArduPilotLinkParams>(&p.stack)) {
+    return std::make_unique<LinkController<ArduPilotLink>>(
+        stack, [&] { return ArduPilotLink(*ardupilot, p.timeout); },
+        [w_max_rad_s, pwm = *ardupilot](const ArduPilotServo& servo) {
+          return rotor_speeds_from_pwm(servo, pwm.pwm_min_us, pwm.pwm_max_us, w_max_rad_s);
+        });
+  }
+  const auto& px4 = std::get<Px4LinkParams>(p.stack);
+  return std::make_unique<LinkController<Px4Link>>(
+      stack, [&] { return Px4Link(px4, p.timeout, c.control_period_s, c.site_origin); },
+      [w_max_rad_s](const std::optional<HilActuatorControls>& controls) {
+        return controls ? rotor_speeds_from_controls(*controls, w_max_rad_s) : RotorVector(RotorVector::Zero());
       });
 }
 
@@ -85,9 +95,9 @@ ControllerType sitl_type() {
   return controller_type<SitlParams>(
       "sitl",
       [](const SitlParams& p, const ControllerContext& c) -> std::unique_ptr<Controller> {
-        return make_link(p, c.airframe.motor.w_max_rad_s);
+        return make_link(p, c);
       },
-      "flight software in another process, in lockstep (docs/sitl.md): Betaflight's or ArduPilot's SITL");
+      "flight software in another process, in lockstep (docs/sitl.md): Betaflight's, ArduPilot's or PX4's SITL");
 }
 
 }  // namespace quadsim

@@ -130,5 +130,5 @@ set_tests_properties(cli.octave_round_trip PROPERTIES LABELS octave COST 1000)  
 # mid-flight (exit 4, controller_lost, the telemetry up to then); a port already taken
 # (exit 2, one message).
 cli_test(sitl ${CLI_TESTS}/sitl.sh $<TARGET_FILE:quadsim> $<TARGET_FILE:standin_betaflight>
-         $<TARGET_FILE:standin_ardupilot> ${CLI_WORK}/sitl
+         $<TARGET_FILE:standin_ardupilot> $<TARGET_FILE:standin_px4> ${CLI_WORK}/sitl
          ${SCENARIOS}/sitl ${CLI_DATA}/cli/sitl_two_vehicles.yaml)

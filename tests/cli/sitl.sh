@@ -1,5 +1,5 @@
 #!/bin/bash
-# sitl.sh QUADSIM STANDIN_BETAFLIGHT STANDIN_ARDUPILOT WORK_DIR SITL_SCENARIOS TWO_VEHICLES
+# sitl.sh QUADSIM STANDIN_BETAFLIGHT STANDIN_ARDUPILOT STANDIN_PX4 WORK_DIR SITL_SCENARIOS TWO_VEHICLES
 # Every SITL scenario against its stack's stand-in firmware: exit 0, status ok, every
 # exchange answered with no bad packet, and a rerun gives the same telemetry bytes; two
 # vehicles, one on each stand-in, likewise. Then a firmware that never answers (exit 4 at
@@ -8,7 +8,7 @@
 # message, nothing written).
 set -u
 source "$(dirname "$0")/common.sh"
-quadsim=$1 betaflight=$2 ardupilot=$3 work=$4 scenarios=$5 two=$6
+quadsim=$1 betaflight=$2 ardupilot=$3 px4=$4 work=$5 scenarios=$6 two=$7
 rm -rf "$work" && mkdir -p "$work"
 # Each scenario on ports of its own (from $2), Betaflight's as fast as the stand-in answers.
 link_options() {
@@ -16,6 +16,7 @@ link_options() {
     betaflight) echo --set controller.state_port=$(($2 + 1)) --set controller.rc_port=$(($2 + 2)) \
       --set controller.motor_port="$2" --set controller.real_time_factor=0 ;;
     ardupilot) echo --set controller.physics_port="$2" --set controller.rc_port=$(($2 + 1)) ;;
+    px4) echo --set controller.port="$2" ;;
   esac
 }
 # The stand-in for stack $1 on those ports, in the background.
@@ -23,6 +24,7 @@ start_standin() {
   case $1 in
     betaflight) "$betaflight" --state-port $(($2 + 1)) --rc-port $(($2 + 2)) --motor-port "$2" --idle-exit-s 60 & ;;
     ardupilot) "$ardupilot" --physics-port "$2" --rc-port $(($2 + 1)) --idle-exit-s 60 & ;;
+    px4) "$px4" --port "$2" --idle-exit-s 60 & ;;
   esac
 }
 # The counters that must be 0 when the stand-in answers every exchange.
@@ -30,6 +32,7 @@ clean_counters() {
   case $1 in
     betaflight) echo resends stale short_packet oversized non_finite ;;
     ardupilot) echo resends stale short_packet oversized bad_magic other_sender ;;
+    px4) echo resends stale non_finite bad_crc unknown_message stray_bytes ;;
   esac
 }
 stack_of() { sed -n 's/^ *stack: //p' "$1" | head -1; }
@@ -145,21 +148,24 @@ kill $standin_pid
 [ ! -e "$work/taken/telemetry.csv" ] || fail "a taken port wrote telemetry"
 echo "ok: a motor port already in use: exit 2, one message"
 
-# ArduPilot never heard from: exit 4 at t = 0, the message says what to check.
-scenario=$scenarios/ardupilot_takeoff_hover_land.yaml
-# shellcheck disable=SC2046
-"$quadsim" run "$scenario" --out "$work/ap_lost" --quiet $(link_options ardupilot 19460) \
-  --set controller.timeout.connect_s=0.3 2> /dev/null
-rc=$?
-[ "$rc" = 4 ] || fail "a silent ardupilot: exit $rc, expected 4"
-expected="ardupilot sent no servo packet to 127.0.0.1:19460 within 0.3 s of wall time (is it running with --model JSON, and its --sim-port-out 19460?)"
-[ "$(json_field "$work/ap_lost/summary.json" stop_detail)" = "$expected" ] ||
-  fail "a silent ardupilot: $(json_field "$work/ap_lost/summary.json" stop_detail)"
-echo "ok: a silent ardupilot stops the run at t = 0: exit 4, controller_lost"
+# A firmware never heard from: exit 4 at t = 0, the message says what to check.
+silent_firmware() {  # stack port expected-detail
+  # shellcheck disable=SC2046
+  "$quadsim" run "$scenarios/$1_takeoff_hover_land.yaml" --out "$work/$1_lost" --quiet $(link_options "$1" "$2") \
+    --set controller.timeout.connect_s=0.3 2> /dev/null
+  rc=$?
+  [ "$rc" = 4 ] || fail "a silent $1: exit $rc, expected 4"
+  [ "$(json_field "$work/$1_lost/summary.json" stop_detail)" = "$3" ] ||
+    fail "a silent $1: $(json_field "$work/$1_lost/summary.json" stop_detail)"
+  echo "ok: a silent $1 stops the run at t = 0: exit 4, controller_lost"
+}
+silent_firmware ardupilot 19460 "ardupilot sent no servo packet to 127.0.0.1:19460 within 0.3 s of wall time (is it running with --model JSON, and its --sim-port-out 19460?)"
+silent_firmware px4 19480 "px4 did not connect within 0.3 s of wall time (is it running, its simulator_mavlink on this port?) (TCP 127.0.0.1:19480, after 0 exchanges)"
 
 # ArduPilot restarted in mid-flight (a new process on the same ports): its frame count
 # starts again, and the run stops there: exit 4. Its stand-in repeats an unanswered frame
 # every 0.1 s, so that the first exchange is not a second's wait.
+scenario=$scenarios/ardupilot_takeoff_hover_land.yaml
 restarting_standin() { "$ardupilot" --physics-port 19470 --rc-port 19471 --repeat-ms 100 --idle-exit-s 60 & }
 restarting_standin
 standin_pid=$!

@@ -1,7 +1,9 @@
 // libFuzzer target on the SITL bridge's decoders of what a firmware sends: every datagram
 // goes through Betaflight's (sitl/betaflight.hpp: four finite throttles or one PacketFault)
 // and ArduPilot's (sitl/ardupilot.hpp: a servo packet or one PacketFault), and the rotor
-// speeds made of a decoded one stay in [0, w_max]. The first two bytes give the datagram's
+// speeds made of a decoded one stay in [0, w_max]; and as a TCP stream through the MAVLink
+// reader (sitl/mavlink.hpp: every byte is in a frame or counted as skipped, every frame's
+// payload has its message's length, an actuator frame decodes or is non-finite). The first two bytes give the datagram's
 // length as the socket reported it (it may exceed the bytes copied, as for an oversized
 // datagram); tests/data/fuzz_sitl holds a good packet of each stack and one of each fault.
 //
@@ -16,6 +18,8 @@
 
 #include "quadsim/sitl/ardupilot.hpp"
 #include "quadsim/sitl/betaflight.hpp"
+#include "quadsim/sitl/mavlink.hpp"
+#include "quadsim/sitl/px4.hpp"
 
 namespace {
 
@@ -36,5 +40,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // At most the link's buffer is copied, as the socket does.
   const auto servo = quadsim::decode_servo(bytes.first(std::min(bytes.size(), quadsim::kArduPilotServoMaxBytes)), length);
   if (const auto* s = std::get_if<quadsim::ArduPilotServo>(&servo)) check(quadsim::rotor_speeds_from_pwm(*s, 1000, 2000, 1000.0));
+  quadsim::MavlinkReader reader;
+  for (std::size_t at = 0; at < bytes.size(); at += 64) reader.feed(bytes.subspan(at, std::min<std::size_t>(64, bytes.size() - at)));
+  while (const auto frame = reader.next()) {
+    if (frame->payload.size() != quadsim::mavlink_message(frame->message_id)->length) std::abort();
+    if (frame->message_id != 93) continue;
+    if (const auto controls = quadsim::decode_hil_actuator_controls(frame->payload)) {
+      check(quadsim::rotor_speeds_from_controls(*controls, 1000.0));
+    }
+  }
   return 0;
 }

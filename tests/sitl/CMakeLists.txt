@@ -4,3 +4,4 @@
 quadsim_unit_tests(sitl quadsim_sitl quadsim_models)
 add_executable(standin_betaflight standin_betaflight.cpp)
 add_executable(standin_ardupilot standin_ardupilot.cpp)
+add_executable(standin_px4 standin_px4.cpp)

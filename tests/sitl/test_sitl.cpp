@@ -5,24 +5,37 @@
 // against a fake firmware on loopback. ArduPilot's likewise: its servo packet against
 // struct.pack of SIM_JSON.h's layout, the JSON line read back the way SIM_JSON.cpp's
 // parser reads it (strstr and sscanf), its frames, its "+" motor table against
-// AP_MotorsMatrix, and its link's connect, repeats, restarts and strangers.
+// AP_MotorsMatrix, and its link's connect, repeats, restarts and strangers. PX4's: each
+// MAVLink 2 frame byte for byte against pymavlink's (mavgen from common.xml), the stream
+// reader's resynchronisation, its frames, and its link's lockstep against a fake PX4.
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <future>
+#include <map>
+#include <sstream>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "quadsim/models/mixer.hpp"
+#include "quadsim/world/assets.hpp"
 #include "quadsim/sitl/ardupilot.hpp"
 #include "quadsim/sitl/betaflight.hpp"
+#include "quadsim/sitl/mavlink.hpp"
+#include "quadsim/sitl/px4.hpp"
 #include "quadsim/sitl/link.hpp"
-#include "quadsim/sitl/udp.hpp"
+#include "quadsim/sitl/sockets.hpp"
 
 namespace quadsim {
 namespace {
@@ -452,6 +465,237 @@ TEST(ArduPilotLinkTest, ARestartOrSilenceEndsTheRunByName) {
     EXPECT_STREQ(e.what(),
                  "ardupilot sent no servo packet to 127.0.0.1:19251 within 0.2 s of wall time (is it running with "
                  "--model JSON, and its --sim-port-out 19251?)");
+  }
+}
+
+// The frames pymavlink packs (mavgen --wire-protocol=2.0 of common.xml; srcSystem 1,
+// srcComponent 51, the sequence given): MAVLink 2, trailing zeros cut.
+std::string frame_hex(std::uint32_t id, std::uint8_t sequence, std::vector<std::uint8_t> payload) {
+  return hex(encode_frame({sequence, 1, 51, id, std::move(payload)}));
+}
+
+TEST(MavlinkFrames, EachIsPymavlinksBytes) {
+  EXPECT_EQ(x25_crc(std::vector<std::uint8_t>{'1', '2', '3', '4', '5', '6', '7', '8', '9'}), 0x6F91);  // CRC-16/MCRF4XX check
+  EXPECT_EQ(frame_hex(0, 0, heartbeat_payload()), "fd0900000001330000000000000000080004034c16");
+  HilSensor s;
+  s.time_usec = 1234567;
+  s.accel_FRD_m_s2 = {0.5F, -0.25F, -9.80665F};
+  s.gyro_FRD_rad_s = {0.1F, -0.2F, 0.3F};
+  s.mag_FRD_gauss = {0.21F, 0.01F, 0.43F};
+  s.abs_pressure_hPa = 1013.25F, s.pressure_alt_m = 488.0F, s.temperature_degC = 15.0F;
+  s.fields_updated = kPx4Accel | kPx4Gyro | kPx4Mag | kPx4Baro;
+  EXPECT_EQ(frame_hex(107, 1, payload(s)), "fd3e00000101336b000087d61200000000000000003f000080be0ae81cc1cdcccc3dcdcc4cbe9a99993e3d0a573e0ad7233cf628dc3e00507d44000000000000f44300007041ff1b3906");
+  HilGps g;
+  g.time_usec = 2000000, g.fix_type = 3, g.lat_degE7 = 473977420, g.lon_degE7 = 85455940, g.alt_mm = 488000;
+  g.eph_cm = 30, g.epv_cm = 50, g.vel_cm_s = 141, g.vn_cm_s = 100, g.ve_cm_s = -100, g.vd_cm_s = 5, g.cog_cdeg = 31500;
+  g.satellites_visible = 10;
+  EXPECT_EQ(frame_hex(113, 2, payload(g)), "fd24000002013371000080841e00000000004c52401c44f41705407207001e0032008d0064009cff05000c7b030ade19");
+  HilStateQuaternion q;
+  q.time_usec = 3000000, q.w_FRD_rad_s = {0.1F, -0.2F, 0.3F};
+  q.lat_degE7 = 473977420, q.lon_degE7 = 85455940, q.alt_mm = 488000;
+  q.v_NED_cm_s = {100, -100, 5}, q.accel_FRD_mG = {10, -20, -1000};
+  EXPECT_EQ(frame_hex(115, 3, payload(q)), "fd400000030133730000c0c62d00000000000000803f000000000000000000000000cdcccc3dcdcc4cbe9a99993e4c52401c44f417054072070064009cff0500000000000a00ecff18fc78c4");
+  RcChannels rc;
+  rc.time_boot_ms = 4000, rc.chancount = 8;
+  rc.channels_us = {1500, 1500, 1000, 1500, 2000, 1000, 1000, 1000};
+  EXPECT_EQ(frame_hex(65, 4, payload(rc)), "fd2a0000040133410000a00f0000dc05dc05e803dc05d007e803e803e803000000000000000000000000000000000000000008ff6131");
+}
+
+TEST(MavlinkFrames, TheReaderFindsFramesInAnyStreamAndCountsTheRest) {
+  const std::vector<std::uint8_t> act = from_hex("fd5100000501335d0000404b4c000000000001000000000000000000803e0000003f0000403f0000803f00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000081bbfe");
+  MavlinkReader r;
+  std::vector<std::uint8_t> stream{0x00, 0xFD, 0x07};  // noise, and a magic byte that starts no frame
+  std::vector<std::uint8_t> corrupt = act;
+  corrupt[20] ^= 0x01;  // a bit flipped: its CRC fails
+  stream.insert(stream.end(), corrupt.begin(), corrupt.end());
+  const std::vector<std::uint8_t> unknown = from_hex("fd0100000001330a0000" "2a" "0000");  // message 10: not read
+  stream.insert(stream.end(), unknown.begin(), unknown.end());
+  stream.insert(stream.end(), act.begin(), act.end());
+  for (std::size_t i = 0; i < stream.size(); i += 7) {  // in pieces, as TCP delivers
+    r.feed(std::span(stream).subspan(i, std::min<std::size_t>(7, stream.size() - i)));
+  }
+  std::optional<MavlinkFrame> f = r.next();
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->message_id, 93U);
+  EXPECT_EQ(f->sequence, 5);
+  ASSERT_EQ(f->payload.size(), 81U);  // the cut zeros restored
+  const auto controls = decode_hil_actuator_controls(f->payload);
+  ASSERT_TRUE(controls);
+  EXPECT_EQ(controls->time_usec, 5000000U);
+  EXPECT_EQ(controls->controls[3], 1.0F);
+  EXPECT_EQ(controls->mode, 129);
+  EXPECT_EQ(controls->flags, 1U);
+  EXPECT_FALSE(r.next());
+  EXPECT_EQ(r.bad_crc(), 1);  // the flipped one (the stray magic byte has flags no frame has)
+  EXPECT_EQ(r.unknown_messages(), 1);
+  EXPECT_EQ(r.skipped_bytes(), static_cast<std::int64_t>(stream.size() - act.size()));
+  std::vector<std::uint8_t> nan = f->payload;
+  const float q = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(nan.data() + 16, &q, 4);
+  EXPECT_FALSE(decode_hil_actuator_controls(nan));
+}
+
+TEST(Px4Frames, ForwardRightDownAndNorthEastDownInPx4sUnits) {
+  SensorReadings s;
+  s.imu.gyro_B_rad_s = {0.1, 0.2, 0.3};
+  s.imu.accel_B_m_s2 = {0.0, 0.0, 9.80665};
+  s.mag.field_B_uT = {20.0, -1.0, -43.0};
+  s.baro.pressure_Pa = 95000.0, s.baro.altitude_m = 540.0, s.baro.temperature_K = 288.15;
+  const HilSensor h = px4_hil_sensor(2.5, s, true, false);
+  EXPECT_EQ(h.time_usec, 2500000U);
+  EXPECT_EQ(h.gyro_FRD_rad_s, Eigen::Vector3f(0.1F, -0.2F, -0.3F));
+  EXPECT_EQ(h.accel_FRD_m_s2, Eigen::Vector3f(0.0F, -0.0F, -9.80665F));
+  EXPECT_TRUE(h.mag_FRD_gauss.isApprox(Eigen::Vector3f(0.2F, 0.01F, 0.43F)));
+  EXPECT_EQ(h.abs_pressure_hPa, 950.0F);
+  EXPECT_NEAR(h.temperature_degC, 15.0F, 1e-4);
+  EXPECT_EQ(h.fields_updated, kPx4Accel | kPx4Gyro | kPx4Mag);
+  GpsReading g;
+  g.fix = GpsFix::fix_3d, g.satellites = 10;
+  g.latitude_deg = 47.397742, g.longitude_deg = 8.545594, g.altitude_m = 488.0;
+  g.v_W_m_s = {-1.0, 1.0, 0.05};  // north-west, climbing
+  g.horizontal_accuracy_m = 0.3;
+  const HilGps m = px4_hil_gps(2.5, g);
+  EXPECT_EQ(m.lat_degE7, 473977420);
+  EXPECT_EQ(m.vn_cm_s, 100);
+  EXPECT_EQ(m.ve_cm_s, -100);
+  EXPECT_EQ(m.vd_cm_s, -5);
+  EXPECT_EQ(m.vel_cm_s, 141);
+  EXPECT_EQ(m.cog_cdeg, 31500);  // north-west
+  EXPECT_EQ(m.eph_cm, 30);
+  s.truth.state.q_WB = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ());  // yawed left
+  s.truth.state.p_W = {0.0, 0.0, 10.0};
+  const HilStateQuaternion t = px4_hil_state(2.5, s, site_origin(SiteParams{}));
+  const Eigen::Quaternionf q(t.q_NED_FRD_wxyz[0], t.q_NED_FRD_wxyz[1], t.q_NED_FRD_wxyz[2], t.q_NED_FRD_wxyz[3]);
+  // The nose (x_B, east at psi = 0) turned 0.5 rad left of east: a heading of 90 deg - 0.5 rad.
+  const Eigen::Vector3f nose_NED = q * Eigen::Vector3f::UnitX();
+  EXPECT_NEAR(std::atan2(nose_NED.y(), nose_NED.x()), std::numbers::pi / 2 - 0.5, 1e-6);
+  EXPECT_EQ(t.alt_mm, 498000);
+}
+
+TEST(Px4MotorTable, TheParametersFilePlacesEachRotorWhereTheMixerHasIt) {
+  // assets/sitl/px4_plus.params: CA_ROTORi_PX, _PY (forward-right-down, m) and _KM (drag
+  // torque over thrust, + counter-clockwise) of PX4's motor i + 1.
+  std::map<std::string, double> p;
+  std::ifstream in(asset_path("sitl/px4_plus.params"));
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string name;
+    double value = 0.0;
+    if (line.empty() || line[0] == '#' || !(fields >> name >> value)) continue;
+    p[name] = value;
+  }
+  const AirframeParams a;
+  const Eigen::Matrix4d M = allocation_matrix(a);
+  for (int k = 0; k < 4; ++k) {
+    const std::string rotor = "CA_ROTOR" + std::to_string(k) + "_";
+    const Eigen::Vector4d U = M.col(kPx4MotorRotor[static_cast<std::size_t>(k)] - 1) / a.thrust_coeff_N_s2;
+    SCOPED_TRACE(rotor);
+    // ActuatorEffectivenessRotors: moment = ct (r x axis) - ct KM axis, axis (0, 0, -1) in
+    // forward-right-down: (-py, px, KM) per unit thrust, which is (-py, -px, -KM) in B.
+    EXPECT_NEAR(U[1], -p.at(rotor + "PY"), 1e-12);
+    EXPECT_NEAR(U[2], -p.at(rotor + "PX"), 1e-12);
+    EXPECT_NEAR(U[3], -p.at(rotor + "KM"), 1e-12);
+  }
+  EXPECT_EQ(p.at("CA_ROTOR_COUNT"), 4);
+}
+
+// A fake PX4 on loopback: the TCP client, answering HIL_SENSOR as `answer` says.
+class FakePx4 {
+ public:
+  explicit FakePx4(std::int64_t port) : port_(port) {}
+  // Connects (retrying while quadsim is not listening yet).
+  void connect() {
+    for (int i = 0; i < 200 && fd_ < 0; ++i) {
+      fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+      sockaddr_in a{};
+      a.sin_family = AF_INET;
+      a.sin_port = htons(static_cast<std::uint16_t>(port_));
+      a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      if (::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+        ::close(fd_);
+        fd_ = -1;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    }
+  }
+  ~FakePx4() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  void close() {
+    ::close(fd_);
+    fd_ = -1;
+  }
+  // The next HIL_SENSOR's time_usec.
+  std::uint64_t sensor() {
+    for (;;) {
+      while (auto f = reader_.next()) {
+        if (f->message_id == 107) return read_u64(f->payload);
+      }
+      std::array<std::uint8_t, 4096> b{};
+      const ssize_t n = ::recv(fd_, b.data(), b.size(), 0);
+      if (n <= 0) return 0;
+      reader_.feed(std::span(b).first(static_cast<std::size_t>(n)));
+    }
+  }
+  void controls(std::uint64_t time_usec, float motor1) {
+    std::vector<std::uint8_t> p(81, 0);
+    std::memcpy(p.data(), &time_usec, 8);
+    std::memcpy(p.data() + 16, &motor1, 4);
+    const auto bytes = encode_frame({0, 1, 1, 93, p});
+    ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL);
+  }
+
+ private:
+  static std::uint64_t read_u64(const std::vector<std::uint8_t>& p) {
+    std::uint64_t v;
+    std::memcpy(&v, p.data(), 8);
+    return v;
+  }
+  std::int64_t port_;
+  int fd_ = -1;
+  MavlinkReader reader_;
+};
+
+TEST(Px4LinkTest, StartingThenLockstepOnTheSampleTimeThenAClosedConnection) {
+  Px4LinkParams p;
+  p.port = 19261;
+  p.rc_us.rows = {{0, 1500, 1500, 1000, 1500, 1000, 1000, 1000, 1000}};
+  // Starting, an exchange waits a control period of wall time: 0.3 s here, so that a slow
+  // machine does not miss the first answer.
+  Px4Link link(p, {.connect_s = 2.0, .reply_s = 0.5, .resend_s = 0.5}, 0.3, site_origin(SiteParams{}));
+  FakePx4 px4(p.port);
+  auto firmware = std::async(std::launch::async, [&] {
+    px4.connect();
+    EXPECT_EQ(px4.sensor(), 0U);     // starting: no answer
+    EXPECT_EQ(px4.sensor(), 4000U);
+    px4.controls(4000, 0.25F);
+    EXPECT_EQ(px4.sensor(), 8000U);
+    px4.controls(4000, 0.5F);        // late: an answer to the sample before
+    px4.controls(8000, 0.75F);
+    EXPECT_EQ(px4.sensor(), 12000U);
+    px4.close();                     // PX4 gone
+  });
+  EXPECT_FALSE(link.exchange(0.0, SensorReadings{}));  // one control period of wall time, then on
+  EXPECT_EQ(link.exchange(0.004, SensorReadings{})->controls[0], 0.25F);
+  EXPECT_EQ(link.exchange(0.008, SensorReadings{})->controls[0], 0.75F);
+  try {
+    link.exchange(0.012, SensorReadings{});
+    FAIL() << "no ControllerLost";
+  } catch (const ControllerLost& e) {
+    EXPECT_STREQ(e.what(), "px4 closed the connection (TCP 127.0.0.1:19261, after 2 exchanges)");
+  }
+  firmware.get();
+  EXPECT_EQ(counter(link.counters(), "stale"), 1);
+  Px4LinkParams silent = p;
+  silent.port = 19262;
+  Px4Link nobody(silent, {.connect_s = 0.2, .reply_s = 0.2, .resend_s = 0.5}, 0.004, site_origin(SiteParams{}));
+  try {
+    nobody.exchange(0.0, SensorReadings{});
+    FAIL() << "no ControllerLost";
+  } catch (const ControllerLost& e) {
+    EXPECT_STREQ(e.what(),
+                 "px4 did not connect within 0.2 s of wall time (is it running, its simulator_mavlink on this port?) "
+                 "(TCP 127.0.0.1:19262, after 0 exchanges)");
   }
 }
 

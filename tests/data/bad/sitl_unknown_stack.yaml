@@ -1,4 +1,4 @@
 controller:
   type: sitl
-  stack: px4
+  stack: inav
   rc_us: [[0, 1500, 1500, 1000, 1500, 1000, 1000, 1000, 1000]]

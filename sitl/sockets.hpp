@@ -1,7 +1,7 @@
 #pragma once
-// A UDP socket for a SITL link (docs/sitl.md): bound to one local address and port
-// (127.0.0.1 unless the scenario says otherwise), sending datagrams to the firmware and
-// waiting for its replies with a wall-clock deadline, so that a silent firmware ends the
+// The sockets of a SITL link (docs/sitl.md): UDP (Betaflight, ArduPilot) and TCP (PX4),
+// bound to one local address and port (127.0.0.1 unless the scenario says otherwise),
+// waiting for the firmware with a wall-clock deadline, so that a silent firmware ends the
 // exchange instead of hanging the run.
 
 #include <cstddef>
@@ -48,6 +48,40 @@ class UdpSocket {
   // Throws WaitInterrupted when a signal arrives while it waits (SIGINT, SIGTERM: the run
   // is being stopped; the wait is not resumed).
   std::optional<Datagram> receive(std::span<std::uint8_t> buffer, double timeout_s) const;
+
+ private:
+  int fd_ = -1;
+};
+
+// One TCP connection, with TCP_NODELAY (each message goes out at once).
+class TcpStream {
+ public:
+  explicit TcpStream(int fd);
+  TcpStream(TcpStream&& other) noexcept;
+  TcpStream& operator=(TcpStream&&) = delete;
+  TcpStream(const TcpStream&) = delete;
+  ~TcpStream();
+
+  // Sends all of `bytes`; false when the peer has closed the connection.
+  bool send(std::span<const std::uint8_t> bytes) const;
+  // The bytes that arrive within timeout_s of wall time, copied into buffer: their count,
+  // 0 when the peer has closed the connection, nullopt when none arrive in time. Throws
+  // WaitInterrupted as UdpSocket::receive does.
+  std::optional<std::size_t> receive(std::span<std::uint8_t> buffer, double timeout_s) const;
+
+ private:
+  int fd_ = -1;
+};
+
+// A listening TCP socket: the firmware connects to it (PX4's simulator_mavlink).
+class TcpListener {
+ public:
+  // Binds to `local` and listens; throws std::runtime_error naming it.
+  explicit TcpListener(const Endpoint& local);
+  TcpListener(const TcpListener&) = delete;
+  ~TcpListener();
+  // The first connection within timeout_s of wall time; nullopt when none.
+  std::optional<TcpStream> accept(double timeout_s) const;
 
  private:
   int fd_ = -1;
