@@ -3,14 +3,15 @@
 //   the sensors into ArduPilot's JSON line and its servo packet decoded;
 //   the sensors into PX4's MAVLink 2 frames (HIL_SENSOR, HIL_STATE_QUATERNION, RC_CHANNELS)
 //   and a HIL_ACTUATOR_CONTROLS frame read back from a stream;
-//   one lockstep exchange over loopback UDP for each (the RC and the state out, the motors
-//   back) against a peer thread that answers at once: the bridge's round trip with a
-//   firmware that takes no time, wall time;
+//   one lockstep exchange for each, over loopback UDP (Betaflight, ArduPilot) and TCP
+//   (PX4): the RC and the state out, the motors back, against a peer thread that answers
+//   at once: the bridge's round trip with a firmware that takes no time, wall time;
 //   the full tick of assets/scenarios/bench/full_tick.yaml (bench_engine's (b0)).
 // A real firmware adds its own time to the exchange (docs/sitl.md gives Betaflight's).
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <functional>
@@ -120,6 +121,38 @@ EchoPeer ardupilot_peer(std::int64_t physics_port) {
   });
 }
 
+// PX4: a HIL_ACTUATOR_CONTROLS for each HIL_SENSOR, over the TCP connection it opens.
+class Px4Peer {
+ public:
+  explicit Px4Peer(std::int64_t port) : thread_([this, port] { serve(port); }) {}
+  ~Px4Peer() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  void serve(std::int64_t port) {
+    const std::optional<TcpStream> connected = TcpStream::connect({"127.0.0.1", port}, 5.0);
+    if (!connected) return;
+    const TcpStream& stream = *connected;
+    MavlinkReader reader;
+    std::array<std::uint8_t, 4096> in{};
+    std::vector<std::uint8_t> controls(81, 0);
+    while (!stop_) {
+      const std::optional<std::size_t> n = stream.receive(in, 0.05);
+      if (n && *n == 0) return;
+      if (n) reader.feed(std::span(in).first(*n));
+      while (const auto frame = reader.next()) {
+        if (frame->message_id != 107) continue;
+        std::copy_n(frame->payload.begin(), 8, controls.begin());  // the sample's time_usec
+        stream.send(encode_frame({0, 1, 1, 93, controls}));
+      }
+    }
+  }
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
 // Exchanges at 1 kHz of simulated time, each answered by the peer.
 template <class Link>
 void exchange_every_tick(benchmark::State& state, Link& link) {
@@ -140,6 +173,15 @@ void BM_ArduPilotExchange(benchmark::State& state) {
   p.rc_us.rows = {{0, 1500, 1500, 1000, 1500, 2000, 1000, 1000, 1000}};
   ArduPilotLink link(p, {});
   const EchoPeer peer = ardupilot_peer(p.physics_port);
+  exchange_every_tick(state, link);
+}
+
+void BM_Px4Exchange(benchmark::State& state) {
+  Px4LinkParams p;
+  p.port = 19521;
+  p.rc_us.rows = {{0, 1500, 1500, 1000, 1500, 2000, 1000, 1000, 1000}};
+  Px4Link link(p, {}, 1.0, site_origin(SiteParams{}));
+  const Px4Peer peer(p.port);
   exchange_every_tick(state, link);
 }
 
@@ -168,6 +210,7 @@ BENCHMARK(BM_Exchange)->Name("betaflight_exchange_udp")->UseRealTime()->MinTime(
 BENCHMARK(BM_ArduPilotCodec)->Name("ardupilot_codec");
 BENCHMARK(BM_ArduPilotExchange)->Name("ardupilot_exchange_udp")->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Px4Codec)->Name("px4_codec");
+BENCHMARK(BM_Px4Exchange)->Name("px4_exchange_tcp")->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_FullTick)->Name("full_tick")->UseRealTime()->MinTime(1.0);
 
 }  // namespace
@@ -186,6 +229,8 @@ int main(int argc, char** argv) {
               reporter.wall_ns("ardupilot_exchange_udp"));
   std::printf("px4 codec (HIL_SENSOR and HIL_STATE_QUATERNION framed, controls read) %9.1f ns\n",
               reporter.wall_ns("px4_codec"));
+  std::printf("px4 exchange over loopback TCP, peer answering at once          %9.1f ns\n",
+              reporter.wall_ns("px4_exchange_tcp"));
   std::printf("physics tick (bench/full_tick.yaml)                             %9.1f ns\n", tick);
   if (tick > 0.0 && exchange > 0.0) {
     std::printf("an exchange costs %.1f physics ticks; exchanging every tick caps a run at %.0fx real time (1 kHz)\n",

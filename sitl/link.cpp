@@ -21,7 +21,9 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 void describe(Binder& b, LinkTimeouts& t) {
   b(t.connect_s, {"connect_s", "s", kPositive, "wall time to wait for the firmware's first answer (it may be starting)"});
   b(t.reply_s, {"reply_s", "s", kPositive, "wall time to wait for each later answer; then the run stops, controller_lost"});
-  b(t.resend_s, {"resend_s", "s", kPositive, "a request unanswered this long (wall time) is sent again"});
+  b(t.resend_s, {"resend_s", "s", kPositive,
+                 "a request unanswered this long (wall time) is sent again (Betaflight; ArduPilot repeats its own "
+                 "frame, PX4's TCP loses nothing)"});
 }
 
 void describe(Binder& b, BetaflightLinkParams& p) {

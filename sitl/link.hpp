@@ -31,7 +31,8 @@ struct LinkTimeouts {
   double connect_s = 30.0;  // for its first answer: the firmware may still be starting [s]
   double reply_s = 5.0;     // for every later one [s]
   double resend_s = 0.5;    // a request unanswered this long is sent again (a lost datagram) [s];
-                            // ArduPilot repeats its own frame instead, and is answered again
+                            // ArduPilot repeats its own frame instead, and is answered again;
+                            // PX4's TCP loses nothing
 };
 void describe(Binder& b, LinkTimeouts& t);
 

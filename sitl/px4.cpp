@@ -90,6 +90,7 @@ std::vector<std::uint8_t> heartbeat_payload() {
 }
 
 std::optional<HilActuatorControls> decode_hil_actuator_controls(const std::vector<std::uint8_t>& p) {
+  if (p.size() < 81) return std::nullopt;  // MavlinkReader restores the full length; anything shorter is not one
   HilActuatorControls m;
   m.time_usec = read_at<std::uint64_t>(p, 0);
   m.flags = read_at<std::uint64_t>(p, 8);

@@ -89,7 +89,8 @@ std::vector<std::uint8_t> payload(const HilGps& m);
 std::vector<std::uint8_t> payload(const HilStateQuaternion& m);
 std::vector<std::uint8_t> payload(const RcChannels& m);
 std::vector<std::uint8_t> heartbeat_payload();  // a MAV_TYPE_GENERIC simulator, MAV_AUTOPILOT_INVALID
-// nullopt: a NaN or an infinity among the outputs (never trusted).
+// nullopt: a NaN or an infinity among the outputs (never trusted), or fewer than the
+// message's 81 bytes.
 std::optional<HilActuatorControls> decode_hil_actuator_controls(const std::vector<std::uint8_t>& payload);
 
 // The sensors at t in PX4's units and frames: the IMU (always), the magnetometer and the

@@ -60,8 +60,7 @@ void Px4Link::lost(const std::string& why) const {
 }
 
 void Px4Link::connect() {
-  std::optional<TcpStream> accepted = listener_.accept(timeouts_.connect_s);
-  if (accepted) stream_.emplace(std::move(*accepted));
+  stream_ = listener_.accept(timeouts_.connect_s);
   if (!stream_) {
     std::ostringstream why;
     why << "did not connect within " << timeouts_.connect_s << " s of wall time (is it running, its simulator_mavlink on "

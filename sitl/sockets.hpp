@@ -57,8 +57,11 @@ class UdpSocket {
 class TcpStream {
  public:
   explicit TcpStream(int fd);
+  // A connection to `to`, tried again until timeout_s of wall time (the listener may not be
+  // up yet); nullopt when none is made. For a firmware's side of a link (tests, benchmarks).
+  static std::optional<TcpStream> connect(const Endpoint& to, double timeout_s);
   TcpStream(TcpStream&& other) noexcept;
-  TcpStream& operator=(TcpStream&&) = delete;
+  TcpStream& operator=(TcpStream&& other) noexcept;
   TcpStream(const TcpStream&) = delete;
   ~TcpStream();
 

@@ -9,11 +9,7 @@
 // MAVLink 2 frame byte for byte against pymavlink's (mavgen from common.xml), the stream
 // reader's resynchronisation, its frames, and its link's lockstep against a fake PX4.
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -25,7 +21,6 @@
 #include <limits>
 #include <numbers>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "quadsim/models/mixer.hpp"
@@ -603,28 +598,8 @@ TEST(Px4MotorTable, TheParametersFilePlacesEachRotorWhereTheMixerHasIt) {
 class FakePx4 {
  public:
   explicit FakePx4(std::int64_t port) : port_(port) {}
-  // Connects (retrying while quadsim is not listening yet).
-  void connect() {
-    for (int i = 0; i < 200 && fd_ < 0; ++i) {
-      fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-      sockaddr_in a{};
-      a.sin_family = AF_INET;
-      a.sin_port = htons(static_cast<std::uint16_t>(port_));
-      a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-      if (::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-        ::close(fd_);
-        fd_ = -1;
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      }
-    }
-  }
-  ~FakePx4() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  void close() {
-    ::close(fd_);
-    fd_ = -1;
-  }
+  void connect() { stream_ = TcpStream::connect({"127.0.0.1", port_}, 2.0); }
+  void close() { stream_.reset(); }
   // The next HIL_SENSOR's time_usec.
   std::uint64_t sensor() {
     for (;;) {
@@ -632,17 +607,16 @@ class FakePx4 {
         if (f->message_id == 107) return read_u64(f->payload);
       }
       std::array<std::uint8_t, 4096> b{};
-      const ssize_t n = ::recv(fd_, b.data(), b.size(), 0);
-      if (n <= 0) return 0;
-      reader_.feed(std::span(b).first(static_cast<std::size_t>(n)));
+      const std::optional<std::size_t> n = stream_->receive(b, 2.0);
+      if (!n || *n == 0) return 0;
+      reader_.feed(std::span(b).first(*n));
     }
   }
   void controls(std::uint64_t time_usec, float motor1) {
     std::vector<std::uint8_t> p(81, 0);
     std::memcpy(p.data(), &time_usec, 8);
     std::memcpy(p.data() + 16, &motor1, 4);
-    const auto bytes = encode_frame({0, 1, 1, 93, p});
-    ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL);
+    stream_->send(encode_frame({0, 1, 1, 93, p}));
   }
 
  private:
@@ -652,7 +626,7 @@ class FakePx4 {
     return v;
   }
   std::int64_t port_;
-  int fd_ = -1;
+  std::optional<TcpStream> stream_;
   MavlinkReader reader_;
 };
 
