@@ -30,7 +30,7 @@ void print_table(std::ostream& out, const Scenario& s, const VehicleComparison& 
 void plot(const std::string& title, const std::string& what, std::span<const DeviationSample> samples,
           const std::filesystem::path& file) {
   const auto panel = [&](const char* label, double DeviationSample::*field) {
-    PlotSeries series{"deviation", {}, {}, false};
+    PlotSeries series{"deviation", {}, {}};
     for (const DeviationSample& d : samples) {
       series.x.push_back(d.t_s);
       series.y.push_back(d.*field);

@@ -12,6 +12,7 @@
 #include "apps/flight_plots.hpp"
 #include "quadsim/controllers/fuzzy_controller.hpp"
 #include "quadsim/scenario/config/config_files.hpp"
+#include "quadsim/scenario/config/controller_registry.hpp"
 #include "quadsim/scenario/video/camera_preset.hpp"
 #include "quadsim/scenario/run/json_output.hpp"
 #include "quadsim/scenario/config/kinds.hpp"
@@ -31,16 +32,15 @@ struct StudyCase {
   TrackedSignal signal;
   bool step;   // a step response (S1-S3), else sine tracking (S4-S6)
   int figure;  // the paper's figure
-  const char* y_label;
 };
 
 constexpr StudyCase kCases[] = {
-    {"S1", "s1_altitude", TrackedSignal::z, true, 7, "z [m]"},
-    {"S2", "s2_x", TrackedSignal::x, true, 8, "x [m]"},
-    {"S3", "s3_y", TrackedSignal::y, true, 9, "y [m]"},
-    {"S4", "s4_pitch", TrackedSignal::theta, false, 10, "theta [rad]"},
-    {"S5", "s5_roll", TrackedSignal::phi, false, 11, "phi [rad]"},
-    {"S6", "s6_yaw", TrackedSignal::psi, false, 12, "psi [rad]"},
+    {"S1", "s1_altitude", TrackedSignal::z, true, 7},
+    {"S2", "s2_x", TrackedSignal::x, true, 8},
+    {"S3", "s3_y", TrackedSignal::y, true, 9},
+    {"S4", "s4_pitch", TrackedSignal::theta, false, 10},
+    {"S5", "s5_roll", TrackedSignal::phi, false, 11},
+    {"S6", "s6_yaw", TrackedSignal::psi, false, 12},
 };
 // The paper's two controllers, by their types' names (scenario/config/controller_registry.hpp).
 constexpr std::string_view kControllers[] = {"pd", "fuzzy"};
@@ -616,17 +616,43 @@ std::span<const LogRow> trace_of(const StudyRun& r) { return r.report.vehicles.f
 void plot_case(const Study& study, const StudyCase& c, const fs::path& dir) {
   const StudyRun& pd = *find_run(study.runs, c, "pd", Variant::nominal);
   const StudyRun& fz = *find_run(study.runs, c, "fuzzy", Variant::nominal);
-  PlotPanel panel{c.y_label,
-                  {signal_plot_series(trace_of(pd), c.signal, true, "reference"),
-                   signal_plot_series(trace_of(pd), c.signal, false, "PD"),
-                   signal_plot_series(trace_of(fz), c.signal, false, "fuzzy")},
-                  min_tracking_span(c.signal)};
-  Figure f;
-  f.title = std::string(c.id) + " (paper Fig. " + std::to_string(c.figure) + "): " + std::string(name_of(c.signal)) +
-            " tracking, Bullet backend";
-  f.panels = {panel};
-  render_figure(f, dir / (std::string(c.stem) + ".png"));
+  const LabelledTrace runs[] = {{display_name(*default_controllers()->find("pd")), trace_of(pd)},
+                                {display_name(*default_controllers()->find("fuzzy")), trace_of(fz)}};
+  std::vector<PlotEvent> events = flight_events(pd.report, 0);
+  for (PlotEvent& e : flight_events(fz.report, 0)) events.push_back(std::move(e));
+  plot_signal_comparison(std::string(c.id) + " (paper Fig. " + std::to_string(c.figure) + "): " +
+                             std::string(name_of(c.signal)) + " tracking, Bullet backend",
+                         c.signal, runs, std::move(events), dir / (std::string(c.stem) + ".png"));
 }
+
+void write_plots(const Study& study, const fs::path& dir) {
+  create_output_directory(dir);
+  write_fuzzy_surface(dir);
+  for (const StudyCase& c : kCases) plot_case(study, c, dir);
+  const StudyRun& s2 = *find_run(study.runs, kCases[1], "pd", Variant::nominal);
+  plot_rotor_speeds(s2.report.name + ": rotor speeds", trace_of(s2), flight_events(s2.report, 0),
+                    dir / "s2_x_pd_rotors.png");
+}
+
+// --- Video ----------------------------------------------------------------------------
+
+void write_video(const PaperOptions& options, const fs::path& file, std::ostream& log) {
+  const Scenario s2 = load_scenario(options.scenario_dir / "s2_x_pd.yaml");
+  VideoOptions video;
+  video.camera = load_camera_preset(asset_path("cameras/chase_720p.yaml"));
+  video.scenario_name = s2.name;
+  video.controller_name = s2.pilots.front().controller_display;
+  video.end_s = s2.duration_s;
+  VideoRecorder film(*s2.model, file, video);
+  RunRequest request;
+  request.stop_flag = options.stop_flag;
+  request.observers = {&film};
+  run_scenario(s2, request);
+  film.close();
+  log << "paper: video " << file.string() << " (" << film.frames() << " frames)\n";
+}
+
+}  // namespace
 
 // The altitude controller's control surface (the paper's Fig. 6): Table 1's output over
 // the error and the climb rate, as CSV and as a surface plot.
@@ -650,34 +676,6 @@ void write_fuzzy_surface(const fs::path& dir) {
   }
   render_surface(f, dir / "fuzzy_z_surface.png");
 }
-
-void write_plots(const Study& study, const fs::path& dir) {
-  create_output_directory(dir);
-  write_fuzzy_surface(dir);
-  for (const StudyCase& c : kCases) plot_case(study, c, dir);
-  const StudyRun& s2 = *find_run(study.runs, kCases[1], "pd", Variant::nominal);
-  plot_rotor_speeds(s2.report.name + ": rotor speeds", trace_of(s2), dir / "s2_x_pd_rotors.png");
-}
-
-// --- Video ----------------------------------------------------------------------------
-
-void write_video(const PaperOptions& options, const fs::path& file, std::ostream& log) {
-  const Scenario s2 = load_scenario(options.scenario_dir / "s2_x_pd.yaml");
-  VideoOptions video;
-  video.camera = load_camera_preset(asset_path("cameras/chase_720p.yaml"));
-  video.scenario_name = s2.name;
-  video.controller_name = "PD";
-  video.end_s = s2.duration_s;
-  VideoRecorder film(*s2.model, file, video);
-  RunRequest request;
-  request.stop_flag = options.stop_flag;
-  request.observers = {&film};
-  run_scenario(s2, request);
-  film.close();
-  log << "paper: video " << file.string() << " (" << film.frames() << " frames)\n";
-}
-
-}  // namespace
 
 int run_paper_study(const PaperOptions& options, std::ostream& log) {
   std::vector<Scenario> scenarios;

@@ -31,4 +31,8 @@ struct PaperOptions {
 // for outputs that cannot be written.
 int run_paper_study(const PaperOptions& options, std::ostream& log);
 
+// fuzzy_z_surface.csv and fuzzy_z_surface.png in dir: the T-S altitude controller's
+// output over the height error and the climb rate (the paper's Fig. 6).
+void write_fuzzy_surface(const std::filesystem::path& dir);
+
 }  // namespace quadsim

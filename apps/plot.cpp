@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -54,13 +55,17 @@ std::string data_block(const std::string& name, const PlotSeries& s) {
 
 // The terminal for the image's extension, without gnuplot's enhanced text mode (which
 // would read _ ^ { } @ & in names as markup).
-std::string terminal(const std::filesystem::path& image, int width_px, int height_px) {
+std::string terminal(const std::filesystem::path& image, int width_px, int height_px, int font_pt) {
   std::ostringstream out;
   out << "set terminal " << (image.extension() == ".svg" ? "svg" : "pngcairo") << " noenhanced size " << width_px << ","
-      << height_px << " font 'DejaVu Sans,10'\n"
+      << height_px << " font 'DejaVu Sans," << font_pt << "'\n"
       << "set output " << quoted(image.string()) << "\n";
   return out.str();
 }
+
+// The text size: 10 pt up to 800 px wide, larger on wider figures, so that a figure shown
+// at half its width (640 px of 1280) stays readable.
+int font_pt(int width_px) { return std::max(10, width_px / 80); }
 
 // "set yrange [...]" to at least min_span around the middle of the panel's data, else
 // autoscaling.
@@ -78,31 +83,110 @@ std::string y_range(const PlotPanel& panel) {
   return out + "]\n";
 }
 
-std::string script(const Figure& f, const std::filesystem::path& image) {
-  std::ostringstream gp;
-  const int height_px = f.panel_height_px * static_cast<int>(f.panels.size());
-  for (std::size_t p = 0; p < f.panels.size(); ++p) {
-    for (std::size_t s = 0; s < f.panels[p].series.size(); ++s) {
-      gp << data_block(block_name(p, s), f.panels[p].series[s]);
+bool scatter(const Figure& f) {
+  for (const PlotPanel& panel : f.panels) {
+    for (const PlotSeries& s : panel.series) {
+      if (s.style != SeriesStyle::points) return false;
     }
   }
-  gp << terminal(image, f.width_px, height_px) << "set grid\nset key top right\n"
-     << "set multiplot layout " << f.panels.size() << ",1 title " << quoted(f.title) << "\n";
+  return true;
+}
+
+// "set xrange [...]": the span of the data and the events (a run's end may come after its
+// last row); a scatter plot's with 3 % on each side, so that no point sits on the border,
+// and its y axis likewise; else autoscaling.
+std::string x_range(const Figure& f) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const PlotEvent& e : f.events) lo = std::min(lo, e.x), hi = std::max(hi, e.x);
+  for (const PlotPanel& panel : f.panels) {
+    for (const PlotSeries& s : panel.series) {
+      for (double x : s.x) {
+        if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+      }
+    }
+  }
+  if (!(hi > lo)) return "set autoscale x\n";
+  const double pad = scatter(f) ? 0.03 * (hi - lo) : 0.0;
+  std::string out = "set xrange [";
+  append_shortest(out, lo - pad);
+  out += ':';
+  append_shortest(out, hi + pad);
+  return out + "]\n" + (scatter(f) ? "set autoscale yfix\nset offsets 0, 0, graph 0.03, graph 0.03\n" : "");
+}
+
+// Where the panels go, as fractions of the image: the same left and right edges for
+// every panel, room on the right for the legend, on top for the title and between panels
+// for the tic labels.
+struct Layout {
+  double left = 0.0, right = 1.0;
+  std::vector<double> top, bottom;  // per panel
+};
+
+Layout layout(const Figure& f, int height_px, int pt) {
+  std::size_t longest = 0;
+  for (const PlotPanel& panel : f.panels) {
+    for (const PlotSeries& s : panel.series) longest = std::max(longest, s.title.size());
+  }
+  const double w = f.width_px, h = height_px;
+  const double left_px = 11.0 * pt, legend_px = (0.65 * double(longest) + 8.0) * pt;
+  const double title_px = 3.5 * pt, bottom_px = 4.5 * pt, gap_px = 2.5 * pt;
+  const auto n = static_cast<double>(f.panels.size());
+  const double panel_px = (h - title_px - bottom_px - (n - 1.0) * gap_px) / n;
+  Layout out{left_px / w, 1.0 - legend_px / w, {}, {}};
   for (std::size_t p = 0; p < f.panels.size(); ++p) {
-    const PlotPanel& panel = f.panels[p];
-    gp << y_range(panel) << "set ylabel " << quoted(panel.y_label) << "\n"
-       << "set xlabel " << quoted(p + 1 == f.panels.size() ? f.x_label : "") << "\n"
-       << "plot ";
+    const double top_px = title_px + double(p) * (panel_px + gap_px);
+    out.top.push_back(1.0 - top_px / h);
+    out.bottom.push_back(1.0 - (top_px + panel_px) / h);
+  }
+  return out;
+}
+
+// The responses' colours, in order (matplotlib's, red second: "pass" and "fail" are the
+// first two series of a sweep's scatter plot).
+constexpr const char* kResponseColours =
+    "set linetype 1 lc rgb '#1f77b4'\nset linetype 2 lc rgb '#d62728'\nset linetype 3 lc rgb '#2ca02c'\n"
+    "set linetype 4 lc rgb '#ff7f0e'\nset linetype 5 lc rgb '#9467bd'\nset linetype 6 lc rgb '#8c564b'\n";
+
+// The line styles: responses in kResponseColours, references black then grey, dashed.
+std::string series_style(const PlotSeries& s, int reference_index) {
+  switch (s.style) {
+    case SeriesStyle::points: return "points pt 7 ps 0.6";
+    case SeriesStyle::reference: return reference_index == 0 ? "lines lw 2.5 lc rgb 'black' dt (8,5)"
+                                                             : "lines lw 2 lc rgb '#707070' dt (2,3)";
+    case SeriesStyle::response: break;
+  }
+  return "lines lw 2";
+}
+
+// The panel's plot command: responses and points first, then the references over them.
+std::string plot_command(const PlotPanel& panel, std::size_t p) {
+  std::string out = "plot ";
+  int colour = 1, reference = 0;
+  bool first = true;
+  for (const bool references : {false, true}) {
     for (std::size_t s = 0; s < panel.series.size(); ++s) {
       const PlotSeries& series = panel.series[s];
-      gp << (s ? ", " : "") << block_name(p, s) << " using 1:2 with "
-         << (series.points ? "points pt 7 ps 0.5" : "lines lw 2") << (series.dashed ? " dt 2" : "")
-         << " title " << quoted(series.title);
+      if ((series.style == SeriesStyle::reference) != references) continue;
+      out += first ? "" : ", ";
+      first = false;
+      out += block_name(p, s) + " using 1:2 with " + series_style(series, references ? reference++ : 0);
+      if (!references) out += " lc " + std::to_string(colour++);
+      out += " title " + quoted(series.title);
     }
-    gp << "\n";
   }
-  gp << "unset multiplot\n";
-  return gp.str();
+  return out + "\n";
+}
+
+// The events' vertical lines (every panel keeps them) and labels (the top panel's).
+std::string event_marks(const Figure& f) {
+  std::string out;
+  for (const PlotEvent& e : f.events) {
+    std::string x;
+    append_shortest(x, e.x);
+    out += "set arrow from first " + x + ", graph 0 to first " + x + ", graph 1 nohead lw 1.5 lc rgb '#c00000' dt (4,3) front\n";
+    out += "set label " + quoted(e.label) + " at first " + x + ", graph 0.98 rotate by 90 right offset -0.6,0 tc rgb '#c00000' boxed front\n";
+  }
+  return out;
 }
 
 std::string surface_script(const SurfaceFigure& f, const std::filesystem::path& image) {
@@ -121,7 +205,7 @@ std::string surface_script(const SurfaceFigure& f, const std::filesystem::path& 
     gp << '\n';  // gnuplot's grid scans are separated by blank lines
   }
   gp << "EOD\n"
-     << terminal(image, f.width_px, f.height_px) << "set title " << quoted(f.title) << "\nset xlabel "
+     << terminal(image, f.width_px, f.height_px, font_pt(f.width_px)) << "set title " << quoted(f.title) << "\nset xlabel "
      << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label) << "\nset zlabel " << quoted(f.z_label)
      << " rotate parallel\n"
      << "set ticslevel 0\nset pm3d depthorder border lc 'black' lw 0.3\nset view 55, 35\nset palette rgb 33,13,10\n"
@@ -169,8 +253,34 @@ void render_script(const std::string& text, const std::filesystem::path& image) 
 
 }  // namespace
 
+std::string figure_script(const Figure& f, const std::filesystem::path& image) {
+  std::ostringstream gp;
+  const int height_px = f.panel_height_px * static_cast<int>(f.panels.size());
+  const int pt = font_pt(f.width_px);
+  for (std::size_t p = 0; p < f.panels.size(); ++p) {
+    for (std::size_t s = 0; s < f.panels[p].series.size(); ++s) {
+      gp << data_block(block_name(p, s), f.panels[p].series[s]);
+    }
+  }
+  const Layout at = layout(f, height_px, pt);
+  gp << terminal(image, f.width_px, height_px, pt) << kResponseColours << "set grid xtics ytics lw 1 lc rgb '#d0d0d0' dt solid\n"
+     << "set style textbox opaque noborder\n"
+     << "set key outside right top vertical Left reverse samplen 3\n"
+     << "set lmargin at screen " << at.left << "\nset rmargin at screen " << at.right << "\n"
+     << x_range(f) << event_marks(f) << "set multiplot title " << quoted(f.title) << "\n";
+  for (std::size_t p = 0; p < f.panels.size(); ++p) {
+    const PlotPanel& panel = f.panels[p];
+    gp << "set tmargin at screen " << at.top[p] << "\nset bmargin at screen " << at.bottom[p] << "\n"
+       << y_range(panel) << "set ylabel " << quoted(panel.y_label) << "\n"
+       << "set xlabel " << quoted(p + 1 == f.panels.size() ? f.x_label : "") << "\n"
+       << plot_command(panel, p) << (p == 0 ? "unset label\n" : "");
+  }
+  gp << "unset multiplot\n";
+  return gp.str();
+}
+
 void render_figure(const Figure& figure, const std::filesystem::path& image) {
-  render_script(script(figure, image), image);
+  render_script(figure_script(figure, image), image);
 }
 
 void render_surface(const SurfaceFigure& figure, const std::filesystem::path& image) {

@@ -2,6 +2,12 @@
 // Plots through gnuplot (Debian's gnuplot-nox, installed by apps/setup.sh): a figure is
 // written as a self-contained gnuplot script (data inline) next to its PNG, then gnuplot
 // renders it. The script stays, so a user can restyle and re-run it.
+//
+// Every figure has one style (docs/gallery.md shows it): the legend outside the data, to
+// the right; references drawn after the responses, black and dashed, so they are never
+// hidden; the x axis spanning exactly the data; panels of a figure stacked with the same
+// left and right edges, so their time axes line up; events (contacts, the end of a run
+// cut short) as labelled vertical lines on every panel.
 
 #include <filesystem>
 #include <stdexcept>
@@ -15,11 +21,16 @@ class PlotError : public std::runtime_error {
   using runtime_error::runtime_error;
 };
 
+enum class SeriesStyle {
+  response,   // a solid line in the next colour
+  reference,  // dashed, black (then grey), drawn on top of the responses
+  points,     // markers only (a scatter plot)
+};
+
 struct PlotSeries {
   std::string title;
-  std::vector<double> x, y;  // same length
-  bool dashed = false;       // references are dashed, responses solid
-  bool points = false;       // markers only, no line (a scatter plot)
+  std::vector<double> x, y;  // same length; a NaN y breaks the line
+  SeriesStyle style = SeriesStyle::response;
 };
 
 // One stacked panel of a figure, sharing the figure's x axis.
@@ -31,10 +42,17 @@ struct PlotPanel {
   double min_span = 0.0;
 };
 
+// A moment marked on every panel: a vertical line at x, its label on the top panel.
+struct PlotEvent {
+  double x = 0.0;
+  std::string label;
+};
+
 struct Figure {
   std::string title;
   std::string x_label = "t [s]";
   std::vector<PlotPanel> panels;
+  std::vector<PlotEvent> events;
   int width_px = 1000;
   int panel_height_px = 300;
 };
@@ -47,6 +65,9 @@ struct SurfaceFigure {
   int width_px = 900;
   int height_px = 700;
 };
+
+// The script render_figure writes for `image` (PNG, or SVG if it ends in .svg).
+std::string figure_script(const Figure& figure, const std::filesystem::path& image);
 
 // Writes <image without extension>.gp and renders the image with gnuplot: PNG, or SVG if
 // the file ends in .svg. Every title, label and key is shown as written (no gnuplot

@@ -21,6 +21,7 @@
 
 #include "apps/compare.hpp"
 #include "apps/flight_plots.hpp"
+#include "apps/gallery.hpp"
 #include "apps/output_space.hpp"
 #include "apps/paper.hpp"
 #include "apps/progress.hpp"
@@ -185,7 +186,7 @@ VideoOptions video_options(const RunArgs& args, const Scenario& s) {
   video.follow = args.follow ? vehicle_named(s, *args.follow) : 0;
   const auto followed = static_cast<std::size_t>(video.follow);
   video.scenario_name = s.model->vehicle_count() == 1 ? s.name : s.name + " / " + s.model->config.vehicles[followed].name;
-  video.controller_name = s.pilots[followed].controller;
+  video.controller_name = s.pilots[followed].controller_display;
   video.end_s = s.duration_s;
   return video;
 }
@@ -225,8 +226,10 @@ int run_command(const RunArgs& args) {
   bar.finish();
   if (film) film->close();  // also for a diverged or interrupted run: the video so far plays
   if (inputs) inputs->finish();  // likewise: the rotor speeds up to then
-  for (const VehicleReport& v : request.trace ? std::span(r.vehicles) : std::span<const VehicleReport>()) {
-    plot_flight(r.vehicles.size() == 1 ? r.name : r.name + " / " + v.name, v.trace, *out_dir, v.file_suffix);
+  for (std::size_t i = 0; request.trace && i < r.vehicles.size(); ++i) {
+    const VehicleReport& v = r.vehicles[i];
+    plot_flight(r.vehicles.size() == 1 ? r.name : r.name + " / " + v.name, v.trace,
+                flight_events(r, static_cast<int>(i)), *out_dir, v.file_suffix);
   }
   if (ended_early(r.outcome)) {
     std::cerr << r.name << ": " << name_of(r.outcome) << " at t = " << r.status.t_s << " s: " << r.status.detail
@@ -489,6 +492,18 @@ void add_paper(CLI::App& app, PaperArgs& args) {
                       "a specification does not hold"));
 }
 
+struct GalleryArgs {
+  fs::path dir = "docs";
+};
+
+void add_gallery(CLI::App& app, GalleryArgs& args) {
+  CLI::App* gallery = app.add_subcommand("gallery", "Every kind of figure and a frame of each camera preset, in one page");
+  gallery->add_option("dir", args.dir, "Where gallery.md and gallery/ go [default: docs]")->type_name("DIR");
+  gallery->footer("Writes DIR/gallery.md and its images, DIR/gallery/*.png, from short runs of the shipped scenarios "
+                  "(about ten seconds on two cores). The repository's docs/gallery.md is made by `quadsim gallery docs`.\n" +
+                  exit_codes_help({ExitCode::ok, ExitCode::bad_input, ExitCode::interrupted}, ""));
+}
+
 struct KeysArgs {
   std::vector<fs::path> check, update;
 };
@@ -556,6 +571,8 @@ int run_cli(int argc, char** argv) {
   add_merge(app, merge_args);
   KeysArgs keys_args;
   add_keys(app, keys_args);
+  GalleryArgs gallery_args;
+  add_gallery(app, gallery_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -571,6 +588,7 @@ int run_cli(int argc, char** argv) {
     if (app.got_subcommand("sweep")) return sweep_command(sweep_args);
     if (app.got_subcommand("merge")) return merge_command(merge_args);
     if (app.got_subcommand("keys")) return keys_command(keys_args);
+    if (app.got_subcommand("gallery")) return write_gallery(gallery_args.dir, &stop_flag(), std::cout);
     return check_command(check_args);
   } catch (const std::exception& e) {
     // ScenarioError, OutputError, AssetError, a bad camera preset: all bad input.

@@ -6,6 +6,7 @@
 
 #include "apps/output_space.hpp"
 #include "apps/plot.hpp"
+#include "quadsim/scenario/config/kinds.hpp"
 #include "quadsim/world/output_file.hpp"
 
 namespace quadsim {
@@ -28,7 +29,7 @@ PlotSeries histogram(const std::vector<double>& values) {
   const auto bins = std::clamp<std::size_t>(static_cast<std::size_t>(std::sqrt(double(values.size()))), 10, 50);
   std::vector<double> counts(bins, 0.0);
   for (double v : values) counts[std::min(bins - 1, static_cast<std::size_t>((v - lo) / span * double(bins)))] += 1.0;
-  PlotSeries s{"samples", {}, {}, false, false};
+  PlotSeries s{"samples", {}, {}};
   for (std::size_t b = 0; b < bins; ++b) {
     const double left = lo + span * double(b) / double(bins), right = lo + span * double(b + 1) / double(bins);
     s.x.insert(s.x.end(), {left, left, right});
@@ -43,6 +44,18 @@ PlotSeries histogram(const std::vector<double>& values) {
 std::string file_stem(std::string name) {
   std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
   return name;
+}
+
+// A metric column's axis label with its unit: "z.rms_error [m]", "z.rise_time_s [s]",
+// "contacts [count]" (the column is "NAME.signal.metric" with several vehicles).
+std::string metric_axis_label(const std::string& column) {
+  if (column == "contacts") return column + " [count]";
+  const std::size_t dot = column.rfind('.');
+  const std::size_t signal_start = column.rfind('.', dot - 1) == std::string::npos ? 0 : column.rfind('.', dot - 1) + 1;
+  const std::optional<TrackedSignal> signal = parse_name<TrackedSignal>(column.substr(signal_start, dot - signal_start));
+  const std::optional<MetricKind> metric = parse_name<MetricKind>(column.substr(dot + 1));
+  if (!signal || !metric) return column;
+  return column + " [" + std::string(unit_of(*metric, *signal)) + "]";
 }
 
 // The two best-separating numeric variables (one, if only one varies a number).
@@ -66,7 +79,7 @@ void plot_pass_fail(const SweepSpec& spec, const std::vector<SampleResult>& resu
   if (pair.empty()) return;
   const std::vector<double>& x = numbers[pair[0]];
   const std::vector<double>& y = numbers[pair.size() > 1 ? pair[1] : pair[0]];
-  PlotSeries pass{"pass", {}, {}, false, true}, fail{"fail", {}, {}, false, true};
+  PlotSeries pass{"pass", {}, {}, SeriesStyle::points}, fail{"fail", {}, {}, SeriesStyle::points};
   for (std::uint64_t k = 0; k < results.size(); ++k) {
     if (!results[k].ran) continue;
     PlotSeries& s = results[k].passed() ? pass : fail;
@@ -90,8 +103,8 @@ void plot_sweep(const SweepSpec& spec, const std::vector<SampleResult>& results,
     if (values.empty()) continue;
     Figure f;
     f.title = spec.name + ": " + spec.columns.metrics[m] + " (" + std::to_string(values.size()) + " samples)";
-    f.x_label = spec.columns.metrics[m];
-    f.panels.push_back({"samples", {histogram(values)}, 0.0});
+    f.x_label = metric_axis_label(spec.columns.metrics[m]);
+    f.panels.push_back({"samples per bin", {histogram(values)}, 0.0});
     render_figure(f, dir / ("hist_" + file_stem(spec.columns.metrics[m]) + ".png"));
   }
   plot_pass_fail(spec, results, dir);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <memory>
 #include <numbers>
 
@@ -44,6 +45,31 @@ std::vector<std::string> hud_lines(const SceneSnapshot& snapshot) {
   }
   lines.insert(lines.end(), snapshot.hud.extra_lines.begin(), snapshot.hud.extra_lines.end());
   return lines;
+}
+
+Eigen::Vector2f hud_corner_px(const HudAvoid& avoid, const Eigen::Vector2f& box_px, const Eigen::Vector2f& viewport_px,
+                              float margin_px) {
+  const float right = viewport_px.x() - margin_px - box_px.x(), bottom = viewport_px.y() - margin_px - box_px.y();
+  const std::array<Eigen::Vector2f, 4> corners{Eigen::Vector2f(margin_px, margin_px), Eigen::Vector2f(right, margin_px),
+                                               Eigen::Vector2f(margin_px, bottom), Eigen::Vector2f(right, bottom)};
+  const double clearance_px = 0.05 * viewport_px.y();
+  const auto covered = [&](const Eigen::Vector2f& corner, const std::vector<Eigen::Vector2d>& points_px) {
+    std::size_t n = 0;
+    for (const Eigen::Vector2d& p : points_px) {
+      const Eigen::Vector2d lo = corner.cast<double>().array() - clearance_px;
+      const Eigen::Vector2d hi = (corner + box_px).cast<double>().array() + clearance_px;
+      n += (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all() ? 1 : 0;
+    }
+    return n;
+  };
+  // The followed vehicle outweighs all the others together.
+  const std::size_t followed_weight = avoid.others_px.size() + 1;
+  std::size_t best = 0, best_score = SIZE_MAX;
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    const std::size_t score = followed_weight * covered(corners[c], avoid.followed_px) + covered(corners[c], avoid.others_px);
+    if (score < best_score) best = c, best_score = score;
+  }
+  return corners[best];
 }
 
 GlyphAtlas::GlyphAtlas(const std::filesystem::path& font_file, int pixel_size)

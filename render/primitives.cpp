@@ -103,4 +103,17 @@ MeshPart sphere_mesh(float radius_m, int slices, int stacks) {
   return part;
 }
 
+MeshPart annulus_mesh(float inner_radius_m, float outer_radius_m, int slices) {
+  MeshPart part;
+  part.name = "annulus";
+  const Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+  for (int i = 0; i <= slices; ++i) {
+    const Eigen::Vector3f r = radial(2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(slices));
+    add_vertex(part, inner_radius_m * r, up);
+    add_vertex(part, outer_radius_m * r, up);
+  }
+  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(slices); ++i) add_quad(part, 2 * i, 2 * i + 1, 2 * i + 3, 2 * i + 2);
+  return part;
+}
+
 }  // namespace quadsim

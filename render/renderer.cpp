@@ -33,6 +33,10 @@ constexpr float kBladeSpan = 0.92f;
 constexpr float kBladeChord_m = 0.022f;
 constexpr float kBladeThickness_m = 0.003f;
 constexpr float kBladeLift_m = 0.0005f;
+// The set-point ring's width as a fraction of its radius, and how far marks on the ground
+// are lifted off it so that they do not flicker against it [m].
+constexpr float kRingWidth = 0.12f;
+constexpr float kGroundMarkLift_m = 0.004f;
 
 void set(GLint location, const Eigen::Matrix4f& m) { glUniformMatrix4fv(location, 1, GL_FALSE, m.data()); }
 void set(GLint location, const Eigen::Vector3f& v) { glUniform3fv(location, 1, v.data()); }
@@ -43,6 +47,18 @@ Eigen::Matrix4d view_matrix(const CameraPose& pose) {
   view.topLeftCorner<3, 3>() = pose.R_WC.transpose();
   view.topRightCorner<3, 1>() = -pose.R_WC.transpose() * pose.p_WC;
   return view;
+}
+
+// Where the visible vehicles are in the image [px].
+HudAvoid vehicles_on_screen_px(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics, const CameraPose& pose) {
+  HudAvoid out;
+  for (std::size_t v = 0; v < snapshot.vehicles.size(); ++v) {
+    if (!snapshot.vehicles[v].visible) continue;
+    if (const std::optional<Eigen::Vector2d> px = project_px(intrinsics, pose, snapshot.vehicles[v].p_W)) {
+      (static_cast<int>(v) == snapshot.focus ? out.followed_px : out.others_px).push_back(*px);
+    }
+  }
+  return out;
 }
 
 // Perspective projection of camera frame C (x right, y down, z forward). NDC y = -1 is
@@ -64,6 +80,11 @@ Eigen::Matrix4f rigid(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_W)
   T.topLeftCorner<3, 3>() = q_W.toRotationMatrix();
   T.topRightCorner<3, 1>() = p_W;
   return T.cast<float>();
+}
+
+// A unit mesh scaled along W's axes and moved to centre_W.
+Eigen::Matrix4f placed(const Eigen::Vector3f& centre_W, const Eigen::Vector3f& scale) {
+  return (Eigen::Translation3f(centre_W) * Eigen::Scaling(scale)).matrix();
 }
 
 Eigen::Matrix4f spin_about_z(const Eigen::Vector3f& hub_B, float angle_rad) {
@@ -173,6 +194,7 @@ class Renderer::Impl {
     std::array<float, 4> blade_span_m{};           // tip to tip [m]
     std::array<Eigen::Vector3f, 4> blade_rgb{};
     std::array<bool, 4> has_rotor{};
+    float footprint_radius_m = 0.0f;  // farthest vertex from the z_B axis [m]
   };
   struct PlacedMesh {
     GpuMesh mesh;
@@ -200,7 +222,9 @@ class Renderer::Impl {
   void draw_translucent(const std::vector<VehicleDraw>& vehicle);
   void draw_trail(const std::vector<Eigen::Vector3d>& trail_W, const Eigen::Vector3f& rgb,
                   const Eigen::Vector3d& camera_W);
-  void draw_overlay(const SceneSnapshot& snapshot);
+  void draw_set_points(const SceneSnapshot& snapshot);
+  void draw_ground_markers(const SceneSnapshot& snapshot);
+  void draw_overlay(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics, const CameraPose& pose);
   void draw_overlay_triangles(const std::vector<float>& xyuv, const Eigen::Vector4f& rgba, bool textured);
   void set_surface(const Eigen::Matrix4f& model, const Eigen::Vector3f& rgb, float alpha, int mode);
 
@@ -214,7 +238,7 @@ class Renderer::Impl {
   std::vector<std::size_t> model_of_vehicle_;  // per vehicle of the scene
   GpuMesh blade_;
   std::vector<PlacedMesh> obstacles_;
-  GpuMesh ground_, marker_;
+  GpuMesh ground_, ring_, disc_, unit_box_;
   GlVertexArray trail_vao_, overlay_vao_, empty_vao_;
   GlBuffer trail_vbo_, overlay_vbo_;
   std::unique_ptr<Targets> targets_;
@@ -242,7 +266,9 @@ Renderer::Impl::Impl(const SceneDescription& scene, Palette palette)
       overlay_("overlay", shaders::kOverlayVertex, shaders::kOverlayFragment),
       blade_(upload(box_mesh({0.5f, 0.5f * kBladeChord_m, 0.5f * kBladeThickness_m}))),
       ground_(upload(ground_quad(static_cast<float>(scene.ground_half_size_m)))),
-      marker_(upload(sphere_mesh(palette_.marker_radius_m, 16, 8))),
+      ring_(upload(annulus_mesh(1.0f - kRingWidth, 1.0f))),
+      disc_(upload(annulus_mesh(0.0f, 1.0f))),
+      unit_box_(upload(box_mesh(Eigen::Vector3f::Ones()))),
       trail_vao_(make_vertex_array()),
       overlay_vao_(make_vertex_array()),
       empty_vao_(make_vertex_array()),
@@ -284,6 +310,9 @@ Renderer::Impl::VehicleModel Renderer::Impl::upload_vehicle(const MeshAsset& mes
       model.blade_span_m[rotor] = kBladeSpan * bounds.sizes().x();
       model.blade_rgb[rotor] = 0.45f * part.rgb;
       model.has_rotor[rotor] = true;
+    }
+    for (const Eigen::Vector3f& p : part.positions_m) {
+      model.footprint_radius_m = std::max(model.footprint_radius_m, p.head<2>().norm());
     }
     model.parts.push_back({upload(part), rotor});
   }
@@ -427,8 +456,9 @@ void Renderer::Impl::draw(const SceneSnapshot& snapshot, const CameraIntrinsics&
   glUniform1i(surface_.uniform("u_shadow_map"), kShadowUnit);
   draw_surfaces(snapshot, vehicle, pose);
   draw_sky(view_proj);
+  draw_ground_markers(snapshot);
   draw_translucent(vehicle);
-  draw_overlay(snapshot);
+  draw_overlay(snapshot, intrinsics, pose);
   check_gl("Renderer::draw");
 }
 
@@ -480,13 +510,57 @@ void Renderer::Impl::draw_surfaces(const SceneSnapshot& snapshot, const std::vec
   set_surface(Eigen::Matrix4f::Identity(), Eigen::Vector3f::Ones(), 1.0f, kGround);
   ground_.draw();
 
-  for (const Eigen::Vector3d& marker_W : snapshot.markers_W) {
-    set_surface(rigid(marker_W, Eigen::Quaterniond::Identity()), palette_.marker, 1.0f, kUnlit);
-    marker_.draw();
-  }
+  draw_set_points(snapshot);
   for (std::size_t v = 0; v < snapshot.vehicles.size() && !palette_.trails.empty(); ++v) {
     draw_trail(snapshot.vehicles[v].trail_W, palette_.trails[v % palette_.trails.size()], pose.p_WC);
   }
+}
+
+void Renderer::Impl::draw_set_points(const SceneSnapshot& snapshot) {
+  const float footprint_m = snapshot.vehicles.empty()
+                                ? 0.25f
+                                : vehicle_models_[model_of_vehicle_[static_cast<std::size_t>(snapshot.focus)]].footprint_radius_m;
+  const float ring_m = palette_.marker_ring_scale * footprint_m, half_width_m = 0.5f * palette_.marker_line_width_m;
+  const auto bar = [&](const Eigen::Vector3f& centre_W, const Eigen::Vector3f& half_extents_m) {
+    set_surface(placed(centre_W, half_extents_m), palette_.marker, 1.0f, kUnlit);
+    unit_box_.draw();
+  };
+  for (const Eigen::Vector3d& marker_W : snapshot.markers_W) {
+    const Eigen::Vector3f p = marker_W.cast<float>();
+    set_surface(placed(p, {ring_m, ring_m, 1.0f}), palette_.marker, 1.0f, kUnlit);
+    ring_.draw();
+    // A reticle on the ground below: four bars from half the ring's radius to all of it.
+    for (const Eigen::Vector2f& along : {Eigen::Vector2f(1, 0), Eigen::Vector2f(-1, 0), Eigen::Vector2f(0, 1), Eigen::Vector2f(0, -1)}) {
+      const Eigen::Vector2f centre = p.head<2>() + 0.75f * ring_m * along;
+      const Eigen::Vector2f half = 0.25f * ring_m * along.cwiseAbs() + half_width_m * along.reverse().cwiseAbs();
+      bar({centre.x(), centre.y(), kGroundMarkLift_m}, {half.x(), half.y(), 0.5f * kGroundMarkLift_m});
+    }
+    // The pole stops a footprint below the set point, short of a vehicle holding it.
+    const float pole_top_m = p.z() - footprint_m;
+    if (pole_top_m > 0.0f) bar({p.x(), p.y(), 0.5f * pole_top_m}, {0.5f * half_width_m, 0.5f * half_width_m, 0.5f * pole_top_m});
+  }
+}
+
+void Renderer::Impl::draw_ground_markers(const SceneSnapshot& snapshot) {
+  surface_.use();  // after the sky's program
+  glEnablei(GL_BLEND, 0);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  for (std::size_t v = 0; v < snapshot.vehicles.size(); ++v) {
+    const VehicleSnapshot& vehicle = snapshot.vehicles[v];
+    if (!vehicle.visible || vehicle.p_W.z() < 0.0) continue;
+    const float r_m = vehicle_models_[model_of_vehicle_[v]].footprint_radius_m;
+    const Eigen::Vector3f p = vehicle.p_W.cast<float>();
+    set_surface(placed({p.x(), p.y(), kGroundMarkLift_m}, {r_m, r_m, 1.0f}), Eigen::Vector3f::Zero(),
+                palette_.ground_marker_alpha, kUnlit);
+    disc_.draw();
+    // The drop line, up to the hub: where the ground below is out of the picture (a chase
+    // view at 5 m), it still shows how high the vehicle flies.
+    const float half_width_m = 0.5f * palette_.marker_line_width_m;
+    set_surface(placed({p.x(), p.y(), 0.5f * p.z()}, {half_width_m, half_width_m, 0.5f * p.z()}), Eigen::Vector3f::Zero(),
+                palette_.ground_marker_alpha, kUnlit);
+    unit_box_.draw();
+  }
+  glDisablei(GL_BLEND, 0);
 }
 
 void Renderer::Impl::draw_sky(const Eigen::Matrix4f& view_proj) {
@@ -548,7 +622,8 @@ void Renderer::Impl::draw_overlay_triangles(const std::vector<float>& xyuv, cons
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(xyuv.size() / 4));
 }
 
-void Renderer::Impl::draw_overlay(const SceneSnapshot& snapshot) {
+void Renderer::Impl::draw_overlay(const SceneSnapshot& snapshot, const CameraIntrinsics& intrinsics,
+                                  const CameraPose& pose) {
   if (!snapshot.contact_flash && !snapshot.hud.enabled) return;
   const auto w = static_cast<float>(targets_->width_px), h = static_cast<float>(targets_->height_px);
   const auto rectangle = [](float x0, float y0, float x1, float y1) {
@@ -574,11 +649,12 @@ void Renderer::Impl::draw_overlay(const SceneSnapshot& snapshot) {
     float width_px = 0.0f;
     for (const std::string& line : lines) width_px = std::max(width_px, hud_font_->text_width_px(line));
     const float margin_px = 0.5f * pixel_size;
-    draw_overlay_triangles(rectangle(margin_px, margin_px, 3 * margin_px + width_px,
-                                     3 * margin_px + hud_font_->line_height_px() * lines.size()),
+    const Eigen::Vector2f box_px(2 * margin_px + width_px, 2 * margin_px + hud_font_->line_height_px() * lines.size());
+    const Eigen::Vector2f at = hud_corner_px(vehicles_on_screen_px(snapshot, intrinsics, pose), box_px, {w, h}, margin_px);
+    draw_overlay_triangles(rectangle(at.x(), at.y(), at.x() + box_px.x(), at.y() + box_px.y()),
                            Eigen::Vector4f(0, 0, 0, 0.45f), false);
     scratch_.clear();
-    hud_font_->layout(lines, 2 * margin_px, 2 * margin_px, scratch_);
+    hud_font_->layout(lines, at.x() + margin_px, at.y() + margin_px, scratch_);
     glActiveTexture(GL_TEXTURE0 + kGlyphUnit);
     glBindTexture(GL_TEXTURE_2D, hud_font_->texture());
     glUniform1i(overlay_.uniform("u_glyphs"), kGlyphUnit);

@@ -20,11 +20,20 @@ struct Palette {
   // Trail colours, vehicle i drawn in trails[i % size]: orange, cyan, lime, violet, gold, rose.
   std::vector<Eigen::Vector3f> trails{{1.0f, 0.55f, 0.10f}, {0.10f, 0.80f, 0.95f}, {0.45f, 0.90f, 0.20f},
                                       {0.60f, 0.35f, 0.95f}, {0.95f, 0.85f, 0.15f}, {0.95f, 0.35f, 0.55f}};
+  // The set point (SceneSnapshot::markers_W): a ring about it, wider than the followed
+  // vehicle, a thin pole down to the ground and a reticle there, so that a vehicle on its
+  // set point sits inside the ring instead of looking like a part of it.
   Eigen::Vector3f marker{0.90f, 0.20f, 0.85f};
+  float marker_ring_scale = 1.6f;     // ring radius over the followed vehicle's footprint radius [-]
+  float marker_line_width_m = 0.02f;  // the ring's width, the crosshair's bars [m]
+  // Under every vehicle a dark disc of its footprint on the ground, which stays visible
+  // at any height (the sun's shadow falls aside and thins with height), and a dark drop
+  // line from it up to the vehicle, which a chase view sees when the ground below is out
+  // of its picture.
+  float ground_marker_alpha = 0.4f;
   Eigen::Vector3f contact_flash{1.0f, 0.12f, 0.08f};
   float contact_flash_alpha = 0.35f;
   float trail_width_m = 0.025f;
-  float marker_radius_m = 0.06f;
   float fog_distance_m = 150.0f;  // range at which fog reaches 63 % [m]
 };
 

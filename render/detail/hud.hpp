@@ -2,6 +2,7 @@
 // HUD text with FreeType: an ASCII glyph atlas rasterised once, laid out as textured
 // quads in pixel coordinates.
 
+#include <Eigen/Core>
 #include <array>
 #include <filesystem>
 #include <string>
@@ -17,6 +18,18 @@ inline const std::filesystem::path kHudFontPath = "/usr/share/fonts/truetype/dej
 // The HUD lines for a snapshot: time, scenario and controller, position, attitude (ZYX
 // Euler angles in degrees), then the caller's extra lines.
 std::vector<std::string> hud_lines(const SceneSnapshot& snapshot);
+
+// What the HUD keeps clear of: the followed vehicle (if on screen) and the others [px].
+struct HudAvoid {
+  std::vector<Eigen::Vector2d> followed_px, others_px;
+};
+
+// The top-left corner of the HUD box (box_px, inside a viewport_px image, margin_px from
+// its edges) [px from the top left]: of the four corners, top left, top right, bottom
+// left, bottom right, the first whose box, grown by 5 % of the image height, covers the
+// followed vehicle never if another does not, and the fewest others.
+Eigen::Vector2f hud_corner_px(const HudAvoid& avoid, const Eigen::Vector2f& box_px, const Eigen::Vector2f& viewport_px,
+                              float margin_px);
 
 class GlyphAtlas {
  public:

@@ -94,13 +94,11 @@ SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k) {
     const Variable& var = spec.vary[j];
     const std::uint64_t stream = splitmix64(d.seed, 1 + j);
     std::string value;
-    double number = kNaN;
     FieldValue set;
     switch (var.distribution) {
       case Distribution::normal:
       case Distribution::uniform:
-        number = draw_number(var, stream);
-        set = numeric_value(var, d.base, number);
+        set = numeric_value(var, d.base, draw_number(var, stream));
         value = value_text(set);
         break;
       case Distribution::choice:
@@ -114,7 +112,6 @@ SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k) {
         break;
     }
     d.values.push_back(std::move(value));
-    d.numbers.push_back(number);
     d.set.push_back(std::move(set));
   }
   return d;

@@ -110,7 +110,6 @@ struct SampleDraw {
   std::size_t base = 0;              // into SweepSpec::bases
   std::uint64_t seed = 0;
   std::vector<std::string> values;   // per variable, the value given to its key, as samples.csv shows it
-  std::vector<double> numbers;       // per variable, the number drawn (before scale or offset), or NaN
   std::vector<FieldValue> set;       // per variable, a drawn number's value (scale and offset applied)
 };
 SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k);
@@ -168,9 +167,9 @@ Interval wilson_interval(std::uint64_t passed, std::uint64_t n, double z = 1.959
 // statistics (NumPy's default); NaN for none.
 double quantile(const std::vector<double>& sorted, double p);
 
-// Each variable's number in each sample that ran, [variable j][sample index]: the number
-// drawn (normal, uniform: before scale or offset), else the value if it is a number; NaN
-// otherwise. Each sample is drawn once.
+// Each variable's number in each sample that ran, [variable j][sample index]: the value
+// its key was given if that is a number (a scale or offset applied: what samples.csv
+// holds under the key's name), NaN otherwise. Each sample is drawn once.
 using VariableNumbers = std::vector<std::vector<double>>;
 VariableNumbers variable_numbers(const SweepSpec& spec, const std::vector<SampleResult>& results);
 

@@ -303,11 +303,7 @@ VariableNumbers variable_numbers(const SweepSpec& spec, const std::vector<Sample
     if (!results[k].ran) continue;
     const SampleDraw d = draw_sample(spec, k);
     for (std::size_t j = 0; j < spec.vary.size(); ++j) {
-      if (!std::isnan(d.numbers[j])) {
-        out[j][k] = d.numbers[j];
-      } else if (const std::optional<double> x = whole_number<double>(d.values[j])) {
-        out[j][k] = *x;
-      }
+      if (const std::optional<double> x = whole_number<double>(d.values[j])) out[j][k] = *x;
     }
   }
   return out;

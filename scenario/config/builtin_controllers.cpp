@@ -125,6 +125,7 @@ class OpenLoopDesign final : public ControllerDesign {
 ControllerType pd_type() {
   ControllerType t;
   t.name = "pd";
+  t.display = "PD";
   t.doc = "the paper's cascaded PD (Eq. 41), its gains placed from the design's poles";
   t.default_params = [] { return ControllerParams(PdParams{shipped<PdDesign>("rules/pd.yaml", load_pd_design)}); };
   t.compile = [](const ControllerParams& params, const ControllerContext& c) {
@@ -141,6 +142,7 @@ ControllerType pd_type() {
 ControllerType fuzzy_type() {
   ControllerType t;
   t.name = "fuzzy";
+  t.display = "T-S fuzzy";
   t.doc = "the paper's Takagi-Sugeno fuzzy controller, twelve feedback signals";
   t.default_params = [] {
     return ControllerParams(FuzzyParams{shipped<FuzzyDesign>("rules/fuzzy.yaml", load_fuzzy_design)});
@@ -159,6 +161,7 @@ ControllerType fuzzy_type() {
 ControllerType cascaded_pid_type() {
   ControllerType t;
   t.name = "cascaded_pid";
+  t.display = "cascaded PID";
   t.doc = "a PID cascade in PX4's structure (position P, velocity PID, attitude P on the quaternion, rate PID) with "
           "integral action";
   t.default_params = [] { return ControllerParams(CascadedPidParams{}); };
@@ -176,6 +179,7 @@ ControllerType cascaded_pid_type() {
 ControllerType se3_type() {
   ControllerType t;
   t.name = "se3";
+  t.display = "SE(3)";
   t.doc = "geometric tracking on SE(3) (Lee, Leok and McClamroch 2010) with a position integral and the reference's "
           "jerk and snap fed forward";
   t.default_params = [] { return ControllerParams(Se3Params{}); };
@@ -193,6 +197,7 @@ ControllerType se3_type() {
 ControllerType open_loop_type() {
   ControllerType t;
   t.name = "open_loop";
+  t.display = "open loop";
   t.doc = "rotor speeds from a table (what `quadsim run --export-inputs` writes)";
   t.default_params = [] { return ControllerParams(OpenLoopParams{}); };
   t.compile = [](const ControllerParams& params, const ControllerContext&) -> std::shared_ptr<const ControllerDesign> {

@@ -405,7 +405,9 @@ Scenario compile(const ScenarioSpec& spec) {
     check_spec(s);
     for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
       const VehicleSpec& v = s.vehicles[i];
-      out.pilots.push_back({v.controller.type, compile_controller(s, i), ReferenceSpec{}});
+      std::shared_ptr<const ControllerDesign> design = compile_controller(s, i);  // first: it checks the type
+      out.pilots.push_back({v.controller.type, display_name(*s.controllers->find(v.controller.type)),
+                            std::move(design), ReferenceSpec{}});
     }
     const SimConfig config = sim_config(s, out.pilots);
     for (std::size_t i = 0; i < s.vehicles.size(); ++i) {

@@ -99,12 +99,18 @@ class ControllerDesign {
 struct ControllerType {
   std::string name;
   std::string doc;  // one line: docs/controllers.md and `quadsim check --help`
+  // How videos, plots and reports name it ("PD" for pd); the name if empty. Read it
+  // through display_name(), the one place the fallback is made.
+  std::string display;
   std::function<ControllerParams()> default_params;
   // Checks the parameters beyond their fields' ranges (against each other, the airframe)
   // and compiles them. Throws ConfigError naming a field relative to the controller's
   // mapping ("config.loops.z.poles_rad_s").
   std::function<std::shared_ptr<const ControllerDesign>(const ControllerParams&, const ControllerContext&)> compile;
 };
+
+// The type's display name: `display`, else its name.
+inline const std::string& display_name(const ControllerType& type) { return type.display.empty() ? type.name : type.display; }
 
 // Controller types by name, over a base registry (the built-ins, then a caller's own).
 class ControllerRegistry {

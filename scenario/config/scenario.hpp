@@ -27,6 +27,7 @@ namespace quadsim {
 // Who flies one vehicle: its controller, compiled, and the set point it follows.
 struct Pilot {
   std::string controller;                          // its type's name ("pd")
+  std::string controller_display;                  // its type's display name ("PD"): videos and plots
   std::shared_ptr<const ControllerDesign> design;  // what every run's controller starts from
   ReferenceSpec reference;                         // default: hold the initial position and yaw
 };

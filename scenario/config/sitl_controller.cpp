@@ -92,12 +92,14 @@ std::unique_ptr<Controller> make_link(const SitlParams& p, const ControllerConte
 }  // namespace
 
 ControllerType sitl_type() {
-  return controller_type<SitlParams>(
+  ControllerType t = controller_type<SitlParams>(
       "sitl",
       [](const SitlParams& p, const ControllerContext& c) -> std::unique_ptr<Controller> {
         return make_link(p, c);
       },
       "flight software in another process, in lockstep (docs/sitl.md): Betaflight's, ArduPilot's or PX4's SITL");
+  t.display = "SITL";
+  return t;
 }
 
 }  // namespace quadsim

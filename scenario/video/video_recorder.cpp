@@ -1,5 +1,6 @@
 #include "quadsim/scenario/video/video_recorder.hpp"
 
+#include "quadsim/render/png_writer.hpp"
 #include "quadsim/render/render_error.hpp"
 #include "quadsim/render/rotor_spin.hpp"
 
@@ -76,7 +77,9 @@ std::int64_t VideoRecorder::observe(const SimModel& model, const SimData& data) 
     const SceneSnapshot s = snapshot(model, data);
     const VehicleSnapshot& followed = s.focused();
     renderer_.draw(s, options_.camera.intrinsics, director_.next(followed.p_W, followed.q_WB, s.t_s));
-    writer_.write(renderer_.read_rgb());  // moved into the encoder's queue, not copied
+    RgbImage frame = renderer_.read_rgb();
+    if (!options_.poster_png.empty()) last_frame_ = frame;
+    writer_.write(std::move(frame));  // moved into the encoder's queue, not copied
   }
   return clock_.first_tick_due(data.tick + 1, model.dt_s);
 }
@@ -85,7 +88,10 @@ void VideoRecorder::observe_contacts(const SimModel&, const SimData& data) {
   for (const ContactEvent& e : data.contacts) flash_ = flash_ || e.phase == ContactPhase::begin;
 }
 
-void VideoRecorder::close() { writer_.close(); }
+void VideoRecorder::close() {
+  writer_.close();
+  if (!options_.poster_png.empty() && frames() > 0) write_png(options_.poster_png, last_frame_);
+}
 
 PlannedOutput planned_video(const std::filesystem::path& mp4_file, const VideoOptions& options) {
   const CameraIntrinsics& in = options.camera.intrinsics;

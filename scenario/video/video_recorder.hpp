@@ -29,6 +29,8 @@ struct VideoOptions {
   int follow = 0;               // the vehicle the camera follows and the HUD reads out
   // Frames fall at t = k / fps for t < end_s: a run of T seconds has exactly fps T frames.
   double end_s = std::numeric_limits<double>::infinity();
+  // If set, close() also writes the last frame rendered to this PNG (a poster frame).
+  std::filesystem::path poster_png;
 };
 
 // The scene the renderer builds from the world's description: every vehicle's mesh and
@@ -58,8 +60,9 @@ class VideoRecorder final : public Observer {
   // A contact that begins flashes the next frame.
   void observe_contacts(const SimModel& model, const SimData& data) override;
 
-  // Finalizes a playable MP4 of what was rendered; also done by the destructor, so an
-  // interrupted or diverged run still leaves its video.
+  // Finalizes a playable MP4 of what was rendered, and the poster frame if asked for;
+  // the MP4 also by the destructor, so an interrupted or diverged run still leaves its
+  // video. Throws RenderError if the poster cannot be written.
   void close();
 
   std::int64_t frames() const { return clock_.frames_taken(); }
@@ -76,6 +79,7 @@ class VideoRecorder final : public Observer {
   std::vector<Eigen::Vector4d> rotor_angle_rad_;
   std::vector<std::deque<Eigen::Vector3d>> trail_W_;
   bool flash_ = false;  // a contact began since the last frame
+  RgbImage last_frame_;  // kept only for options_.poster_png
 };
 
 }  // namespace quadsim

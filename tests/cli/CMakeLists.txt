@@ -107,6 +107,11 @@ add_test(NAME cli.layers COMMAND ${LAYERS_PYTHON} ${CLI_TESTS}/layers.py ${PROJE
 add_test(NAME cli.layers_planted COMMAND ${LAYERS_PYTHON} ${CLI_TESTS}/layers_planted.py ${PROJECT_SOURCE_DIR}
          ${CMAKE_BINARY_DIR} ${CLI_WORK}/layers_planted)
 set_tests_properties(cli.layers cli.layers_planted PROPERTIES TIMEOUT 300)
+# The figures' style, checked against the data, samples.csv and summary.json's contacts,
+# and the gallery (docs/gallery.md) regenerated.
+add_test(NAME cli.plots COMMAND ${LAYERS_PYTHON} ${CLI_TESTS}/plots.py $<TARGET_FILE:quadsim> ${PROJECT_SOURCE_DIR}
+         ${CLI_WORK}/plots)
+set_tests_properties(cli.plots PROPERTIES TIMEOUT 300)
 cli_test(option_errors ${CLI_TESTS}/option_errors.sh $<TARGET_FILE:quadsim> ${CLI_WORK}/option_errors ${CLI_DATA}/cli)
 
 # The paper's study and the flight video (ffprobe from Debian's ffmpeg decodes it).

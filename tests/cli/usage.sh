@@ -17,6 +17,10 @@ help_has() {
 help_has "" run check
 help_has run --out --backend --controller --seed --quiet "Exit codes"
 help_has check --jobs --junit --out --quiet "Exit codes"
+help_has gallery DIR "Exit codes"
+err=$("$quadsim" gallery /proc/quadsim-cannot-write 2>&1)
+[ $? = 2 ] || fail "an unwritable gallery directory should exit 2"
+case $err in *"/proc/quadsim-cannot-write"*) ;; *) fail "the message should name the directory: $err" ;; esac
 "$quadsim" > /dev/null 2>&1; [ $? = 2 ] || fail "no subcommand should exit 2"
 "$quadsim" run "$scenario" --backend ode > /dev/null 2>&1; [ $? = 2 ] || fail "--backend ode should exit 2"
 "$quadsim" check "$scenario" -j 0 > /dev/null 2>&1; [ $? = 2 ] || fail "-j 0 should exit 2"

@@ -117,10 +117,13 @@ TEST(Projection, RotorCentresLandWhereThePinholeModelSays) {
 TEST(Projection, SkyAndGroundHaveTheirColoursAndRanges) {
   const CameraPose pose = horizon_camera();
   const Frame frame = render_known_pose(pose);
+  // The vehicle's drop line runs down the image from it to its ground marker.
+  const double drop_line_u = project_px(kSmallCamera, pose, {0.3, 0.2, 0.0})->x();
   for (int u = 0; u < kSmallCamera.width_px; u += 20) {
     const Eigen::Vector3d sky = rgb_at(frame.rgb, {u, 1});
     EXPECT_GT(sky.z(), sky.x() + 15) << "sky is blue at u=" << u;
     EXPECT_TRUE(std::isinf(frame.depth.at(u, 1)));
+    if (std::abs(u + 0.5 - drop_line_u) < 8.0) continue;
     const int v = kSmallCamera.height_px - 2;
     const Eigen::Vector3d ground = rgb_at(frame.rgb, {u, v});
     EXPECT_GT(ground.y(), ground.x() + 10) << "ground is green at u=" << u;

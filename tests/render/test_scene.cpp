@@ -153,5 +153,74 @@ TEST(Scene, ADivergedStateStillRendersAFrame) {
   EXPECT_EQ(renderer.read_rgb().rgb.size(), 3u * kSmallCamera.width_px * kSmallCamera.height_px);
 }
 
+bool magenta(const std::uint8_t* p) { return p[0] > 170 && p[1] < 110 && p[2] > 150; }
+
+// From 6 m straight above a vehicle holding its set point at 2 m: the ring lies around
+// the vehicle, clear of it (0.47..0.53 m out: 1.6 footprints of the 0.33 m default mesh),
+// and nothing of the marker shows at the vehicle's hub (the ground reticle starts at half
+// the ring's radius, 0.2 m out as seen at 2 m).
+TEST(Scene, TheSetPointIsARingAroundTheVehicleNotAPartOfIt) {
+  Renderer& renderer = test::shared_renderer();
+  SceneSnapshot snapshot;
+  snapshot.hud.enabled = false;
+  snapshot.focused().p_W = {0.0, 0.0, 2.0};
+  snapshot.markers_W = {{0.0, 0.0, 2.0}};
+  const CameraIntrinsics camera{200, 200, 40.0, 0.02, 400.0};
+  const CameraPose pose = look_at({0.0, 0.001, 8.0}, {0.0, 0.0, 2.0});
+  renderer.draw(snapshot, camera, pose);
+  const RgbImage rgb = renderer.read_rgb();
+  // How far from the vehicle's axis pixel (u, v)'s ray crosses the plane z = 2 m [m].
+  const auto off_axis_m = [&](int u, int v) {
+    const Eigen::Vector3d ray_C((u + 0.5 - 0.5 * camera.width_px) / camera.focal_px(),
+                                (v + 0.5 - 0.5 * camera.height_px) / camera.focal_px(), 1.0);
+    const Eigen::Vector3d ray = pose.R_WC * ray_C;
+    return (pose.p_WC + ray * (-6.0 / ray.z())).head<2>().norm();
+  };
+  int inside = 0, ring = 0;
+  for (int v = 0; v < camera.height_px; ++v) {
+    for (int u = 0; u < camera.width_px; ++u) {
+      const double r_m = off_axis_m(u, v);
+      if (!magenta(rgb.pixel(u, v))) continue;
+      inside += r_m < 0.15 ? 1 : 0;
+      ring += r_m > 0.42 && r_m < 0.6 ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(inside, 0) << "nothing of the marker at the hub";
+  EXPECT_GT(ring, 100);
+}
+
+// At 5 m the sun's shadow falls 2 m aside; the ground marker stays under the vehicle.
+TEST(Scene, AGroundMarkerDarkensTheGroundUnderAVehicleAtAnyHeight) {
+  Renderer& renderer = test::shared_renderer();
+  SceneSnapshot snapshot;
+  snapshot.hud.enabled = false;
+  const CameraPose pose = look_at({6.0, 0.5, 2.0}, {0.0, 0.0, 0.0});
+  const auto ground_under = [&](const Eigen::Vector3d& vehicle_W) {
+    snapshot.focused().p_W = vehicle_W;
+    renderer.draw(snapshot, kSmallCamera, pose);
+    const Eigen::Vector2d px = *project_px(kSmallCamera, pose, {0.0, 0.0, 0.0});
+    const std::uint8_t* p = renderer.read_rgb().pixel(static_cast<int>(px.x()), static_cast<int>(px.y()));
+    return p[0] + p[1] + p[2];
+  };
+  const int away = ground_under({40.0, 40.0, 5.0}), over = ground_under({0.0, 0.0, 5.0});
+  EXPECT_LT(over, 0.7 * away) << "over " << over << ", away " << away;
+}
+
+TEST(Hud, GoesToTheFirstCornerClearOfTheFollowedVehicleAndTheFewestOthers) {
+  const Eigen::Vector2f box(200, 60), viewport(1280, 720);
+  const float margin = 8;
+  const Eigen::Vector2f top_left(8, 8), top_right(1072, 8), bottom_left(8, 652), bottom_right(1072, 652);
+  EXPECT_EQ(hud_corner_px({}, box, viewport, margin), top_left);
+  EXPECT_EQ(hud_corner_px({{{100, 40}}, {}}, box, viewport, margin), top_right) << "the followed vehicle in the box";
+  EXPECT_EQ(hud_corner_px({{{215, 40}}, {}}, box, viewport, margin), top_right)
+      << "within the clearance (5 % of 720 px) of the box";
+  EXPECT_EQ(hud_corner_px({{{640, 360}}, {{100, 40}, {1100, 30}}}, box, viewport, margin), bottom_left);
+  EXPECT_EQ(hud_corner_px({{{100, 40}}, {{1100, 30}, {100, 700}, {1100, 700}, {1200, 690}}}, box, viewport, margin),
+            top_right)
+      << "the fewest others, the followed one never if avoidable";
+  EXPECT_EQ(hud_corner_px({{{100, 40}}, {{1100, 30}, {1150, 40}, {100, 700}, {1100, 700}}}, box, viewport, margin),
+            bottom_left);
+}
+
 }  // namespace
 }  // namespace quadsim

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "quadsim/scenario/config/controller_registry.hpp"
 #include "quadsim/scenario/config/scenario.hpp"
 
 namespace quadsim {
@@ -106,6 +107,21 @@ TEST(Loader, AWrittenSpecKeepsAControllerTypeWithItsDefaults) {
     EXPECT_NE(yaml.find(std::string("controller:\n  type: ") + type + "\n"), std::string::npos) << yaml;
     EXPECT_EQ(parse_scenario(yaml, "again.yaml").pilots.front().controller, type);
   }
+}
+
+// Videos, plots and reports name a controller by its type's one display name.
+TEST(Loader, EachControllerTypeHasOneDisplayName) {
+  const std::pair<const char*, const char*> names[] = {{"pd", "PD"}, {"fuzzy", "T-S fuzzy"}, {"cascaded_pid", "cascaded PID"},
+                                                       {"se3", "SE(3)"}, {"open_loop", "open loop"}, {"sitl", "SITL"}};
+  for (const auto& [type, display] : names) {
+    const ControllerType* t = default_controllers()->find(type);
+    ASSERT_NE(t, nullptr) << type;
+    EXPECT_EQ(display_name(*t), display);
+  }
+  EXPECT_EQ(parse_scenario("controller: {type: se3}\n", "typed.yaml").pilots.front().controller_display, "SE(3)");
+  ControllerType own;
+  own.name = "mine";
+  EXPECT_EQ(display_name(own), "mine") << "a type without a display name shows its name";
 }
 
 }  // namespace
