@@ -667,7 +667,7 @@ void write_fuzzy_surface(const fs::path& dir) {
   f.title = "T-S fuzzy altitude controller: Table 1 output (paper Fig. 6)";
   f.x_label = "e_z [m]";
   f.y_label = "dz/dt [m/s]";
-  f.z_label = "rule output";
+  f.z_label = "rule output [table scale]";
   const auto grid = [](const GridAxis& a, int i) { return a.min + (a.max - a.min) * i / (a.samples - 1); };
   for (int i = 0; i < error.samples; ++i) f.x.push_back(grid(error, i));
   for (int j = 0; j < rate.samples; ++j) f.y.push_back(grid(rate, j));

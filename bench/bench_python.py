@@ -4,7 +4,9 @@
      no PD): environment steps per second from Python against the same loop in C++
      (bench_env), and the Python overhead (target <= 15 %);
   2. VecEnv(64): environment steps per second with 1 and 2 worker threads, and the
-     scaling (targets: >= 100,000 steps/s, >= 1.8x);
+     scaling (targets: >= 100,000 steps/s, >= 1.8x); and on 2 threads, the arrays
+     returned as new copies (the default, Stable-Baselines3's contract) against views of
+     the buffers (copy=False) (target: >= 150,000 steps/s with the copies);
   3. a controller written in Python (quadsim.run): hover.yaml's 10 s at 500 Hz control
      flown by the built-in PD, by a Python controller that returns a constant command
      (what a call costs: the GIL, the measurement's copy, the command's conversion) and by
@@ -131,6 +133,12 @@ def main():
           f"{scaling:.2f}x the median round (target >= 1.8x)")
     print(f"   the machine: two bench_env processes at once, one per core, {together / alone:.2f}x one alone "
           f"({together:.0f} against {alone:.0f} steps/s): the most two threads can scale here now")
+    views = quadsim.VecEnv(64, threads=2, copy=False)
+    views.reset(0)
+    copied, viewed, cost = interleaved(args.rounds, lambda: vec_env_steps_per_s(two, args.seconds),
+                                       lambda: vec_env_steps_per_s(views, args.seconds))
+    print(f"   2 threads, new arrays each step (copy=True) {copied:10.0f} steps/s (target >= 150,000)   "
+          f"views (copy=False) {viewed:10.0f} steps/s   {viewed / copied:.3f}x of the bests, {cost:.3f}x the median round")
     hover = os.path.join(quadsim.ASSET_ROOT, "scenarios", "hover.yaml")
     builtin = quadsim.read_spec(hover).compile()
     calls = int(round(builtin.duration_s * 500))  # hover.yaml's control rate: 500 Hz

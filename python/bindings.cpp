@@ -85,6 +85,59 @@ InitialCondition initial_from(const py::dict& state, InitialCondition ic) {
   return ic;
 }
 
+// One renderer per world description (vehicles and obstacles), shared by the views of
+// every session that flies it: a VecEnv of n envs of one scenario builds one.
+// A contact event as a quadsim.Contact record.
+py::object contact_record(const ContactEvent& c) {
+  const py::object record = py::module_::import("quadsim._records").attr("Contact");
+  return record(c.t_s, std::string(name_of(c.phase)), c.vehicle, c.other, c.part, c.other_part, vector(c.p_W_m),
+                vector(c.n_W), c.normal_impulse_N_s, c.relative_speed_m_s);
+}
+
+class SceneRenderers {
+ public:
+  Renderer& of(const SimModel& model) {
+    std::unique_ptr<Renderer>& r = by_model_[&model];
+    if (!r) r = std::make_unique<Renderer>(scene_from_model(model));
+    return *r;
+  }
+
+ private:
+  std::map<const SimModel*, std::unique_ptr<Renderer>> by_model_;
+};
+
+// A session's world through a camera preset (docs/render.md): (H, W, 3) uint8, and with
+// depth the range along each pixel's ray (H, W) float32 [m]. The preset's director
+// persists from call to call (the chase camera's lag), until another preset is asked for.
+class CameraView {
+ public:
+  py::object render(Renderer& renderer, const Session& session, const std::string& camera, bool depth, int vehicle,
+                    std::optional<bool> hud, const std::string& controller) {
+    if (camera != camera_file_ || !director_) {
+      director_ = std::make_unique<CameraDirector>(load_camera_preset(camera));
+      camera_file_ = camera;
+    }
+    SceneSnapshot snapshot = camera_snapshot(session.model(), session.data(), vehicle, director_->spec());
+    if (hud) snapshot.hud.enabled = *hud;
+    snapshot.hud.scenario = session.scenario().name;
+    snapshot.hud.controller = controller;
+    const VehicleSnapshot& seen = snapshot.focused();
+    renderer.draw(snapshot, director_->spec().intrinsics, director_->next(seen.p_W, seen.q_WB, snapshot.t_s));
+    const RgbImage rgb = renderer.read_rgb();
+    py::array_t<std::uint8_t> image({rgb.height_px, rgb.width_px, 3});
+    std::copy(rgb.rgb.begin(), rgb.rgb.end(), image.mutable_data());
+    if (!depth) return image;
+    const DepthImage d = renderer.read_depth();
+    py::array_t<float> range({d.height_px, d.width_px});
+    std::copy(d.range_m.begin(), d.range_m.end(), range.mutable_data());
+    return py::make_tuple(image, range);
+  }
+
+ private:
+  std::unique_ptr<CameraDirector> director_;
+  std::string camera_file_;
+};
+
 class Sim {
  public:
   Sim(const Scenario& scenario, bool record) : session_(scenario, record) {}
@@ -181,11 +234,7 @@ class Sim {
 
   py::list contacts() const {
     py::list out;
-    const py::object record = py::module_::import("quadsim._records").attr("Contact");
-    for (const ContactEvent& c : session_.data().contacts) {
-      out.append(record(c.t_s, std::string(name_of(c.phase)), c.vehicle, c.other, c.part, c.other_part,
-                        vector(c.p_W_m), vector(c.n_W), c.normal_impulse_N_s, c.relative_speed_m_s));
-    }
+    for (const ContactEvent& c : session_.data().contacts) out.append(contact_record(c));
     return out;
   }
 
@@ -205,26 +254,10 @@ class Sim {
     return out;
   }
 
-  // The world through a camera preset (docs/render.md): (H, W, 3) uint8, and with depth
-  // the range along each pixel's ray (H, W) float32 [m].
-  py::object render(const std::string& camera, bool depth, int vehicle) {
+  py::object render(const std::string& camera, bool depth, int vehicle, std::optional<bool> hud) {
     check_vehicle(vehicle);
-    if (!renderer_) renderer_ = std::make_unique<Renderer>(scene_from_model(session_.model()));
-    if (camera != camera_file_ || !director_) {
-      director_ = std::make_unique<CameraDirector>(load_camera_preset(camera));
-      camera_file_ = camera;
-    }
-    const SceneSnapshot snapshot = world_snapshot(session_.model(), session_.data(), vehicle);
-    const VehicleSnapshot& seen = snapshot.focused();
-    renderer_->draw(snapshot, director_->spec().intrinsics, director_->next(seen.p_W, seen.q_WB, snapshot.t_s));
-    const RgbImage rgb = renderer_->read_rgb();
-    py::array_t<std::uint8_t> image({rgb.height_px, rgb.width_px, 3});
-    std::copy(rgb.rgb.begin(), rgb.rgb.end(), image.mutable_data());
-    if (!depth) return image;
-    const DepthImage d = renderer_->read_depth();
-    py::array_t<float> range({d.height_px, d.width_px});
-    std::copy(d.range_m.begin(), d.range_m.end(), range.mutable_data());
-    return py::make_tuple(image, range);
+    return view_.render(renderers_.of(session_.model()), session_, camera, depth, vehicle, hud,
+                        session_.scenario().pilots[static_cast<std::size_t>(vehicle)].controller_display);
   }
 
   double t_s() const { return session_.data().t_s; }
@@ -241,9 +274,37 @@ class Sim {
   }
 
   Session session_;
-  std::unique_ptr<Renderer> renderer_;  // made on the first render()
-  std::unique_ptr<CameraDirector> director_;
-  std::string camera_file_;
+  SceneRenderers renderers_;  // made on the first render()
+  CameraView view_;
+};
+
+// An environment's HUD names its action mode: "policy (rotor_speeds)", or the pilot's.
+std::string env_controller(const Env& e) {
+  if (e.options().action == ActionMode::pilot) return e.session().scenario().pilots.front().controller_display;
+  return "policy (" + std::string(name_of(e.options().action)) + ")";
+}
+
+// ScenarioEnv's core with a camera.
+struct RenderedEnv : Env {
+  using Env::Env;
+  py::object render(const std::string& camera, bool depth, std::optional<bool> hud) {
+    return view.render(renderers.of(session().model()), session(), camera, depth, 0, hud, env_controller(*this));
+  }
+  SceneRenderers renderers;
+  CameraView view;
+};
+
+// VecEnv's core with a camera per env.
+struct RenderedVecEnv : VecEnv {
+  RenderedVecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads)
+      : VecEnv(scenarios, options, threads), views(scenarios.size()) {}
+  py::object render(std::size_t i, const std::string& camera, bool depth, std::optional<bool> hud) {
+    if (i >= size()) throw py::index_error("env " + std::to_string(i) + " is not in [0, " + std::to_string(size()) + ")");
+    const Env& e = env(i);
+    return views[i].render(renderers.of(e.session().model()), e.session(), camera, depth, 0, hud, env_controller(e));
+  }
+  SceneRenderers renderers;
+  std::vector<CameraView> views;
 };
 
 Action env_action(const py::handle& value) {
@@ -258,9 +319,11 @@ Array observation_array(const Observation& o) {
 }
 
 EnvOptions env_options(const std::string& action_mode, int ticks_per_step, double start_dispersion_m, double arena_m,
-                       double crash_speed_m_s) {
+                       double crash_speed_m_s, bool normalized_actions, bool normalized_observations) {
   EnvOptions o;
   o.action = action_mode_named(action_mode);
+  o.normalized_actions = normalized_actions;
+  o.normalized_observations = normalized_observations;
   o.ticks_per_step = ticks_per_step;
   o.start_dispersion_m = start_dispersion_m;
   o.arena_m = arena_m;
@@ -350,29 +413,44 @@ PYBIND11_MODULE(_quadsim, m) {
       .def("telemetry", &Sim::telemetry, py::arg("vehicle") = 0,
            "The rows logged since the reset, as {column: array}, telemetry.csv's columns (docs/scenarios.md).")
       .def("render", &Sim::render, py::arg("camera") = "cameras/chase_720p.yaml", py::arg("depth") = false,
-           py::arg("vehicle") = 0,
+           py::arg("vehicle") = 0, py::arg("hud") = py::none(),
            "The world now through a camera preset (a YAML file, docs/render.md; relative: under the assets), "
            "following `vehicle`: an (H, W, 3) uint8 RGB array, and with depth=True also the (H, W) float32 range "
-           "along each pixel's ray [m]. OSMesa, off-screen; the first call builds the renderer.")
+           "along each pixel's ray [m]. hud: draw the HUD (default: as the preset says; sensor presets do not). "
+           "OSMesa, off-screen; the first call builds the renderer.")
       .def_property_readonly("scenario", [](const Sim& s) { return s.session().scenario(); }, "The scenario flown.");
 
   py::class_<EnvOptions>(m, "EnvOptions", "The options of quadsim.envs' environments (docs/python.md).")
       .def(py::init(&env_options), py::arg("action") = "rotor_speeds", py::arg("ticks_per_step") = 10,
            py::arg("start_dispersion_m") = 0.0, py::arg("arena_m") = 5.0, py::arg("crash_speed_m_s") = 0.0,
+           py::arg("normalized_actions") = false, py::arg("normalized_observations") = false,
            "action: 'rotor_speeds', 'thrust_rates', 'control' or 'pilot'; ticks_per_step: physics ticks per step; "
            "start_dispersion_m: the start's std per axis [m]; arena_m: the episode ends this far from the set point "
-           "[m]; crash_speed_m_s: a contact this fast or faster is a crash [m/s] (0: any). Raises ValueError.");
+           "[m]; crash_speed_m_s: a contact this fast or faster is a crash [m/s] (0: any); normalized_actions: "
+           "actions in [-1, 1] mapped onto the mode's bounds; normalized_observations: observations scaled to about "
+           "[-1, 1]. Raises ValueError.")
+      .def_property_readonly("action", [](const EnvOptions& o) { return std::string(name_of(o.action)); })
+      .def_readonly("ticks_per_step", &EnvOptions::ticks_per_step)
+      .def_readonly("start_dispersion_m", &EnvOptions::start_dispersion_m)
+      .def_readonly("arena_m", &EnvOptions::arena_m)
+      .def_readonly("crash_speed_m_s", &EnvOptions::crash_speed_m_s)
+      .def_readonly("normalized_actions", &EnvOptions::normalized_actions)
+      .def_readonly("normalized_observations", &EnvOptions::normalized_observations);
 
-  py::class_<Env>(m, "Env", "The C++ core of quadsim.envs.ScenarioEnv (use that).")
+  m.attr("EPISODE_ENDS") = py::cast(std::vector<std::string>(EnumNames<EpisodeEnd>::names.begin(),
+                                                                EnumNames<EpisodeEnd>::names.end()));
+  m.attr("OBSERVATION_VELOCITY_M_S") = kObservationVelocity_m_s;
+
+  py::class_<RenderedEnv>(m, "Env", "The C++ core of quadsim.envs.ScenarioEnv (use that).")
       .def(py::init<Scenario, EnvOptions>(), py::arg("scenario"), py::arg("options"))
-      .def("action_bounds", [](const Env& e) {
+      .def("action_bounds", [](const RenderedEnv& e) {
         const ActionBounds b = action_bounds(e.session().model(), e.options());
         return py::make_tuple(vector(Eigen::Vector4d(b.low[0], b.low[1], b.low[2], b.low[3])),
                               vector(Eigen::Vector4d(b.high[0], b.high[1], b.high[2], b.high[3])));
       })
-      .def("reset", [](Env& e, std::optional<std::uint64_t> seed) { return observation_array(e.reset(seed)); },
+      .def("reset", [](RenderedEnv& e, std::optional<std::uint64_t> seed) { return observation_array(e.reset(seed)); },
            py::arg("seed") = py::none())
-      .def("step", [](Env& e, const py::handle& a) {
+      .def("step", [](RenderedEnv& e, const py::handle& a) {
         const Action action = env_action(a);
         Observation o;
         StepResult r;
@@ -380,28 +458,40 @@ PYBIND11_MODULE(_quadsim, m) {
           const py::gil_scoped_release unlocked;
           r = e.step(action, o);
         }
-        return py::make_tuple(observation_array(o), r.reward, r.terminated, r.truncated, py::dict());
+        py::dict info;
+        if (r.end != EpisodeEnd::none) info["episode_end"] = std::string(name_of(r.end));
+        if (r.contact) info["contact"] = contact_record(*r.contact);
+        return py::make_tuple(observation_array(o), r.reward, r.terminated, r.truncated, info);
       })
+      .def("render", &RenderedEnv::render, py::arg("camera"), py::arg("depth") = false, py::arg("hud") = py::none())
       .def_property_readonly("episode_seed", &Env::episode_seed)
-      .def_property_readonly("t_s", [](const Env& e) { return e.session().data().t_s; });
+      .def_property_readonly("t_s", [](const RenderedEnv& e) { return e.session().data().t_s; });
 
-  py::class_<VecEnv>(m, "VecEnvCore", "The C++ core of quadsim.VecEnv (use that).")
+  py::class_<RenderedVecEnv>(m, "VecEnvCore", "The C++ core of quadsim.VecEnv (use that).")
       .def(py::init([](const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads) {
              const py::gil_scoped_release unlocked;  // the envs' worlds are built on the workers
-             return std::make_unique<VecEnv>(scenarios, options, threads);
+             return std::make_unique<RenderedVecEnv>(scenarios, options, threads);
            }),
            py::arg("scenarios"), py::arg("options"), py::arg("threads"))
-      .def("reset", [](VecEnv& v, std::uint64_t seed) {
+      .def("reset", [](RenderedVecEnv& v, std::uint64_t seed) {
         const py::gil_scoped_release unlocked;
         v.reset(seed);
       })
-      .def("step", [](VecEnv& v) {
+      .def("step", [](RenderedVecEnv& v) {
         const py::gil_scoped_release unlocked;  // std::invalid_argument reaches Python as ValueError
         v.step();
       })
+      .def("end_contact", [](const RenderedVecEnv& v, std::size_t i) -> py::object {
+        if (const std::optional<ContactEvent>& c = v.end_contact(i)) return contact_record(*c);
+        return py::none();
+      })
+      .def("episode_seed", [](const RenderedVecEnv& v, std::size_t i) { return v.env(i).episode_seed(); })
+      .def("t_s", [](const RenderedVecEnv& v, std::size_t i) { return v.env(i).session().data().t_s; })
+      .def("render", &RenderedVecEnv::render, py::arg("i"), py::arg("camera"), py::arg("depth") = false,
+           py::arg("hud") = py::none())
       .def_property_readonly("size", &VecEnv::size)
       .def("buffers", [](py::object self) {
-        VecEnv& v = self.cast<VecEnv&>();
+        VecEnv& v = self.cast<RenderedVecEnv&>();
         const auto n = static_cast<py::ssize_t>(v.size());
         const auto obs = static_cast<py::ssize_t>(kObservationSize);
         py::dict out;
@@ -411,6 +501,7 @@ PYBIND11_MODULE(_quadsim, m) {
         out["rewards"] = view(v.rewards(), {n}, self);
         out["terminated"] = view(v.terminated(), {n}, self);
         out["truncated"] = view(v.truncated(), {n}, self);
+        out["ends"] = view(v.ends(), {n}, self);
         return out;
       });
 }

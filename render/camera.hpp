@@ -76,6 +76,7 @@ using CameraRig = std::variant<ChaseRig, LookAtRig, OrbitRig, TopDownRig, Onboar
 struct CameraSpec {
   CameraIntrinsics intrinsics;
   CameraRig rig = ChaseRig{};
+  bool hud = true;  // draw the HUD; false for a sensor's image (a policy's or a controller's input)
 };
 
 // Where the chase rig wants its eye for a vehicle at p_W with attitude q_WB.

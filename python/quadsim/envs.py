@@ -1,22 +1,24 @@
-"""Gymnasium-style environments over quadsim scenarios (docs/python.md).
+"""Gymnasium environments over quadsim scenarios (docs/python.md).
 
 Vehicle 0 of a scenario flies the caller's actions, each held for a control period
 (`ticks_per_step` physics ticks: 10 at 1 kHz is 100 Hz), against the set point of the
 scenario's reference. With `gymnasium` installed the environments are `gymnasium.Env`s
-with its `Box` spaces; without it (Debian 12 has no package) they keep the same API with
-a minimal `Box`.
+with its `Box` spaces; without it (Debian 12 has no package) they keep the same contract
+with a minimal `Box` and the same `np_random`.
 
 Observation (17,): position error to the set point (3) [m], velocity (3) [m/s], q_WB
-(w, x, y, z) (4), body rates (3) [rad/s], rotor speeds over the hover speed (4).
+(w, x, y, z) (4), body rates (3) [rad/s], rotor speeds over the hover speed (4); with
+normalize_observations, scaled to about [-1, 1] (docs/python.md).
 Reward per step: -dt (|e_p| + 0.1 |v| + 0.05 |w_B| + 0.3 |e_psi|), dt the control period,
-and -10 more on the step that ends the episode by a crash.
-Terminated: a contact at `crash_speed_m_s` or faster (0: any contact), the set point
-more than `arena_m` away, or a divergence.
-Truncated: the scenario's duration reached.
+and -10 more on the step that ends the episode by termination.
+Terminated: the state diverged, a contact at `crash_speed_m_s` or faster (0: any contact),
+or the set point more than `arena_m` away. Truncated: the scenario's duration reached.
+The step that ends an episode says why in info["episode_end"] ('diverged', 'crash',
+'out_of_bounds', 'time_limit'), and a crash's contact in info["contact"].
 """
 
 import os
-from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Optional, Tuple, Union
 
 import numpy as np
 
@@ -29,11 +31,30 @@ try:  # pragma: no cover - depends on what is installed
 
     _EnvBase = _gym.Env
 except ImportError:
-    _EnvBase = object
+    _gym = None
+
+    class _EnvBase:
+        """What gymnasium.Env gives its subclasses: np_random, seeded by reset(seed)."""
+
+        _np_random: Optional[np.random.Generator] = None
+
+        @property
+        def np_random(self) -> np.random.Generator:
+            if self._np_random is None:
+                self._np_random = np.random.default_rng()
+            return self._np_random
+
+        def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+            if seed is not None:
+                self._np_random = np.random.default_rng(seed)  # gymnasium.utils.seeding.np_random's generator
+
+        @property
+        def unwrapped(self):
+            return self
 
     class Box:
         """A minimal stand-in for gymnasium.spaces.Box: low, high, shape, dtype,
-        sample(), contains()."""
+        seed(), sample(), contains()."""
 
         def __init__(self, low, high, shape: Optional[Tuple[int, ...]] = None, dtype=np.float64,
                      seed: Optional[int] = None):
@@ -42,26 +63,34 @@ except ImportError:
             self.low = np.broadcast_to(np.asarray(low, self.dtype), shape).copy()
             self.high = np.broadcast_to(np.asarray(high, self.dtype), shape).copy()
             self.shape = shape
-            self._rng = np.random.default_rng(seed)
+            self.np_random = np.random.default_rng(seed)
 
-        def seed(self, seed: Optional[int] = None) -> None:
-            self._rng = np.random.default_rng(seed)
+        def seed(self, seed: Optional[int] = None) -> list:
+            self.np_random = np.random.default_rng(seed)
+            return [seed]
 
         def sample(self) -> np.ndarray:
             low = np.where(np.isfinite(self.low), self.low, -1.0)
             high = np.where(np.isfinite(self.high), self.high, 1.0)
-            return self._rng.uniform(low, high).astype(self.dtype)
+            return self.np_random.uniform(low, high).astype(self.dtype)
 
         def contains(self, x) -> bool:
             x = np.asarray(x)
-            return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
+            return (x.shape == self.shape and np.can_cast(x.dtype, self.dtype)
+                    and bool(np.all(x >= self.low) and np.all(x <= self.high)))
+
+        def __contains__(self, x) -> bool:
+            return self.contains(x)
 
         def __repr__(self) -> str:
             return f"Box({self.low}, {self.high}, {self.shape}, {self.dtype})"
 
 
 ACTIONS = ("rotor_speeds", "thrust_rates", "control", "pilot")
+RENDER_MODES = ("rgb_array", "depth_array")
+EPISODE_ENDS = tuple(_quadsim.EPISODE_ENDS[1:])  # 'none' is not an end
 OBSERVATION_SIZE = 17
+MAX_SEED = 2 ** 64 - 1
 
 
 ScenarioLike = Union[str, _quadsim.Scenario]  # a Scenario, or a path (relative: under the assets)
@@ -74,47 +103,127 @@ def _scenario(scenario: ScenarioLike) -> _quadsim.Scenario:
     return _quadsim.load_scenario(path)
 
 
-def _spaces(env):
-    low, high = env.action_bounds()
-    action_space = Box(low, high, dtype=np.float64)
-    observation_space = Box(-np.inf, np.inf, shape=(OBSERVATION_SIZE,), dtype=np.float64)
-    return action_space, observation_space
+def _asset(path: str) -> str:
+    return path if os.path.exists(path) else os.path.join(ASSET_ROOT, path)
+
+
+def check_seed(seed, name: str = "seed") -> Optional[int]:
+    """seed as an int in [0, 2**64), or None; else ValueError naming it."""
+    if seed is None:
+        return None
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= MAX_SEED:
+        raise ValueError(f"{name} must be None or an integer in [0, 2**64), got {seed!r}")
+    return int(seed)
+
+
+def check_render_mode(render_mode: Optional[str]) -> Optional[str]:
+    if render_mode is not None and render_mode not in RENDER_MODES:
+        raise ValueError(f"render_mode must be None, 'rgb_array' or 'depth_array', got {render_mode!r}")
+    return render_mode
+
+
+def env_options(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s, normalize_actions,
+                normalize_observations) -> "_quadsim.EnvOptions":
+    return _quadsim.EnvOptions(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s,
+                               normalize_actions, normalize_observations)
+
+
+def spaces(core, options) -> Tuple[Box, Box]:
+    """(action_space, observation_space) of an environment's core."""
+    if options.normalized_actions:
+        action_space = Box(-1.0, 1.0, shape=(4,), dtype=np.float64)
+    else:
+        low, high = core.action_bounds()
+        action_space = Box(low, high, dtype=np.float64)
+    return action_space, Box(-np.inf, np.inf, shape=(OBSERVATION_SIZE,), dtype=np.float64)
 
 
 class ScenarioEnv(_EnvBase):
-    """Any scenario as an environment.
+    """Any scenario as a Gymnasium environment.
 
     action: 'rotor_speeds' (4,) [rad/s] in [0, w_max]; 'thrust_rates' (4,) collective
     thrust [N] and body rates p, q, r [rad/s] (a first-order body-rate loop, 0.05 s);
     'control' (4,) U = [T N, tau_phi, tau_theta, tau_psi N m]; or 'pilot', the scenario's
-    own controller flying (the action space is [0, 0]^4). Actions are clipped to
-    action_space; a wrong shape or a non-finite value raises ValueError.
+    own controller flying (the action space is [0, 0]^4). normalize_actions: the action
+    space is [-1, 1]^4, mapped affinely onto the mode's bounds. Actions are clipped to
+    the bounds; a wrong shape or a non-finite value raises ValueError.
     crash_speed_m_s: a contact this fast or faster [m/s] ends the episode as a crash (0:
-    any contact; above 0 a vehicle may rest on the ground, as S1 starts)."""
+    any contact; above 0 a vehicle may rest on the ground, as S1 starts).
+    render_mode: None, 'rgb_array' ((H, W, 3) uint8) or 'depth_array' ((H, W) float32
+    range [m]) through `camera` (a preset, docs/render.md); hud: draw the HUD (default:
+    as the preset says; the sensor presets do not)."""
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": list(RENDER_MODES), "render_fps": None}
 
     def __init__(self, scenario: ScenarioLike, action: str = "rotor_speeds", ticks_per_step: int = 10,
-                 start_dispersion_m: float = 0.0, arena_m: float = 5.0, crash_speed_m_s: float = 0.0):
+                 start_dispersion_m: float = 0.0, arena_m: float = 5.0, crash_speed_m_s: float = 0.0,
+                 normalize_actions: bool = False, normalize_observations: bool = False,
+                 render_mode: Optional[str] = None, camera: str = "cameras/chase_720p.yaml",
+                 hud: Optional[bool] = None):
+        self.render_mode = check_render_mode(render_mode)
         self.scenario = _scenario(scenario)
-        self.options = _quadsim.EnvOptions(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s)
+        self.options = env_options(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s,
+                                   normalize_actions, normalize_observations)
         self._env = _quadsim.Env(self.scenario, self.options)
-        self.action_space, self.observation_space = _spaces(self._env)
+        self.action_space, self.observation_space = spaces(self._env, self.options)
+        self.control_period_s = ticks_per_step * self.scenario.dt_s
+        self.metadata = dict(type(self).metadata, render_fps=1.0 / self.control_period_s)
+        self.camera, self.hud = _asset(camera), hud
+        self._needs_reset = True
+        self._seeded = False
 
-    def reset(self, seed: Optional[int] = None, options: Optional[dict] = None) -> Tuple[np.ndarray, Dict[str, Any]]:
-        """A new episode: (observation, info). seed: the episode's (start dispersion,
-        sensor noise, turbulence); without, the next of the last seed's stream."""
+    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None) -> Tuple[np.ndarray, Dict[str, Any]]:
+        """A new episode: (observation, info). seed: the episode's (start dispersion, sensor
+        noise, turbulence) and the action space's; without, the next of the last seed's
+        stream, or on the first reset one drawn from the OS's entropy. info['episode_seed']
+        replays the episode. options: none are read; any given raise ValueError."""
+        seed = check_seed(seed)
         if options:
-            raise ValueError("reset() takes no options")
+            raise ValueError(f"reset() reads no options, got {sorted(options)}")
+        self._core()
+        super().reset(seed=seed)
+        if seed is None and not self._seeded:
+            seed = int(self.np_random.integers(0, 2 ** 63))
+        if seed is not None:
+            self.action_space.seed(seed)
+            self._seeded = True
         observation = self._env.reset(seed)
+        self._needs_reset = False
         return observation, {"episode_seed": self._env.episode_seed}
 
     def step(self, action) -> Tuple[np.ndarray, float, bool, bool, Dict[str, Any]]:
-        """(observation, reward, terminated, truncated, info); info is empty."""
-        return self._env.step(action)
+        """(observation, reward, terminated, truncated, info). After the step that ends an
+        episode, step raises RuntimeError until reset()."""
+        core = self._core()
+        if self._needs_reset:
+            raise RuntimeError("step() before reset(), or after the episode ended (terminated or truncated): "
+                               "call reset() first")
+        observation, reward, terminated, truncated, info = core.step(action)
+        self._needs_reset = terminated or truncated
+        return observation, reward, terminated, truncated, info
+
+    def render(self):
+        """The world now through the camera: per render_mode, an (H, W, 3) uint8 image or an
+        (H, W) float32 range image [m]; None without a render_mode."""
+        core = self._core()
+        if self.render_mode is None:
+            return None
+        if self.render_mode == "rgb_array":
+            return core.render(self.camera, False, self.hud)
+        return core.render(self.camera, True, self.hud)[1]
 
     def close(self) -> None:
-        pass
+        """Frees the world; again does nothing. Afterwards reset, step and render raise."""
+        self._env = None
+
+    @property
+    def episode_seed(self) -> int:
+        return self._core().episode_seed
+
+    def _core(self) -> "_quadsim.Env":
+        if self._env is None:
+            raise RuntimeError("the environment is closed")
+        return self._env
 
 
 class HoverEnv(ScenarioEnv):
@@ -122,8 +231,8 @@ class HoverEnv(ScenarioEnv):
     0.3 m per axis."""
 
     def __init__(self, action: str = "rotor_speeds", ticks_per_step: int = 10, start_dispersion_m: float = 0.3,
-                 arena_m: float = 3.0):
-        super().__init__("scenarios/envs/hover.yaml", action, ticks_per_step, start_dispersion_m, arena_m)
+                 arena_m: float = 3.0, **kwargs):
+        super().__init__("scenarios/envs/hover.yaml", action, ticks_per_step, start_dispersion_m, arena_m, **kwargs)
 
 
 class WaypointEnv(ScenarioEnv):
@@ -131,67 +240,5 @@ class WaypointEnv(ScenarioEnv):
     (assets/scenarios/envs/waypoints.yaml)."""
 
     def __init__(self, action: str = "rotor_speeds", ticks_per_step: int = 10, start_dispersion_m: float = 0.1,
-                 arena_m: float = 3.0):
-        super().__init__("scenarios/envs/waypoints.yaml", action, ticks_per_step, start_dispersion_m, arena_m)
-
-
-class VecEnv:
-    """n environments of one scenario, or one per scenario of a list (n its length, or
-    None), stepped in C++ worker threads, the GIL released, in
-    the Stable-Baselines3 VecEnv convention: step(actions) -> (observations, rewards,
-    dones, infos); a finished env is reset at once, its last observation in
-    infos[i]['terminal_observation'] and infos[i]['TimeLimit.truncated'] saying whether
-    the time limit ended it.
-
-    The arrays returned are views of buffers the C++ side owns and rewrites in place
-    (`actions`, `observations`, `rewards`, `terminated`, `truncated`): no allocation per
-    step; copy what you keep. Env i of a VecEnv reset with seed s is a ScenarioEnv reset
-    with seed s + i, and its later episodes those of reset() without a seed, whatever
-    the thread count."""
-
-    def __init__(self, n: Optional[int], scenario: Union[ScenarioLike, Sequence[ScenarioLike]] = "scenarios/envs/hover.yaml",
-                 threads: Optional[int] = None, action: str = "rotor_speeds", ticks_per_step: int = 10,
-                 start_dispersion_m: float = 0.3, arena_m: float = 3.0, crash_speed_m_s: float = 0.0):
-        if isinstance(scenario, (list, tuple)):
-            if n is not None and n != len(scenario):
-                raise ValueError(f"n is {n} but {len(scenario)} scenarios were given")
-            self.scenarios = [_scenario(s) for s in scenario]
-        else:
-            self.scenarios = [_scenario(scenario)] * n
-        n = len(self.scenarios)
-        self.scenario = self.scenarios[0]
-        threads = threads if threads is not None else (os.cpu_count() or 1)
-        options = _quadsim.EnvOptions(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s)
-        self._core = _quadsim.VecEnvCore(self.scenarios, options, threads)
-        buffers = self._core.buffers()
-        self.actions = buffers["actions"]
-        self.observations = buffers["observations"]
-        self.rewards = buffers["rewards"]
-        self.terminated = buffers["terminated"].view(bool)
-        self.truncated = buffers["truncated"].view(bool)
-        self._final = buffers["final_observations"]
-        self.dones = np.zeros(n, dtype=bool)
-        self.infos = [{} for _ in range(n)]
-        self.num_envs = n
-        self.action_space, self.observation_space = _spaces(_quadsim.Env(self.scenario, options))
-
-    def reset(self, seed: int = 0) -> np.ndarray:
-        """Every env; the observations (n, 17)."""
-        self._core.reset(seed)
-        return self.observations
-
-    def step(self, actions=None) -> Tuple[np.ndarray, np.ndarray, np.ndarray, List[Dict[str, Any]]]:
-        """actions (n, 4), or None to use what is already in self.actions."""
-        if actions is not None:
-            actions = np.asarray(actions, dtype=np.float64)
-            if actions.shape != self.actions.shape:
-                raise ValueError(f"actions must have shape {self.actions.shape}, got {actions.shape}")
-            np.copyto(self.actions, actions)
-        self._core.step()
-        np.logical_or(self.terminated, self.truncated, out=self.dones)
-        for i in np.flatnonzero(self.dones):
-            self.infos[i] = {"terminal_observation": self._final[i].copy(), "TimeLimit.truncated": bool(self.truncated[i])}
-        return self.observations, self.rewards, self.dones, self.infos
-
-    def close(self) -> None:
-        self._core = None
+                 arena_m: float = 3.0, **kwargs):
+        super().__init__("scenarios/envs/waypoints.yaml", action, ticks_per_step, start_dispersion_m, arena_m, **kwargs)

@@ -52,6 +52,17 @@ ActionMode action_mode_named(std::string_view name) {
                               std::string(name) + "'");
 }
 
+Observation normalized_observation(const Observation& o, const EnvOptions& options) {
+  Observation out = o;
+  for (std::size_t i = 0; i < 3; ++i) {
+    out[i] = o[i] / options.arena_m;
+    out[3 + i] = o[3 + i] / kObservationVelocity_m_s;
+    out[10 + i] = o[10 + i] / options.max_rate_rad_s;
+  }
+  for (std::size_t i = 13; i < kObservationSize; ++i) out[i] = o[i] - 1.0;
+  return out;
+}
+
 ActionBounds action_bounds(const SimModel& model, const EnvOptions& options) {
   const AirframeParams& a = airframe(model);
   const double w_max = a.motor.w_max_rad_s;
@@ -127,22 +138,27 @@ Observation Env::observe() const {
   const RigidBodyState& x = d.state.front();
   const Reference r = reference_(d.t_s);
   const Eigen::Vector3d e = x.p_W - r.p_W;
-  return {e.x(), e.y(), e.z(), x.v_W.x(), x.v_W.y(), x.v_W.z(), x.q_WB.w(), x.q_WB.x(), x.q_WB.y(), x.q_WB.z(),
-          x.w_B.x(), x.w_B.y(), x.w_B.z(), d.w_rad_s.front()[0] / hover_rad_s_, d.w_rad_s.front()[1] / hover_rad_s_,
-          d.w_rad_s.front()[2] / hover_rad_s_, d.w_rad_s.front()[3] / hover_rad_s_};
+  const Observation o = {e.x(), e.y(), e.z(), x.v_W.x(), x.v_W.y(), x.v_W.z(), x.q_WB.w(), x.q_WB.x(), x.q_WB.y(),
+                         x.q_WB.z(), x.w_B.x(), x.w_B.y(), x.w_B.z(), d.w_rad_s.front()[0] / hover_rad_s_,
+                         d.w_rad_s.front()[1] / hover_rad_s_, d.w_rad_s.front()[2] / hover_rad_s_,
+                         d.w_rad_s.front()[3] / hover_rad_s_};
+  return options_.normalized_observations ? normalized_observation(o, options_) : o;
 }
 
 StepResult Env::step(const Action& action, Observation& observation) {
   Action a;
   for (std::size_t i = 0; i < kActionSize; ++i) {
     if (!std::isfinite(action[i])) throw std::invalid_argument("the action must be finite");
-    a[i] = std::clamp(action[i], bounds_.low[i], bounds_.high[i]);
+    const double x = options_.normalized_actions
+                         ? bounds_.low[i] + 0.5 * (action[i] + 1.0) * (bounds_.high[i] - bounds_.low[i])
+                         : action[i];
+    a[i] = std::clamp(x, bounds_.low[i], bounds_.high[i]);
   }
-  bool crashed = false;
+  std::optional<ContactEvent> crash;
   for (int k = 0; k < options_.ticks_per_step && !session_.stopped(); ++k) {
     tick(a);
     for (const ContactEvent& c : session_.data().contacts) {
-      crashed = crashed || c.relative_speed_m_s >= options_.crash_speed_m_s;
+      if (!crash && c.relative_speed_m_s >= options_.crash_speed_m_s) crash = c;
     }
   }
   const SimData& d = session_.data();
@@ -154,9 +170,19 @@ StepResult Env::step(const Action& action, Observation& observation) {
   StepResult out;
   const double dt_s = options_.ticks_per_step * session_.model().dt_s;
   out.reward = -dt_s * (e_m + 0.1 * x.v_W.norm() + 0.05 * x.w_B.norm() + 0.3 * e_psi);
-  out.terminated = crashed || e_m > options_.arena_m || d.status.reason == StopReason::diverged;
+  if (d.status.reason == StopReason::diverged) {
+    out.end = EpisodeEnd::diverged;
+  } else if (crash) {
+    out.end = EpisodeEnd::crash;
+    out.contact = crash;
+  } else if (e_m > options_.arena_m) {
+    out.end = EpisodeEnd::out_of_bounds;
+  } else if (d.t_s >= session_.scenario().duration_s - 0.5 * session_.model().dt_s) {
+    out.end = EpisodeEnd::time_limit;
+  }
+  out.terminated = out.end != EpisodeEnd::none && out.end != EpisodeEnd::time_limit;
+  out.truncated = out.end == EpisodeEnd::time_limit;
   if (out.terminated) out.reward -= kCrashPenalty;
-  out.truncated = !out.terminated && d.t_s >= session_.scenario().duration_s - 0.5 * session_.model().dt_s;
   observation = observe();
   return out;
 }
@@ -174,6 +200,8 @@ VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options
       rewards_(scenarios.size(), 0.0),
       terminated_(scenarios.size(), 0),
       truncated_(scenarios.size(), 0),
+      ends_(scenarios.size(), 0),
+      end_contacts_(scenarios.size()),
       threads_(std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(scenarios.size(), 1)))),
       cursors_(static_cast<std::size_t>(threads_)) {
   if (scenarios.empty()) throw std::invalid_argument("a VecEnv needs n >= 1 environments");
@@ -207,6 +235,8 @@ void VecEnv::step_env(std::size_t i) {
   rewards_[i] = r.reward;
   terminated_[i] = r.terminated;
   truncated_[i] = r.truncated;
+  ends_[i] = static_cast<std::uint8_t>(r.end);
+  end_contacts_[i] = r.contact;
   auto row = [&](std::vector<double>& buffer) { return buffer.begin() + static_cast<std::ptrdiff_t>(i * kObservationSize); };
   if (r.terminated || r.truncated) {
     std::copy(o.begin(), o.end(), row(final_observations_));

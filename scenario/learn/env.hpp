@@ -32,6 +32,11 @@ struct EnumNames<ActionMode> {
 
 struct EnvOptions {
   ActionMode action = ActionMode::rotor_speeds;
+  // Actions in [-1, 1] per component, mapped affinely onto action_bounds() (a policy's
+  // natural range); false: in the mode's own units.
+  bool normalized_actions = false;
+  // Observations scaled to about [-1, 1] (normalized_observation()); false: in SI units.
+  bool normalized_observations = false;
   int ticks_per_step = 10;              // physics ticks per environment step (1 kHz physics, 100 Hz control)
   double start_dispersion_m = 0.0;      // std of the start position about the scenario's, per axis [m]
   double arena_m = 5.0;                 // the episode ends beyond this distance from the set point [m]
@@ -49,6 +54,14 @@ inline constexpr std::size_t kActionSize = 4;
 using Observation = std::array<double, kObservationSize>;
 using Action = std::array<double, kActionSize>;
 
+// The velocity that normalized observations divide by [m/s].
+inline constexpr double kObservationVelocity_m_s = 5.0;
+
+// An observation scaled to about [-1, 1]: the position error over arena_m (the episode
+// ends beyond 1), the velocity over kObservationVelocity_m_s, q_WB as it is, the body rates
+// over max_rate_rad_s, the rotor speeds' ratio to hover minus 1.
+Observation normalized_observation(const Observation& o, const EnvOptions& options);
+
 // The mode called `name`; throws std::invalid_argument naming the modes for another.
 ActionMode action_mode_named(std::string_view name);
 
@@ -58,10 +71,21 @@ struct ActionBounds {
 // The Box of each mode, from vehicle 0's airframe (docs/python.md).
 ActionBounds action_bounds(const SimModel& model, const EnvOptions& options);
 
+// Why an episode ended, in the order checked: the state diverged, a contact at
+// crash_speed_m_s or faster, the set point more than arena_m away (terminated); the
+// scenario's duration reached (truncated).
+enum class EpisodeEnd { none, diverged, crash, out_of_bounds, time_limit };
+template <>
+struct EnumNames<EpisodeEnd> {
+  static constexpr std::array<std::string_view, 5> names{"none", "diverged", "crash", "out_of_bounds", "time_limit"};
+};
+
 struct StepResult {
   double reward = 0.0;
   bool terminated = false;  // crashed (a contact at crash_speed_m_s or more), left the arena, or diverged
   bool truncated = false;   // reached the scenario's duration
+  EpisodeEnd end = EpisodeEnd::none;
+  std::optional<ContactEvent> contact;  // a crash: the first contact fast enough
 };
 
 class Env {
@@ -121,6 +145,9 @@ class VecEnv {
   std::vector<double>& rewards() { return rewards_; }
   std::vector<std::uint8_t>& terminated() { return terminated_; }
   std::vector<std::uint8_t>& truncated() { return truncated_; }
+  // Per env, its last step's EpisodeEnd, and the contact that ended a crash.
+  std::vector<std::uint8_t>& ends() { return ends_; }
+  const std::optional<ContactEvent>& end_contact(std::size_t i) const { return end_contacts_[i]; }
 
  private:
   void step_env(std::size_t i);
@@ -132,7 +159,8 @@ class VecEnv {
 
   std::vector<std::unique_ptr<Env>> envs_;
   std::vector<double> actions_, observations_, final_observations_, rewards_;
-  std::vector<std::uint8_t> terminated_, truncated_;
+  std::vector<std::uint8_t> terminated_, truncated_, ends_;
+  std::vector<std::optional<ContactEvent>> end_contacts_;
   int threads_;
   struct alignas(64) Cursor {  // a cache line each: the threads take from them at once
     std::atomic<std::size_t> next{0};  // how many of the share's envs are taken this generation

@@ -6,6 +6,7 @@
 //   fov_y_deg: 60
 //   distance_m: 2.2       # rig keys: the field names of the rig struct
 //   eye_W: [-4, -4, 2.5]  # vectors as 3-element lists
+//   hud: false            # no HUD (a sensor's image); default true
 
 #include "quadsim/scenario/video/camera_preset.hpp"
 #include "quadsim/scenario/video/detail/camera_reader.hpp"
@@ -17,7 +18,7 @@ namespace {
 const Keys kRigs{"chase", "look_at", "orbit", "top_down", "onboard"};
 
 Keys camera_keys(std::string_view rig) {
-  Keys keys{"rig", "width_px", "height_px", "fov_y_deg", "near_m", "far_m"};
+  Keys keys{"rig", "width_px", "height_px", "fov_y_deg", "near_m", "far_m", "hud"};
   const auto add = [&](std::initializer_list<std::string_view> more) { keys.insert(keys.end(), more); };
   if (rig == "chase") add({"distance_m", "height_m", "time_constant_s"});
   if (rig == "look_at") add({"eye_W", "target_W"});
@@ -76,6 +77,7 @@ CameraSpec read_camera(const Value& value) {
   in.near_m = m.number("near_m", in.near_m, kPositive);
   in.far_m = m.number("far_m", in.far_m, Range{in.near_m, kInf, true});
   spec.rig = read_rig(m, rig);
+  spec.hud = !m.has("hud") || m.at("hud").boolean();
   return spec;
 }
 

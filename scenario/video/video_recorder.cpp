@@ -53,9 +53,19 @@ SceneSnapshot world_snapshot(const SimModel& model, const SimData& data, int foc
   return s;
 }
 
+SceneSnapshot camera_snapshot(const SimModel& model, const SimData& data, int focus, const CameraSpec& camera) {
+  SceneSnapshot s = world_snapshot(model, data, focus);
+  if (std::holds_alternative<OnboardRig>(camera.rig)) {
+    s.focused().visible = false;
+    s.markers_W.clear();
+  }
+  s.hud.enabled = camera.hud;
+  return s;
+}
+
 SceneSnapshot VideoRecorder::snapshot(const SimModel& model, const SimData& data) {
   const double frame_dt_s = 1.0 / clock_.fps();
-  SceneSnapshot s = world_snapshot(model, data, options_.follow);
+  SceneSnapshot s = camera_snapshot(model, data, options_.follow, options_.camera);
   for (std::size_t v = 0; v < data.state.size(); ++v) {
     rotor_angle_rad_[v] = advance_rotor_angles(rotor_angle_rad_[v], data.w_rad_s[v], frame_dt_s);
     std::deque<Eigen::Vector3d>& trail_W = trail_W_[v];

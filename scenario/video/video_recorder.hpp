@@ -41,6 +41,11 @@ SceneDescription scene_from_model(const SimModel& model);
 // moving air), the set point of `focus` as a marker; no trails, spin or HUD text.
 SceneSnapshot world_snapshot(const SimModel& model, const SimData& data, int focus);
 
+// The world as `camera` shows it, following `focus`: from an onboard rig without the
+// vehicle's own airframe and set point (it sees the world, not itself); the HUD on as the
+// preset says, its text the caller's.
+SceneSnapshot camera_snapshot(const SimModel& model, const SimData& data, int focus, const CameraSpec& camera);
+
 // The video's frames (frame_count of end_s at fps), each about kVideoFrameBytes plus
 // kVideoBytesPerPixel per pixel, for require_output_space: x264 at the recorder's CRF
 // packs S2's 450 frames into 0.0027 (top-down) to 0.0105 (orbit) B per pixel at 720p, and
