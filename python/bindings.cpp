@@ -287,8 +287,8 @@ std::string env_controller(const Env& e) {
 // ScenarioEnv's core with a camera.
 struct RenderedEnv : Env {
   using Env::Env;
-  py::object render(const std::string& camera, bool depth, std::optional<bool> hud) {
-    return view.render(renderers.of(session().model()), session(), camera, depth, 0, hud, env_controller(*this));
+  py::object render(const std::string& camera, bool depth, std::optional<bool> hud, int vehicle) {
+    return view.render(renderers.of(session().model()), session(), camera, depth, vehicle, hud, env_controller(*this));
   }
   SceneRenderers renderers;
   CameraView view;
@@ -315,6 +315,36 @@ Action env_action(const py::handle& value) {
 Array observation_array(const Observation& o) {
   Array out(static_cast<py::ssize_t>(o.size()));
   std::copy(o.begin(), o.end(), out.mutable_data());
+  return out;
+}
+
+// The step's info: why the episode ended, and a crash's contact; empty otherwise.
+py::dict step_info(const StepResult& r) {
+  py::dict info;
+  if (r.end != EpisodeEnd::none) info["episode_end"] = std::string(name_of(r.end));
+  if (r.contact) info["contact"] = contact_record(*r.contact);
+  return info;
+}
+
+// The agents' observations as one (k, 17) array.
+Array observation_rows(const std::vector<Observation>& rows) {
+  Array out({static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(kObservationSize)});
+  double* p = out.mutable_data();
+  for (const Observation& o : rows) p = std::copy(o.begin(), o.end(), p);
+  return out;
+}
+
+// (k, 4) actions, one row per agent, else ValueError naming the shape expected.
+std::vector<Action> agent_actions(const py::handle& value, std::size_t agents) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+  const auto k = static_cast<py::ssize_t>(agents);
+  if (!a || a.ndim() != 2 || a.shape(0) != k || a.shape(1) != static_cast<py::ssize_t>(kActionSize)) {
+    throw py::value_error("actions must have shape (" + std::to_string(agents) + ", 4)");
+  }
+  std::vector<Action> out(agents);
+  for (py::ssize_t i = 0; i < k; ++i) {
+    for (py::ssize_t j = 0; j < 4; ++j) out[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = a.at(i, j);
+  }
   return out;
 }
 
@@ -441,13 +471,42 @@ PYBIND11_MODULE(_quadsim, m) {
                                                                 EnumNames<EpisodeEnd>::names.end()));
   m.attr("OBSERVATION_VELOCITY_M_S") = kObservationVelocity_m_s;
 
-  py::class_<RenderedEnv>(m, "Env", "The C++ core of quadsim.envs.ScenarioEnv (use that).")
-      .def(py::init<Scenario, EnvOptions>(), py::arg("scenario"), py::arg("options"))
-      .def("action_bounds", [](const RenderedEnv& e) {
-        const ActionBounds b = action_bounds(e.session().model(), e.options());
-        return py::make_tuple(vector(Eigen::Vector4d(b.low[0], b.low[1], b.low[2], b.low[3])),
-                              vector(Eigen::Vector4d(b.high[0], b.high[1], b.high[2], b.high[3])));
-      })
+  py::class_<RenderedEnv>(m, "Env", "The C++ core of quadsim.envs' environments (use those).")
+      .def(py::init<Scenario, EnvOptions, std::vector<int>>(), py::arg("scenario"), py::arg("options"),
+           py::arg("agents") = std::vector<int>{0})
+      .def(
+          "action_bounds",
+          [](const RenderedEnv& e, std::size_t k) {
+            const ActionBounds b = action_bounds(e.session().model(), e.options(), e.agent_vehicle(k));
+            return py::make_tuple(vector(Eigen::Vector4d(b.low[0], b.low[1], b.low[2], b.low[3])),
+                                  vector(Eigen::Vector4d(b.high[0], b.high[1], b.high[2], b.high[3])));
+          },
+          py::arg("agent") = 0)
+      .def("reset_agents",
+           [](RenderedEnv& e, std::optional<std::uint64_t> seed) {
+             std::vector<Observation> o(e.agent_count());
+             e.reset(seed, o);
+             return observation_rows(o);
+           })
+      .def("step_agents",
+           [](RenderedEnv& e, const py::handle& a) {
+             const std::vector<Action> actions = agent_actions(a, e.agent_count());
+             std::vector<Observation> o(e.agent_count());
+             std::vector<StepResult> r(e.agent_count());
+             {
+               const py::gil_scoped_release unlocked;
+               e.step(actions, o, r);
+             }
+             py::list rewards, terminated, truncated, infos;
+             for (const StepResult& x : r) {
+               rewards.append(x.reward);
+               terminated.append(x.terminated);
+               truncated.append(x.truncated);
+               infos.append(step_info(x));
+             }
+             return py::make_tuple(observation_rows(o), rewards, terminated, truncated, infos);
+           })
+      .def_property_readonly("agent_count", &Env::agent_count)
       .def("reset", [](RenderedEnv& e, std::optional<std::uint64_t> seed) { return observation_array(e.reset(seed)); },
            py::arg("seed") = py::none())
       .def("step", [](RenderedEnv& e, const py::handle& a) {
@@ -458,12 +517,10 @@ PYBIND11_MODULE(_quadsim, m) {
           const py::gil_scoped_release unlocked;
           r = e.step(action, o);
         }
-        py::dict info;
-        if (r.end != EpisodeEnd::none) info["episode_end"] = std::string(name_of(r.end));
-        if (r.contact) info["contact"] = contact_record(*r.contact);
-        return py::make_tuple(observation_array(o), r.reward, r.terminated, r.truncated, info);
+        return py::make_tuple(observation_array(o), r.reward, r.terminated, r.truncated, step_info(r));
       })
-      .def("render", &RenderedEnv::render, py::arg("camera"), py::arg("depth") = false, py::arg("hud") = py::none())
+      .def("render", &RenderedEnv::render, py::arg("camera"), py::arg("depth") = false, py::arg("hud") = py::none(),
+           py::arg("vehicle") = 0)
       .def_property_readonly("episode_seed", &Env::episode_seed)
       .def_property_readonly("t_s", [](const RenderedEnv& e) { return e.session().data().t_s; });
 

@@ -176,10 +176,9 @@ class ScenarioEnv(_EnvBase):
         """A new episode: (observation, info). seed: the episode's (start dispersion, sensor
         noise, turbulence) and the action space's; without, the next of the last seed's
         stream, or on the first reset one drawn from the OS's entropy. info['episode_seed']
-        replays the episode. options: none are read; any given raise ValueError."""
+        replays the episode. options: not read (Gymnasium's and PettingZoo's checkers pass
+        some)."""
         seed = check_seed(seed)
-        if options:
-            raise ValueError(f"reset() reads no options, got {sorted(options)}")
         self._core()
         super().reset(seed=seed)
         if seed is None and not self._seeded:

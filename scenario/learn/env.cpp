@@ -20,17 +20,33 @@ namespace {
 
 constexpr double kCrashPenalty = 10.0;  // subtracted from the reward of a step that ends the episode
 
-const AirframeParams& airframe(const SimModel& model) { return model.config.vehicles.front().airframe; }
+const AirframeParams& airframe(const SimModel& model, int vehicle) {
+  return model.config.vehicles[static_cast<std::size_t>(vehicle)].airframe;
+}
 
-// The set point vehicle 0 tracks: its pilot's reference, or holding its start.
-ReferenceFn reference_of(const Scenario& s) {
-  for (InputSource& input : make_inputs(s)) {
-    if (auto* loop = std::get_if<ClosedLoop>(&input)) return loop->reference;
-    break;
-  }
-  const Reference hold = initial_reference(s, 0);
+// The set point vehicle v tracks: its pilot's reference, or holding its start.
+ReferenceFn reference_of(const Scenario& s, int v) {
+  std::vector<InputSource> inputs = make_inputs(s);
+  if (auto* loop = std::get_if<ClosedLoop>(&inputs[static_cast<std::size_t>(v)])) return loop->reference;
+  const Reference hold = initial_reference(s, v);
   return [hold](double) { return hold; };
 }
+
+void check_agents(const std::vector<int>& agents, int vehicles) {
+  if (agents.empty()) throw std::invalid_argument("an environment needs at least one agent");
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    if (agents[k] < 0 || agents[k] >= vehicles) {
+      throw std::invalid_argument("agent " + std::to_string(k) + " is vehicle " + std::to_string(agents[k]) +
+                                  ", not one of the scenario's " + std::to_string(vehicles));
+    }
+    if (std::find(agents.begin(), agents.begin() + static_cast<std::ptrdiff_t>(k), agents[k]) !=
+        agents.begin() + static_cast<std::ptrdiff_t>(k)) {
+      throw std::invalid_argument("vehicle " + std::to_string(agents[k]) + " is given to two agents");
+    }
+  }
+}
+
+bool involves(const ContactEvent& c, int vehicle) { return c.vehicle == vehicle || c.other_vehicle == vehicle; }
 
 void check(const EnvOptions& o) {
   if (o.ticks_per_step < 1) throw std::invalid_argument("ticks_per_step must be >= 1");
@@ -63,8 +79,8 @@ Observation normalized_observation(const Observation& o, const EnvOptions& optio
   return out;
 }
 
-ActionBounds action_bounds(const SimModel& model, const EnvOptions& options) {
-  const AirframeParams& a = airframe(model);
+ActionBounds action_bounds(const SimModel& model, const EnvOptions& options, int vehicle) {
+  const AirframeParams& a = airframe(model, vehicle);
   const double w_max = a.motor.w_max_rad_s;
   const double f_max = a.thrust_coeff_N_s2 * w_max * w_max;  // one rotor's thrust at full speed [N]
   switch (options.action) {
@@ -86,84 +102,91 @@ ActionBounds action_bounds(const SimModel& model, const EnvOptions& options) {
   return {};
 }
 
-Env::Env(Scenario scenario, EnvOptions options)
-    : session_(std::move(scenario), false),
-      options_(options),
-      bounds_(action_bounds(session_.model(), options)),
-      reference_(reference_of(session_.scenario())),
-      hover_rad_s_(hover_rotor_speed_rad_s(airframe(session_.model()), session_.model().config.world.g_W_m_s2.norm())),
-      seed_(session_.model().config.seed) {
+Env::Env(Scenario scenario, EnvOptions options, std::vector<int> agents)
+    : session_(std::move(scenario), false), options_(options), seed_(session_.model().config.seed) {
   check(options_);
+  check_agents(agents, session_.model().vehicle_count());
+  const double g_m_s2 = session_.model().config.world.g_W_m_s2.norm();
+  for (int v : agents) {
+    agents_.push_back({v, action_bounds(session_.model(), options_, v), reference_of(session_.scenario(), v),
+                       hover_rotor_speed_rad_s(airframe(session_.model(), v), g_m_s2)});
+  }
+  clipped_.resize(agents_.size());
+}
+
+void Env::reset(std::optional<std::uint64_t> seed, std::span<Observation> observations) {
+  seed_ = seed ? *seed : splitmix64(seed_, 1);
+  std::vector<InitialCondition> initial;
+  for (const VehicleConfig& v : session_.model().config.vehicles) initial.push_back(v.initial);
+  NormalRng dispersion(splitmix64(seed_, 0));
+  for (Agent& agent : agents_) {
+    initial[static_cast<std::size_t>(agent.vehicle)].state.p_W += options_.start_dispersion_m * dispersion.vector3();
+    agent.done = false;
+  }
+  session_.reset(seed_, std::move(initial));
+  for (std::size_t k = 0; k < agents_.size(); ++k) observations[k] = observe(agents_[k]);
 }
 
 Observation Env::reset(std::optional<std::uint64_t> seed) {
-  seed_ = seed ? *seed : splitmix64(seed_, 1);
-  InitialCondition start = session_.model().config.vehicles.front().initial;
-  NormalRng dispersion(splitmix64(seed_, 0));
-  start.state.p_W += options_.start_dispersion_m * dispersion.vector3();
-  std::vector<InitialCondition> initial;
-  for (const VehicleConfig& v : session_.model().config.vehicles) initial.push_back(v.initial);
-  initial.front() = start;
-  session_.reset(seed_, std::move(initial));
-  return observe();
+  Observation o;
+  reset(seed, {&o, 1});
+  return o;
 }
 
-// One physics tick with the action; thrust and rates through the body-rate loop
+// One physics tick with the actions; thrust and rates through the body-rate loop
 // tau = I (w_des - w_B) / T_rate + w_B x I w_B (Euler's equations, the loop first order).
-void Env::tick(const Action& a) {
-  switch (options_.action) {
-    case ActionMode::rotor_speeds:
-      session_.step_rotor_speeds(0, RotorVector(a[0], a[1], a[2], a[3]));
-      return;
-    case ActionMode::control:
-      session_.step_control(0, ControlInput(a[0], a[1], a[2], a[3]));
-      return;
-    case ActionMode::thrust_rates: {
-      const Eigen::Vector3d I = airframe(session_.model()).inertia_kg_m2;
-      const Eigen::Vector3d w = session_.data().state.front().w_B;
-      const Eigen::Vector3d w_des(a[1], a[2], a[3]);
-      const Eigen::Vector3d tau =
-          I.cwiseProduct(w_des - w) / options_.rate_time_constant_s + w.cross(I.cwiseProduct(w));
-      session_.step_control(0, ControlInput(a[0], tau.x(), tau.y(), tau.z()));
-      return;
+// An ended agent's rotors are commanded to stop; in pilot mode the others fly their pilots.
+void Env::tick(std::span<const Action> actions) {
+  commands_.clear();
+  for (std::size_t k = 0; k < agents_.size(); ++k) {
+    const int v = agents_[k].vehicle;
+    const Action& a = actions[k];
+    if (agents_[k].done) {
+      commands_.push_back(VehicleCommand::rotor_speeds(v, RotorVector::Zero()));
+      continue;
     }
-    case ActionMode::pilot:
-      session_.step();
-      return;
+    switch (options_.action) {
+      case ActionMode::rotor_speeds:
+        commands_.push_back(VehicleCommand::rotor_speeds(v, RotorVector(a[0], a[1], a[2], a[3])));
+        break;
+      case ActionMode::control:
+        commands_.push_back(VehicleCommand::control(v, ControlInput(a[0], a[1], a[2], a[3])));
+        break;
+      case ActionMode::thrust_rates: {
+        const Eigen::Vector3d I = airframe(session_.model(), v).inertia_kg_m2;
+        const Eigen::Vector3d w = session_.data().state[static_cast<std::size_t>(v)].w_B;
+        const Eigen::Vector3d w_des(a[1], a[2], a[3]);
+        const Eigen::Vector3d tau =
+            I.cwiseProduct(w_des - w) / options_.rate_time_constant_s + w.cross(I.cwiseProduct(w));
+        commands_.push_back(VehicleCommand::control(v, ControlInput(a[0], tau.x(), tau.y(), tau.z())));
+        break;
+      }
+      case ActionMode::pilot:
+        break;
+    }
   }
+  session_.step_commands(commands_);
 }
 
-Observation Env::observe() const {
+Observation Env::observe(const Agent& agent) const {
   const SimData& d = session_.data();
-  const RigidBodyState& x = d.state.front();
-  const Reference r = reference_(d.t_s);
+  const auto v = static_cast<std::size_t>(agent.vehicle);
+  const RigidBodyState& x = d.state[v];
+  const Reference r = agent.reference(d.t_s);
   const Eigen::Vector3d e = x.p_W - r.p_W;
-  const Observation o = {e.x(), e.y(), e.z(), x.v_W.x(), x.v_W.y(), x.v_W.z(), x.q_WB.w(), x.q_WB.x(), x.q_WB.y(),
-                         x.q_WB.z(), x.w_B.x(), x.w_B.y(), x.w_B.z(), d.w_rad_s.front()[0] / hover_rad_s_,
-                         d.w_rad_s.front()[1] / hover_rad_s_, d.w_rad_s.front()[2] / hover_rad_s_,
-                         d.w_rad_s.front()[3] / hover_rad_s_};
+  const RotorVector& w = d.w_rad_s[v];
+  const Observation o = {e.x(),      e.y(),      e.z(),      x.v_W.x(),  x.v_W.y(),  x.v_W.z(),
+                         x.q_WB.w(), x.q_WB.x(), x.q_WB.y(), x.q_WB.z(), x.w_B.x(),  x.w_B.y(),
+                         x.w_B.z(),  w[0] / agent.hover_rad_s, w[1] / agent.hover_rad_s, w[2] / agent.hover_rad_s,
+                         w[3] / agent.hover_rad_s};
   return options_.normalized_observations ? normalized_observation(o, options_) : o;
 }
 
-StepResult Env::step(const Action& action, Observation& observation) {
-  Action a;
-  for (std::size_t i = 0; i < kActionSize; ++i) {
-    if (!std::isfinite(action[i])) throw std::invalid_argument("the action must be finite");
-    const double x = options_.normalized_actions
-                         ? bounds_.low[i] + 0.5 * (action[i] + 1.0) * (bounds_.high[i] - bounds_.low[i])
-                         : action[i];
-    a[i] = std::clamp(x, bounds_.low[i], bounds_.high[i]);
-  }
-  std::optional<ContactEvent> crash;
-  for (int k = 0; k < options_.ticks_per_step && !session_.stopped(); ++k) {
-    tick(a);
-    for (const ContactEvent& c : session_.data().contacts) {
-      if (!crash && c.relative_speed_m_s >= options_.crash_speed_m_s) crash = c;
-    }
-  }
+// The agent's reward and whether its episode ended, and why, after a control period.
+StepResult Env::judge(Agent& agent, const std::optional<ContactEvent>& crash) const {
   const SimData& d = session_.data();
-  const RigidBodyState& x = d.state.front();
-  const Reference r = reference_(d.t_s);
+  const RigidBodyState& x = d.state[static_cast<std::size_t>(agent.vehicle)];
+  const Reference r = agent.reference(d.t_s);
   const double e_m = (x.p_W - r.p_W).norm();
   const double psi_rad = euler_from_rotation(x.q_WB.toRotationMatrix()).z();
   const double e_psi = std::abs(wrapped(psi_rad - psi_reference_rad(r)));
@@ -183,8 +206,41 @@ StepResult Env::step(const Action& action, Observation& observation) {
   out.terminated = out.end != EpisodeEnd::none && out.end != EpisodeEnd::time_limit;
   out.truncated = out.end == EpisodeEnd::time_limit;
   if (out.terminated) out.reward -= kCrashPenalty;
-  observation = observe();
+  agent.done = out.end != EpisodeEnd::none;
   return out;
+}
+
+void Env::step(std::span<const Action> actions, std::span<Observation> observations, std::span<StepResult> results) {
+  for (std::size_t k = 0; k < agents_.size(); ++k) {
+    const ActionBounds& b = agents_[k].bounds;
+    for (std::size_t i = 0; i < kActionSize; ++i) {
+      const double a = actions[k][i];
+      if (!std::isfinite(a)) throw std::invalid_argument("the action must be finite");
+      const double x = options_.normalized_actions ? b.low[i] + 0.5 * (a + 1.0) * (b.high[i] - b.low[i]) : a;
+      clipped_[k][i] = std::clamp(x, b.low[i], b.high[i]);
+    }
+  }
+  std::vector<std::optional<ContactEvent>>& crash = crashes_;
+  crash.assign(agents_.size(), std::nullopt);
+  for (int tick = 0; tick < options_.ticks_per_step && !session_.stopped(); ++tick) {
+    this->tick(clipped_);
+    for (const ContactEvent& c : session_.data().contacts) {
+      if (c.relative_speed_m_s < options_.crash_speed_m_s) continue;
+      for (std::size_t k = 0; k < agents_.size(); ++k) {
+        if (!crash[k] && involves(c, agents_[k].vehicle)) crash[k] = c;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < agents_.size(); ++k) {
+    results[k] = agents_[k].done ? StepResult{} : judge(agents_[k], crash[k]);
+    observations[k] = observe(agents_[k]);
+  }
+}
+
+StepResult Env::step(const Action& action, Observation& observation) {
+  StepResult r;
+  step({&action, 1}, {&observation, 1}, {&r, 1});
+  return r;
 }
 
 // --- VecEnv --------------------------------------------------------------------------------

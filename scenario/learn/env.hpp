@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <thread>
 #include <vector>
@@ -68,8 +69,8 @@ ActionMode action_mode_named(std::string_view name);
 struct ActionBounds {
   Action low, high;
 };
-// The Box of each mode, from vehicle 0's airframe (docs/python.md).
-ActionBounds action_bounds(const SimModel& model, const EnvOptions& options);
+// The Box of each mode, from the vehicle's airframe (docs/python.md).
+ActionBounds action_bounds(const SimModel& model, const EnvOptions& options, int vehicle = 0);
 
 // Why an episode ended, in the order checked: the state diverged, a contact at
 // crash_speed_m_s or faster, the set point more than arena_m away (terminated); the
@@ -88,31 +89,55 @@ struct StepResult {
   std::optional<ContactEvent> contact;  // a crash: the first contact fast enough
 };
 
+// Agents: the vehicles the caller's actions fly, agent k vehicle agents[k] (default
+// vehicle 0 alone); the other vehicles fly their pilots. Each agent is observed,
+// rewarded and ended on its own, against its own set point; an agent whose episode has
+// ended stays ended until the reset, its rotors commanded to stop (it drops, as a
+// crashed vehicle would), its actions ignored. A divergence ends every agent's episode,
+// and so does the scenario's duration.
 class Env {
  public:
-  // Throws std::invalid_argument for options out of range.
-  Env(Scenario scenario, EnvOptions options);
+  // Throws std::invalid_argument for options out of range, no agents, or an agent that
+  // is not a vehicle of the scenario or is given twice.
+  Env(Scenario scenario, EnvOptions options, std::vector<int> agents = {0});
 
   // A new episode: with a seed, that episode's; without, the next of the last seed's
-  // stream (splitmix64(last, 1)). The seed draws the start's dispersion and seeds the
-  // sensors and turbulence.
+  // stream (splitmix64(last, 1)). The seed draws the starts' dispersion (agent by agent,
+  // from one stream) and seeds the sensors and turbulence. One observation per agent.
+  void reset(std::optional<std::uint64_t> seed, std::span<Observation> observations);
+  // One control period: agent k flies actions[k], clipped to its action_bounds() (finite,
+  // else std::invalid_argument); results[k] and observations[k] are its.
+  void step(std::span<const Action> actions, std::span<Observation> observations, std::span<StepResult> results);
+
+  // The same for a single agent.
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt);
-  // One control period. The action is clipped to action_bounds(); it must be finite.
   StepResult step(const Action& action, Observation& observation);
 
   const Session& session() const { return session_; }
   const EnvOptions& options() const { return options_; }
   std::uint64_t episode_seed() const { return seed_; }
+  std::size_t agent_count() const { return agents_.size(); }
+  int agent_vehicle(std::size_t k) const { return agents_[k].vehicle; }
+  bool agent_done(std::size_t k) const { return agents_[k].done; }
 
  private:
-  void tick(const Action& action);
-  Observation observe() const;
+  struct Agent {
+    int vehicle = 0;
+    ActionBounds bounds;
+    ReferenceFn reference;  // its set point: its pilot's reference, or holding its start
+    double hover_rad_s = 0.0;
+    bool done = false;  // its episode ended
+  };
+  void tick(std::span<const Action> actions);
+  Observation observe(const Agent& agent) const;
+  StepResult judge(Agent& agent, const std::optional<ContactEvent>& crash) const;
 
   Session session_;
   EnvOptions options_;
-  ActionBounds bounds_;
-  ReferenceFn reference_;
-  double hover_rad_s_ = 0.0;
+  std::vector<Agent> agents_;
+  std::vector<VehicleCommand> commands_;  // tick's scratch
+  std::vector<Action> clipped_;           // step's scratch: the actions clipped
+  std::vector<std::optional<ContactEvent>> crashes_;  // step's scratch: each agent's first crash
   std::uint64_t seed_ = 1;
 };
 

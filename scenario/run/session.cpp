@@ -1,5 +1,6 @@
 #include "quadsim/scenario/run/session.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +28,7 @@ Session::Session(Scenario scenario, bool record)
     : scenario_(std::move(scenario)),
       data_(*scenario_.model),
       rows_(static_cast<std::size_t>(scenario_.model->vehicle_count())),
+      commanded_(rows_.size(), 0),
       sink_(std::make_unique<Rows>(rows_, record)),
       recorder_(std::make_unique<Recorder>(scenario_.telemetry_decimation, std::vector<RowSink*>{sink_.get()})) {
   begin();
@@ -53,30 +55,34 @@ void Session::reset(std::optional<std::uint64_t> seed, std::vector<InitialCondit
 
 void Session::step() { quadsim::step(model(), data_, inputs_); }
 
-// sense, the caller's command for `vehicle` (write), every other vehicle's pilot, act.
-template <class Write>
-void Session::step_with(int vehicle, Write&& write) {
-  if (vehicle < 0 || vehicle >= model().vehicle_count()) throw std::out_of_range("no vehicle " + std::to_string(vehicle));
-  sense(model(), data_);
-  write();
-  for (int v = 0; v < model().vehicle_count(); ++v) {
-    if (v != vehicle) apply_input(model(), data_, v, inputs_[static_cast<std::size_t>(v)]);
-  }
-  act(model(), data_);
-}
-
 void Session::step_rotor_speeds(int vehicle, const RotorVector& w_cmd_rad_s) {
-  step_with(vehicle, [&] {
-    data_.command[static_cast<std::size_t>(vehicle)] = CommandKind::rotor_speeds;
-    data_.w_cmd_rad_s[static_cast<std::size_t>(vehicle)] = w_cmd_rad_s;
-  });
+  const VehicleCommand c = VehicleCommand::rotor_speeds(vehicle, w_cmd_rad_s);
+  step_commands({&c, 1});
 }
 
 void Session::step_control(int vehicle, const ControlInput& U) {
-  step_with(vehicle, [&] {
-    data_.command[static_cast<std::size_t>(vehicle)] = CommandKind::control_input;
-    data_.U[static_cast<std::size_t>(vehicle)] = U;
-  });
+  const VehicleCommand c = VehicleCommand::control(vehicle, U);
+  step_commands({&c, 1});
+}
+
+// sense, the callers' commands, every other vehicle's pilot, act.
+void Session::step_commands(std::span<const VehicleCommand> commands) {
+  std::fill(commanded_.begin(), commanded_.end(), 0);
+  for (const VehicleCommand& c : commands) {
+    if (c.vehicle < 0 || c.vehicle >= model().vehicle_count()) throw std::out_of_range("no vehicle " + std::to_string(c.vehicle));
+    commanded_[static_cast<std::size_t>(c.vehicle)] = 1;
+  }
+  sense(model(), data_);
+  for (const VehicleCommand& c : commands) {
+    const auto v = static_cast<std::size_t>(c.vehicle);
+    data_.command[v] = c.kind;
+    if (c.kind == CommandKind::rotor_speeds) data_.w_cmd_rad_s[v] = c.w_cmd_rad_s;
+    else data_.U[v] = c.U;
+  }
+  for (int v = 0; v < model().vehicle_count(); ++v) {
+    if (!commanded_[static_cast<std::size_t>(v)]) apply_input(model(), data_, v, inputs_[static_cast<std::size_t>(v)]);
+  }
+  act(model(), data_);
 }
 
 void Session::run(double duration_s) { quadsim::run(model(), data_, inputs_, {data_.t_s + duration_s, nullptr}); }

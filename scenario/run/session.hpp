@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "quadsim/engine/recorder.hpp"
@@ -15,6 +16,20 @@
 #include "quadsim/scenario/run/telemetry.hpp"
 
 namespace quadsim {
+
+// One vehicle's command for a tick: rotor speeds [rad/s] or the control vector U
+// [N, N m, N m, N m], as the engine's CommandKind says.
+struct VehicleCommand {
+  int vehicle = 0;
+  CommandKind kind = CommandKind::rotor_speeds;
+  RotorVector w_cmd_rad_s = RotorVector::Zero();  // rotor_speeds
+  ControlInput U = ControlInput::Zero();          // control_input
+
+  static VehicleCommand rotor_speeds(int vehicle, const RotorVector& w) { return {vehicle, CommandKind::rotor_speeds, w, {}}; }
+  static VehicleCommand control(int vehicle, const ControlInput& U) {
+    return {vehicle, CommandKind::control_input, RotorVector::Zero(), U};
+  }
+};
 
 class Session {
  public:
@@ -37,6 +52,9 @@ class Session {
   // the others fly by their pilots.
   void step_rotor_speeds(int vehicle, const RotorVector& w_cmd_rad_s);
   void step_control(int vehicle, const ControlInput& U);
+  // One tick with the commands given, at most one per vehicle; the vehicles without one
+  // fly by their pilots. Throws std::out_of_range for a vehicle that is not there.
+  void step_commands(std::span<const VehicleCommand> commands);
   // Closed-loop ticks for duration_s of sim time, or until the run stops (a divergence,
   // a contact stop).
   void run(double duration_s);
@@ -54,13 +72,12 @@ class Session {
  private:
   class Rows;  // the row sink
   void begin();
-  template <class Write>
-  void step_with(int vehicle, Write&& write);
 
   Scenario scenario_;
   SimData data_;
   std::vector<InputSource> inputs_;
   std::vector<std::vector<TelemetryValues>> rows_;
+  std::vector<char> commanded_;  // step_commands' scratch: which vehicles have a command
   std::unique_ptr<Rows> sink_;
   std::unique_ptr<Recorder> recorder_;
 };

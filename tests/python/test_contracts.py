@@ -6,7 +6,7 @@
   (the same seed, the same episode and the same np_random state; seed=None does not
   re-seed), observations inside their space and of its dtype, step's types, step after
   the end refused until reset, render modes, close twice; plus the reasons an episode
-  ends, bad seeds and options refused by message, and normalised actions and
+  ends, bad seeds and render modes refused by message, and normalised actions and
   observations against their closed forms.
 - Stable-Baselines3: the VecEnv API by name, a rollout collected as OnPolicyAlgorithm's
   collect_rollouts does (keeping last_obs across steps, reading terminal_observation
@@ -132,13 +132,11 @@ def test_step_after_the_end_is_refused_until_reset_and_the_end_says_why():
     assert info == {"episode_end": "diverged"} and diverging.unwrapped.scenario.name == "diverge"
 
 
-def test_bad_seeds_and_options_are_refused_by_message():
+def test_bad_seeds_and_render_modes_are_refused_by_message():
     env = envs.HoverEnv()
     for seed in (-1, 1.5, "3", True, 2 ** 64):
         with pytest.raises(ValueError, match=r"^seed must be None or an integer in \[0, 2\*\*64\), got "):
             env.reset(seed=seed)
-    with pytest.raises(ValueError, match=r"^reset\(\) reads no options, got \['wind'\]$"):
-        env.reset(seed=1, options={"wind": 3})
     with pytest.raises(ValueError, match="^render_mode must be None, 'rgb_array' or 'depth_array', got 'human'$"):
         envs.HoverEnv(render_mode="human")
 
