@@ -11,6 +11,9 @@
      flown by the built-in PD, by a Python controller that returns a constant command
      (what a call costs: the GIL, the measurement's copy, the command's conversion) and by
      a NumPy PD, and the cost per call against the built-in's.
+  4. camera observations: HoverEnv's steps per second with the state alone and with the
+     64x48 sensor's RGB and range at every step (observation="rgbd"), and the cost of a
+     frame;
 Each pair of figures is timed in alternating rounds (the machines here are shared and
 their speed drifts): the best of each, and the median of the rounds' ratios. The two
 cores of a shared virtual machine can differ in speed by a third (another tenant on
@@ -149,6 +152,14 @@ def main():
                                                    lambda: 1.0 / run_seconds(python))[:2])
         print(f"   built-in PD {1e3 * pd_s:7.1f} ms   Python ({label}) {1e3 * py_s:7.1f} ms   "
               f"{1e6 * (py_s - pd_s) / calls:5.2f} us more per call")
+    state, images = envs.HoverEnv(), envs.HoverEnv(observation="rgbd")
+    state.reset(seed=0)
+    images.reset(seed=0)
+    plain, seeing = interleaved(args.rounds, lambda: python_env_steps_per_s(state, args.seconds),
+                                lambda: python_env_steps_per_s(images, args.seconds))[:2]
+    print(f"4. camera observations (HoverEnv, the 64x48 sensor's RGB and range each step), best of {args.rounds}")
+    print(f"   state only {plain:10.0f} steps/s   with images {seeing:8.0f} steps/s   "
+          f"{1e6 * (1 / seeing - 1 / plain):.0f} us per frame")
 
 
 if __name__ == "__main__":

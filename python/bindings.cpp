@@ -106,23 +106,22 @@ class SceneRenderers {
   std::map<const SimModel*, std::unique_ptr<Renderer>> by_model_;
 };
 
-// A session's world through a camera preset (docs/render.md): (H, W, 3) uint8, and with
-// depth the range along each pixel's ray (H, W) float32 [m]. The preset's director
-// persists from call to call (the chase camera's lag), until another preset is asked for.
+// A session's world through camera presets (docs/render.md): (H, W, 3) uint8, and with
+// depth the range along each pixel's ray (H, W) float32 [m]. Each preset's director
+// persists from call to call (the chase camera's lag), so a policy's camera and a
+// human's can alternate.
 class CameraView {
  public:
   py::object render(Renderer& renderer, const Session& session, const std::string& camera, bool depth, int vehicle,
                     std::optional<bool> hud, const std::string& controller) {
-    if (camera != camera_file_ || !director_) {
-      director_ = std::make_unique<CameraDirector>(load_camera_preset(camera));
-      camera_file_ = camera;
-    }
-    SceneSnapshot snapshot = camera_snapshot(session.model(), session.data(), vehicle, director_->spec());
+    std::unique_ptr<CameraDirector>& director = directors_[camera];
+    if (!director) director = std::make_unique<CameraDirector>(load_camera_preset(camera));
+    SceneSnapshot snapshot = camera_snapshot(session.model(), session.data(), vehicle, director->spec());
     if (hud) snapshot.hud.enabled = *hud;
     snapshot.hud.scenario = session.scenario().name;
     snapshot.hud.controller = controller;
     const VehicleSnapshot& seen = snapshot.focused();
-    renderer.draw(snapshot, director_->spec().intrinsics, director_->next(seen.p_W, seen.q_WB, snapshot.t_s));
+    renderer.draw(snapshot, director->spec().intrinsics, director->next(seen.p_W, seen.q_WB, snapshot.t_s));
     const RgbImage rgb = renderer.read_rgb();
     py::array_t<std::uint8_t> image({rgb.height_px, rgb.width_px, 3});
     std::copy(rgb.rgb.begin(), rgb.rgb.end(), image.mutable_data());
@@ -134,8 +133,7 @@ class CameraView {
   }
 
  private:
-  std::unique_ptr<CameraDirector> director_;
-  std::string camera_file_;
+  std::map<std::string, std::unique_ptr<CameraDirector>> directors_;  // by preset file
 };
 
 class Sim {
@@ -470,6 +468,13 @@ PYBIND11_MODULE(_quadsim, m) {
   m.attr("EPISODE_ENDS") = py::cast(std::vector<std::string>(EnumNames<EpisodeEnd>::names.begin(),
                                                                 EnumNames<EpisodeEnd>::names.end()));
   m.attr("OBSERVATION_VELOCITY_M_S") = kObservationVelocity_m_s;
+  m.def(
+      "camera_size",
+      [](const std::filesystem::path& preset) {
+        const CameraIntrinsics in = load_camera_preset(preset).intrinsics;
+        return py::make_tuple(in.width_px, in.height_px);
+      },
+      py::arg("preset"), "A camera preset's image size: (width, height) [px].");
 
   py::class_<RenderedEnv>(m, "Env", "The C++ core of quadsim.envs' environments (use those).")
       .def(py::init<Scenario, EnvOptions, std::vector<int>>(), py::arg("scenario"), py::arg("options"),

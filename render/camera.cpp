@@ -94,6 +94,7 @@ CameraPose rig_pose(const CameraRig& rig, const Eigen::Vector3d& p_W, const Eige
 }
 
 CameraPose CameraDirector::next(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_WB, double t_s) {
+  if (t_s < last_t_s_) eye_W_.reset();  // a negative dt would run the lag backwards, away from the target
   const CameraPose pose = rig_pose(spec_.rig, p_W, q_WB, t_s, t_s - last_t_s_, eye_W_);
   eye_W_ = pose.p_WC;
   last_t_s_ = t_s;

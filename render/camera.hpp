@@ -98,7 +98,8 @@ class CameraDirector {
  public:
   explicit CameraDirector(CameraSpec spec) : spec_(std::move(spec)) {}
 
-  // Pose for the next frame at sim time t_s; dt is measured from the previous call.
+  // Pose for the next frame at sim time t_s; dt is measured from the previous call. A time
+  // earlier than the previous call's (the world was reset) snaps, as the first frame does.
   CameraPose next(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_WB, double t_s);
   const CameraSpec& spec() const { return spec_; }
 

@@ -28,6 +28,7 @@ from ._paths import ASSET_ROOT
 try:  # pragma: no cover - depends on what is installed
     import gymnasium as _gym
     from gymnasium.spaces import Box
+    from gymnasium.spaces import Dict as DictSpace
 
     _EnvBase = _gym.Env
 except ImportError:
@@ -85,8 +86,36 @@ except ImportError:
         def __repr__(self) -> str:
             return f"Box({self.low}, {self.high}, {self.shape}, {self.dtype})"
 
+    class DictSpace:
+        """A minimal stand-in for gymnasium.spaces.Dict: named spaces, seed(), sample(),
+        contains()."""
+
+        def __init__(self, spaces: dict, seed: Optional[int] = None):
+            self.spaces = dict(spaces)
+            self.seed(seed)
+
+        def __getitem__(self, key: str):
+            return self.spaces[key]
+
+        def keys(self):
+            return self.spaces.keys()
+
+        def seed(self, seed: Optional[int] = None) -> list:
+            return [s.seed(None if seed is None else seed + k)[0] for k, s in enumerate(self.spaces.values())]
+
+        def sample(self) -> dict:
+            return {key: space.sample() for key, space in self.spaces.items()}
+
+        def contains(self, x) -> bool:
+            return (isinstance(x, dict) and x.keys() == self.spaces.keys()
+                    and all(space.contains(x[key]) for key, space in self.spaces.items()))
+
+        def __contains__(self, x) -> bool:
+            return self.contains(x)
+
 
 ACTIONS = ("rotor_speeds", "thrust_rates", "control", "pilot")
+OBSERVATIONS = ("state", "rgb", "depth", "rgbd")  # the state vector alone, or with camera images
 RENDER_MODES = ("rgb_array", "depth_array")
 EPISODE_ENDS = tuple(_quadsim.EPISODE_ENDS[1:])  # 'none' is not an end
 OBSERVATION_SIZE = 17
@@ -129,13 +158,25 @@ def env_options(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed
 
 
 def spaces(core, options) -> Tuple[Box, Box]:
-    """(action_space, observation_space) of an environment's core."""
+    """(action_space, observation_space) of an environment's core, its state observation."""
     if options.normalized_actions:
         action_space = Box(-1.0, 1.0, shape=(4,), dtype=np.float64)
     else:
         low, high = core.action_bounds()
         action_space = Box(low, high, dtype=np.float64)
     return action_space, Box(-np.inf, np.inf, shape=(OBSERVATION_SIZE,), dtype=np.float64)
+
+
+def image_spaces(observation: str, camera: str, state: Box) -> "DictSpace":
+    """The observation dict's space: 'state', and 'rgb' (H, W, 3) uint8 and/or 'depth'
+    (H, W) float32 range [m] (inf: nothing along the ray) at the camera's size."""
+    width, height = _quadsim.camera_size(camera)
+    out = {"state": state}
+    if observation in ("rgb", "rgbd"):
+        out["rgb"] = Box(0, 255, shape=(height, width, 3), dtype=np.uint8)
+    if observation in ("depth", "rgbd"):
+        out["depth"] = Box(0.0, np.inf, shape=(height, width), dtype=np.float32)
+    return DictSpace(out)
 
 
 class ScenarioEnv(_EnvBase):
@@ -151,7 +192,10 @@ class ScenarioEnv(_EnvBase):
     any contact; above 0 a vehicle may rest on the ground, as S1 starts).
     render_mode: None, 'rgb_array' ((H, W, 3) uint8) or 'depth_array' ((H, W) float32
     range [m]) through `camera` (a preset, docs/render.md); hud: draw the HUD (default:
-    as the preset says; the sensor presets do not)."""
+    as the preset says; the sensor presets do not).
+    observation: 'state' (the (17,) vector), or a dict of it ('state') with the view of
+    `observation_camera` at every step: 'rgb' (H, W, 3) uint8, 'depth' (H, W) float32
+    range [m], or both ('rgbd')."""
 
     metadata = {"render_modes": list(RENDER_MODES), "render_fps": None}
 
@@ -159,13 +203,19 @@ class ScenarioEnv(_EnvBase):
                  start_dispersion_m: float = 0.0, arena_m: float = 5.0, crash_speed_m_s: float = 0.0,
                  normalize_actions: bool = False, normalize_observations: bool = False,
                  render_mode: Optional[str] = None, camera: str = "cameras/chase_720p.yaml",
-                 hud: Optional[bool] = None):
+                 hud: Optional[bool] = None, observation: str = "state",
+                 observation_camera: str = "cameras/sensor_64x48.yaml"):
         self.render_mode = check_render_mode(render_mode)
+        if observation not in OBSERVATIONS:
+            raise ValueError(f"observation must be one of 'state', 'rgb', 'depth', 'rgbd', got {observation!r}")
         self.scenario = _scenario(scenario)
         self.options = env_options(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s,
                                    normalize_actions, normalize_observations)
         self._env = _quadsim.Env(self.scenario, self.options)
         self.action_space, self.observation_space = spaces(self._env, self.options)
+        self.observation, self.observation_camera = observation, _asset(observation_camera)
+        if observation != "state":
+            self.observation_space = image_spaces(observation, self.observation_camera, self.observation_space)
         self.control_period_s = ticks_per_step * self.scenario.dt_s
         self.metadata = dict(type(self).metadata, render_fps=1.0 / self.control_period_s)
         self.camera, self.hud = _asset(camera), hud
@@ -186,7 +236,7 @@ class ScenarioEnv(_EnvBase):
         if seed is not None:
             self.action_space.seed(seed)
             self._seeded = True
-        observation = self._env.reset(seed)
+        observation = self._observe(self._env.reset(seed))
         self._needs_reset = False
         return observation, {"episode_seed": self._env.episode_seed}
 
@@ -199,7 +249,7 @@ class ScenarioEnv(_EnvBase):
                                "call reset() first")
         observation, reward, terminated, truncated, info = core.step(action)
         self._needs_reset = terminated or truncated
-        return observation, reward, terminated, truncated, info
+        return self._observe(observation), reward, terminated, truncated, info
 
     def render(self):
         """The world now through the camera: per render_mode, an (H, W, 3) uint8 image or an
@@ -218,6 +268,20 @@ class ScenarioEnv(_EnvBase):
     @property
     def episode_seed(self) -> int:
         return self._core().episode_seed
+
+    def _observe(self, state: np.ndarray):
+        """The observation: the state, or the dict of it and the camera's images."""
+        if self.observation == "state":
+            return state
+        out = {"state": state}
+        if self.observation == "rgb":
+            out["rgb"] = self._env.render(self.observation_camera, False, None)
+        else:
+            rgb, depth = self._env.render(self.observation_camera, True, None)
+            if self.observation == "rgbd":
+                out["rgb"] = rgb
+            out["depth"] = depth
+        return out
 
     def _core(self) -> "_quadsim.Env":
         if self._env is None:

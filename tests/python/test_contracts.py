@@ -31,7 +31,8 @@ HOVER_RAD_S = 620.6
 
 def every_env():
     """Each environment class, each action mode, and the normalised forms."""
-    out = [envs.HoverEnv(), envs.WaypointEnv(), envs.HoverEnv(normalize_actions=True, normalize_observations=True)]
+    out = [envs.HoverEnv(), envs.WaypointEnv(), envs.HoverEnv(normalize_actions=True, normalize_observations=True),
+           envs.HoverEnv(observation="rgbd")]
     for action in envs.ACTIONS:
         out.append(envs.ScenarioEnv("scenarios/envs/hover.yaml", action=action))
     return out
@@ -49,12 +50,14 @@ def same(a, b):
 
 
 def check_observation(env, obs):
-    assert isinstance(obs, np.ndarray) and obs.dtype == env.observation_space.dtype
-    assert obs.shape == env.observation_space.shape
+    spaces = env.observation_space.spaces if isinstance(obs, dict) else {"": env.observation_space}
+    for key, space in spaces.items():
+        x = obs[key] if key else obs
+        assert isinstance(x, np.ndarray) and x.dtype == space.dtype and x.shape == space.shape, key
     assert env.observation_space.contains(obs)
 
 
-@pytest.mark.parametrize("index", range(7))
+@pytest.mark.parametrize("index", range(8))
 def test_the_gymnasium_env_checker_passes_every_environment(index):
     env = every_env()[index]
     # check_reset_seed_determinism / check_reset_return_type / check_reset_options
@@ -186,6 +189,29 @@ def test_render_modes_sensor_presets_and_the_onboard_view():
     human.reset(seed=2)
     plain.reset(seed=2)
     assert not np.array_equal(human.render(), plain.render()), "a human view's preset draws the HUD"
+
+
+def test_camera_observations_are_the_presets_view_at_each_step():
+    env = envs.HoverEnv(observation="rgbd", render_mode="depth_array", camera="cameras/sensor_64x48.yaml")
+    space = env.observation_space
+    assert set(space.keys()) == {"state", "rgb", "depth"}
+    assert space["rgb"].shape == (48, 64, 3) and space["rgb"].dtype == np.uint8
+    assert space["depth"].shape == (48, 64) and space["depth"].dtype == np.float32
+    obs, _ = env.reset(seed=6)
+    for _ in range(20):
+        obs, *_ = env.step(np.full(4, HOVER_RAD_S))
+        assert np.array_equal(obs["depth"], env.render())
+    state_only = envs.HoverEnv()
+    state_only.reset(seed=6)
+    for _ in range(20):
+        state, *_ = state_only.step(np.full(4, HOVER_RAD_S))
+    assert np.array_equal(obs["state"], state), "the images change nothing of the flight"
+    # Pitched 12 deg down from 1 m, the sensor sees the ground ahead in its lower half.
+    assert np.all(np.isfinite(obs["depth"][30:])) and np.isinf(obs["depth"][0]).all()
+    rgb_only = envs.HoverEnv(observation="rgb")
+    assert set(rgb_only.observation_space.keys()) == {"state", "rgb"}
+    with pytest.raises(ValueError, match="^observation must be one of 'state', 'rgb', 'depth', 'rgbd', got 'lidar'$"):
+        envs.HoverEnv(observation="lidar")
 
 
 # --- Stable-Baselines3 -----------------------------------------------------------------

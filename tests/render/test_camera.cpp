@@ -54,6 +54,8 @@ TEST(Camera, ChaseSitsBehindAndAboveAlongTheHeadingAndSnapsOnTheFirstFrame) {
   const CameraPose pose = director.next(jumped_W, q_WB, 0.1);
   EXPECT_GT((pose.p_WC - chase_target_eye_W(rig, jumped_W, q_WB)).norm(), 0.5);
   EXPECT_NEAR(project_px(kIntrinsics, pose, jumped_W)->x(), 160.0, 1e-9);
+  // The world reset (time back to 0): the eye snaps to the target again.
+  EXPECT_LT((director.next(jumped_W, q_WB, 0.0).p_WC - chase_target_eye_W(rig, jumped_W, q_WB)).norm(), 1e-12);
 }
 
 TEST(Camera, OrbitIsAFunctionOfSimTime) {
