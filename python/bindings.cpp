@@ -18,6 +18,8 @@
 #include "quadsim/fields/config_error.hpp"
 #include "quadsim/scenario/config/config_files.hpp"
 #include "quadsim/scenario/video/camera_preset.hpp"
+#include "quadsim/engine/random.hpp"
+#include "quadsim/scenario/batch/sweep.hpp"
 #include "quadsim/scenario/learn/env.hpp"
 #include "quadsim/scenario/video/video_recorder.hpp"
 #include "quadsim/scenario/config/kinds.hpp"
@@ -468,6 +470,22 @@ PYBIND11_MODULE(_quadsim, m) {
   m.attr("EPISODE_ENDS") = py::cast(std::vector<std::string>(EnumNames<EpisodeEnd>::names.begin(),
                                                                 EnumNames<EpisodeEnd>::names.end()));
   m.attr("OBSERVATION_VELOCITY_M_S") = kObservationVelocity_m_s;
+  m.def("splitmix64", &splitmix64, py::arg("seed"), py::arg("n"),
+        "The n-th value of the SplitMix64 sequence from seed (engine/random.hpp): how one episode's seed follows "
+        "another's.");
+  py::class_<SweepSpec>(m, "Randomization", "Per-episode draws of scenario fields (use ScenarioEnv's randomize).")
+      .def(py::init(&randomization_spec), py::arg("scenario"), py::arg("vary_yaml"), py::arg("origin"),
+           "A sweep's `vary` list as YAML (docs/sweeps.md) over the scenario. Raises ScenarioError.")
+      .def(
+          "draw",
+          [](const SweepSpec& spec, std::uint64_t seed) {
+            const SampleDraw d = draw_sample(spec, 0, seed);
+            py::dict values;
+            for (std::size_t j = 0; j < spec.vary.size(); ++j) values[py::str(spec.vary[j].key_path)] = d.values[j];
+            return py::make_tuple(sample_scenario(spec, d), values);
+          },
+          py::arg("seed"),
+          "The scenario with this episode seed's draws, and the values drawn by key (as samples.csv writes them).");
   m.def(
       "camera_size",
       [](const std::filesystem::path& preset) {

@@ -17,8 +17,9 @@ The step that ends an episode says why in info["episode_end"] ('diverged', 'cras
 'out_of_bounds', 'time_limit'), and a crash's contact in info["contact"].
 """
 
+import json
 import os
-from typing import Any, Dict, Optional, Tuple, Union
+from typing import Any, Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
@@ -136,6 +137,14 @@ def _asset(path: str) -> str:
     return path if os.path.exists(path) else os.path.join(ASSET_ROOT, path)
 
 
+def _value(text: str):
+    """A drawn value as samples.csv writes it: a number, a list of numbers, or the text."""
+    try:
+        return json.loads(text)
+    except ValueError:
+        return text
+
+
 def check_seed(seed, name: str = "seed") -> Optional[int]:
     """seed as an int in [0, 2**64), or None; else ValueError naming it."""
     if seed is None:
@@ -195,7 +204,10 @@ class ScenarioEnv(_EnvBase):
     as the preset says; the sensor presets do not).
     observation: 'state' (the (17,) vector), or a dict of it ('state') with the view of
     `observation_camera` at every step: 'rgb' (H, W, 3) uint8, 'depth' (H, W) float32
-    range [m], or both ('rgbd')."""
+    range [m], or both ('rgbd').
+    randomize: scenario fields drawn anew each episode from its seed, a sweep's `vary`
+    entries (docs/sweeps.md: normal, uniform or choice; mode set, scale or offset) as a
+    list of dicts or YAML text; the values drawn are in reset's info['randomized']."""
 
     metadata = {"render_modes": list(RENDER_MODES), "render_fps": None}
 
@@ -204,7 +216,8 @@ class ScenarioEnv(_EnvBase):
                  normalize_actions: bool = False, normalize_observations: bool = False,
                  render_mode: Optional[str] = None, camera: str = "cameras/chase_720p.yaml",
                  hud: Optional[bool] = None, observation: str = "state",
-                 observation_camera: str = "cameras/sensor_64x48.yaml"):
+                 observation_camera: str = "cameras/sensor_64x48.yaml",
+                 randomize: Optional[Union[str, List[dict]]] = None):
         self.render_mode = check_render_mode(render_mode)
         if observation not in OBSERVATIONS:
             raise ValueError(f"observation must be one of 'state', 'rgb', 'depth', 'rgbd', got {observation!r}")
@@ -212,6 +225,11 @@ class ScenarioEnv(_EnvBase):
         self.options = env_options(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s,
                                    normalize_actions, normalize_observations)
         self._env = _quadsim.Env(self.scenario, self.options)
+        self._randomization = None
+        if randomize is not None:
+            text = randomize if isinstance(randomize, str) else json.dumps(list(randomize))  # JSON is YAML
+            self._randomization = _quadsim.Randomization(self.scenario, text, "randomize")
+            self._randomization.draw(0)  # the keys and values checked now, not at the first reset
         self.action_space, self.observation_space = spaces(self._env, self.options)
         self.observation, self.observation_camera = observation, _asset(observation_camera)
         if observation != "state":
@@ -221,6 +239,7 @@ class ScenarioEnv(_EnvBase):
         self.camera, self.hud = _asset(camera), hud
         self._needs_reset = True
         self._seeded = False
+        self._episode_seed = 0
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None) -> Tuple[np.ndarray, Dict[str, Any]]:
         """A new episode: (observation, info). seed: the episode's (start dispersion, sensor
@@ -231,14 +250,22 @@ class ScenarioEnv(_EnvBase):
         seed = check_seed(seed)
         self._core()
         super().reset(seed=seed)
-        if seed is None and not self._seeded:
-            seed = int(self.np_random.integers(0, 2 ** 63))
         if seed is not None:
             self.action_space.seed(seed)
-            self._seeded = True
+        elif self._seeded:
+            seed = _quadsim.splitmix64(self._episode_seed, 1)
+        else:
+            seed = int(self.np_random.integers(0, 2 ** 63))
+            self.action_space.seed(seed)
+        self._seeded, self._episode_seed = True, seed
+        info: Dict[str, Any] = {"episode_seed": seed}
+        if self._randomization is not None:
+            scenario, drawn = self._randomization.draw(seed)
+            self._env = _quadsim.Env(scenario, self.options)  # a new world: the drawn plant
+            info["randomized"] = {key: _value(text) for key, text in drawn.items()}
         observation = self._observe(self._env.reset(seed))
         self._needs_reset = False
-        return observation, {"episode_seed": self._env.episode_seed}
+        return observation, info
 
     def step(self, action) -> Tuple[np.ndarray, float, bool, bool, Dict[str, Any]]:
         """(observation, reward, terminated, truncated, info). After the step that ends an

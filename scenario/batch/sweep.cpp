@@ -76,12 +76,13 @@ std::size_t choose(const Variable& var, std::uint64_t stream_seed) {
 
 }  // namespace
 
-SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k) {
+SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k, std::optional<std::uint64_t> sample_seed) {
   const std::uint64_t points = spec.grid_points();
   SampleDraw d;
   d.index = k;
   d.base = static_cast<std::size_t>(k / (points * spec.samples));
-  d.seed = splitmix64(spec.seed, k);
+  d.seed = sample_seed ? *sample_seed : splitmix64(spec.seed, k);
+  d.label = sample_seed ? "episode seed " + std::to_string(d.seed) : "sample " + std::to_string(k);
   const std::uint64_t replicate = k % spec.samples;
   std::uint64_t point = (k / spec.samples) % points;
   std::vector<std::size_t> grid_index(spec.vary.size(), 0);
@@ -122,8 +123,7 @@ ScenarioSpec sample_spec(const SweepSpec& spec, const SampleDraw& draw) {
   ScenarioSpec s = *base.spec;
   for (std::size_t j = 0; j < spec.vary.size(); ++j) {
     const Variable& var = spec.vary[j];
-    const std::string origin = var.origin + ": sample " + std::to_string(draw.index) + " sets " + var.key_path + " = " +
-                               draw.values[j];
+    const std::string origin = var.origin + ": " + draw.label + " sets " + var.key_path + " = " + draw.values[j];
     if (var.numeric()) {
       set_value(s, var.key_path, draw.set[j], origin);
     } else {

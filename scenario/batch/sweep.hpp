@@ -103,16 +103,25 @@ struct SweepLoadOptions {
 // not a valid scenario, at the varied key's origin naming the sample and the value.
 SweepSpec load_sweep(const std::filesystem::path& file, const SweepLoadOptions& options = {});
 
+// Per-episode draws inside a learning environment (docs/python.md): a `vary` list as a
+// sweep spec's (docs/sweeps.md), YAML text named `origin` in messages, over one base
+// scenario; normal, uniform and choice only (a list or a grid indexes samples, which an
+// environment's episodes are not). The spec of a sweep of one sample. Throws
+// ScenarioError at the entry.
+SweepSpec randomization_spec(const Scenario& base, const std::string& vary_yaml, const std::string& origin);
+
 // Sample k: splitmix64(seed, k) (engine/random.hpp) is its scenario seed; variable j
-// draws from a generator seeded with splitmix64(sample seed, 1 + j).
+// draws from a generator seeded with splitmix64(sample seed, 1 + j). With sample_seed,
+// that is the sample's seed instead (an environment's episode seed).
 struct SampleDraw {
   std::uint64_t index = 0;
+  std::string label;                 // in messages: "sample 12", or "episode seed 7" (a sample_seed given)
   std::size_t base = 0;              // into SweepSpec::bases
   std::uint64_t seed = 0;
   std::vector<std::string> values;   // per variable, the value given to its key, as samples.csv shows it
   std::vector<FieldValue> set;       // per variable, a drawn number's value (scale and offset applied)
 };
-SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k);
+SampleDraw draw_sample(const SweepSpec& spec, std::uint64_t k, std::optional<std::uint64_t> sample_seed = std::nullopt);
 
 // Sample k as a spec: a copy of its base's with the drawn values set (numbers as typed
 // values, a choice's value read like --set's) and its seed, each named in messages by its

@@ -171,7 +171,37 @@ std::string fingerprint(const std::string& spec_text, const SweepSpec& spec) {
   return hex;
 }
 
+// The variables of a `vary` list.
+std::vector<Variable> read_vary(const Value& list, SweepSpec& spec, const std::vector<Override>& set) {
+  if (!list.is_sequence()) list.fail("'vary' must be a list of {key, distribution}");
+  std::vector<Variable> vary;
+  for (std::size_t j = 0; j < list.size(); ++j) {
+    vary.push_back(read_variable(list.element(j)));
+    read_base_values(list.element(j).map(kVaryKeys), spec, vary.back());
+  }
+  check_keys_unique(list, set, vary);
+  return vary;
+}
+
 }  // namespace
+
+SweepSpec randomization_spec(const Scenario& base, const std::string& vary_yaml, const std::string& origin) {
+  const Document doc(origin, vary_yaml, "randomization");
+  SweepSpec spec;
+  spec.name = base.name;
+  spec.bases.push_back({base.name, base, ""});
+  spec.vary = read_vary(doc.root(), spec, {});
+  for (std::size_t j = 0; j < spec.vary.size(); ++j) {
+    const Distribution d = spec.vary[j].distribution;
+    if (d == Distribution::list || d == Distribution::grid) {
+      doc.root().element(j).fail("entry " + std::to_string(j) +
+                                 " draws per episode: normal, uniform or choice (a list or a grid indexes a sweep's "
+                                 "samples)");
+    }
+  }
+  spec.columns = sweep_columns(spec.bases);
+  return spec;
+}
 
 std::uint64_t SweepSpec::grid_points() const {
   std::uint64_t points = 1;
@@ -196,12 +226,7 @@ SweepSpec load_sweep(const std::filesystem::path& given, const SweepLoadOptions&
   const std::vector<Override> set = read_set(m);
   spec.bases = read_bases(m, set, options.controllers);
   const Value list = m.require("vary");
-  if (!list.is_sequence()) list.fail("'vary' must be a list of {key, distribution}");
-  for (std::size_t j = 0; j < list.size(); ++j) {
-    spec.vary.push_back(read_variable(list.element(j)));
-    read_base_values(list.element(j).map(kVaryKeys), spec, spec.vary.back());
-  }
-  check_keys_unique(list, set, spec.vary);
+  spec.vary = read_vary(list, spec, set);
   if (spec.sample_count() > kMaxSweepSamples) {
     m.at("samples").fail("the sweep has " + std::to_string(spec.sample_count()) + " samples (bases x grid points x " +
                          "'samples'); at most " + std::to_string(kMaxSweepSamples) + " can run, their results kept");

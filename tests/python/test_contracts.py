@@ -339,3 +339,60 @@ def test_get_images_and_render_tile_the_envs_views():
     assert np.array_equal(env.render(), images[3]), "env i's view is the ScenarioEnv's with seed + i"
     depth = vec.render("depth_array")
     assert depth.dtype == np.float32 and depth.shape == (144, 128)
+
+
+# --- Domain randomization ----------------------------------------------------------------
+
+MASS_AND_WIND = [{"key": "airframe.mass_kg", "mode": "scale", "uniform": {"low": 0.8, "high": 1.2}},
+                 {"key": "world.wind.mean_W_m_s[0]", "normal": {"mean": 0.0, "std": 1.0}}]
+
+
+def test_each_episode_draws_its_plant_from_its_seed():
+    env = envs.HoverEnv(randomize=MASS_AND_WIND, start_dispersion_m=0.0)
+    _, first = env.reset(seed=1)
+    _, second = env.reset(seed=2)
+    _, again = env.reset(seed=1)
+    assert first == again and first["randomized"] != second["randomized"]
+    mass = first["randomized"]["airframe.mass_kg"]
+    assert 0.8 * 0.468 <= mass < 1.2 * 0.468
+    # The episode flies the scenario with the drawn values set, bit for bit.
+    spec = quadsim.read_spec(quadsim.ASSET_ROOT + "/scenarios/envs/hover.yaml")
+    spec["airframe.mass_kg"] = mass
+    spec["world.wind.mean_W_m_s"] = [first["randomized"]["world.wind.mean_W_m_s[0]"], 0.0, 0.0]
+    fixed = envs.ScenarioEnv(spec.compile(), start_dispersion_m=0.0, arena_m=3.0)
+    fixed.reset(seed=1)
+    env.reset(seed=1)
+    for _ in range(100):
+        a, b = env.step(np.full(4, HOVER_RAD_S)), fixed.step(np.full(4, HOVER_RAD_S))
+        assert np.array_equal(a[0], b[0])
+
+
+def climb_rate_m_s(mass_kg, w_cmd_rad_s, t_s, k=2.98e-6, tau_s=0.02, drag_kg_s=0.25, g=9.81):
+    """The default airframe's vertical speed after t_s on w_cmd from its own hover speed:
+    dw/dt = (w_cmd - w) / tau, m dv/dt = 4 k w^2 - m g - D v (docs/model.md), integrated
+    at 10 us steps."""
+    w, v, dt = np.sqrt(mass_kg * g / (4.0 * k)), 0.0, 1e-5
+    for _ in range(int(round(t_s / dt))):
+        v += dt * (4.0 * k * w * w / mass_kg - g - drag_kg_s * v / mass_kg)
+        w += dt * (w_cmd_rad_s - w) / tau_s
+    return v
+
+
+def test_a_heavier_draw_sinks_on_the_nominal_hover_speed():
+    env = envs.HoverEnv(randomize=MASS_AND_WIND[:1], start_dispersion_m=0.0)
+    for seed in range(4):
+        _, info = env.reset(seed=seed)
+        mass = info["randomized"]["airframe.mass_kg"]
+        for _ in range(30):  # 0.3 s on the nominal 0.468 kg's hover speed
+            obs, *_ = env.step(np.full(4, 620.6))
+        assert obs[5] == pytest.approx(climb_rate_m_s(mass, 620.6, 0.3), rel=0.02), (seed, mass)
+        assert (obs[5] < 0) == (mass > 0.468)
+
+
+def test_randomization_errors_name_the_entry():
+    with pytest.raises(quadsim.ScenarioError, match="^randomize:1:10: episode seed 0 sets airframe.mass = .*: unknown key path 'airframe.mass'; did you mean 'airframe.mass_kg'\\?$"):
+        envs.HoverEnv(randomize=[{"key": "airframe.mass", "uniform": {"low": 0.4, "high": 0.5}}])
+    with pytest.raises(quadsim.ScenarioError, match=r"^randomize:1:2: entry 0 draws per episode: normal, uniform or choice \(a list or a grid indexes a sweep's samples\)$"):
+        envs.HoverEnv(randomize=[{"key": "airframe.mass_kg", "grid": [0.4, 0.5]}])
+    with pytest.raises(quadsim.ScenarioError, match=r"^randomize:1:9: episode seed 0 sets airframe.mass_kg = -.*: 'airframe.mass_kg' must be > 0"):
+        envs.HoverEnv(randomize="- {key: airframe.mass_kg, normal: {mean: 0, std: 1}}")
