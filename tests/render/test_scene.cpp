@@ -199,7 +199,8 @@ TEST(Scene, AGroundMarkerDarkensTheGroundUnderAVehicleAtAnyHeight) {
     snapshot.focused().p_W = vehicle_W;
     renderer.draw(snapshot, kSmallCamera, pose);
     const Eigen::Vector2d px = *project_px(kSmallCamera, pose, {0.0, 0.0, 0.0});
-    const std::uint8_t* p = renderer.read_rgb().pixel(static_cast<int>(px.x()), static_cast<int>(px.y()));
+    const RgbImage rgb = renderer.read_rgb();
+    const std::uint8_t* p = rgb.pixel(static_cast<int>(px.x()), static_cast<int>(px.y()));
     return p[0] + p[1] + p[2];
   };
   const int away = ground_under({40.0, 40.0, 5.0}), over = ground_under({0.0, 0.0, 5.0});
