@@ -24,7 +24,7 @@ packages=(
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )
 [ "$mode" = fuzz ] && packages+=(clang libfuzzer-14-dev libclang-rt-14-dev)
-[ "$mode" = test ] && packages+=(octave)  # the round trip with examples/octave (docs/compare.md)
+[ "$mode" = test ] && packages+=(octave python3-torch)  # examples/octave's round trip (docs/compare.md), train_hover.py (docs/python.md)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

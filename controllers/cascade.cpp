@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <Eigen/Geometry>
 
 namespace quadsim {
 
@@ -35,6 +36,11 @@ double compensated_thrust_N(double u_z, const EulerAngles& eta, const VehicleMod
 Eigen::Vector3d rate_loop_torque_Nm(const Eigen::Vector3d& I, const Eigen::Vector3d& w, const Eigen::Vector3d& w_des,
                                     double T_s) {
   return I.cwiseProduct(w_des - w) / T_s + w.cross(I.cwiseProduct(w));
+}
+
+Eigen::Vector3d attitude_error_B_rad(const Eigen::Matrix3d& R_WB, const Eigen::Matrix3d& R_WB_d) {
+  const Eigen::Quaterniond q_e(R_WB.transpose() * R_WB_d);
+  return (q_e.w() < 0.0 ? -2.0 : 2.0) * q_e.vec();
 }
 
 Eigen::Vector3d euler_rates_rad_s(const FlightMeasurement& meas) {

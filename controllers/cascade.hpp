@@ -53,6 +53,11 @@ double compensated_thrust_N(double u_z_N, const EulerAngles& eta, const VehicleM
 Eigen::Vector3d rate_loop_torque_Nm(const Eigen::Vector3d& inertia_kg_m2, const Eigen::Vector3d& w_B_rad_s,
                                     const Eigen::Vector3d& w_des_B_rad_s, double time_constant_s);
 
+// The rotation still to make from R_WB to R_WB_d as a vector in B: 2 sign(q_e.w) vec(q_e)
+// with q_e = q_WB^-1 q_WB_d, the shorter way round; about the error angle times its axis
+// for small errors [rad].
+Eigen::Vector3d attitude_error_B_rad(const Eigen::Matrix3d& R_WB, const Eigen::Matrix3d& R_WB_d);
+
 // Euler-angle rates eta' = W_eta^{-1} w_B [rad/s], Eq. (4).
 Eigen::Vector3d euler_rates_rad_s(const FlightMeasurement& meas);
 

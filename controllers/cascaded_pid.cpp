@@ -4,6 +4,7 @@
 #include <cmath>
 #include <Eigen/Geometry>
 
+#include "quadsim/controllers/cascade.hpp"
 #include "quadsim/models/rigid_body.hpp"
 
 namespace quadsim {
@@ -137,11 +138,9 @@ Eigen::Vector3d bounded_thrust_W_N(const Eigen::Vector3d& a_sp_W_m_s2, const Cas
 
 Eigen::Vector3d attitude_rate_setpoint_rad_s(const Eigen::Matrix3d& R_WB, const Eigen::Matrix3d& R_WB_d,
                                              const CascadedPidConfig& c) {
-  const Eigen::Quaterniond q_e(R_WB.transpose() * R_WB_d);  // the rotation still to make, in B
-  const double sign = q_e.w() < 0.0 ? -1.0 : 1.0;         // the shorter way round
   const CascadedPidGains& g = c.gains;
   const Eigen::Vector3d kp(g.attitude_roll_pitch_kp_1_s, g.attitude_roll_pitch_kp_1_s, g.attitude_yaw_kp_1_s);
-  Eigen::Vector3d w = 2.0 * sign * kp.cwiseProduct(q_e.vec());
+  Eigen::Vector3d w = kp.cwiseProduct(attitude_error_B_rad(R_WB, R_WB_d));
   w.head<2>() = clamp_each(Eigen::Vector3d(w.x(), w.y(), 0.0), c.limits.rate_xy_max_rad_s).head<2>();
   w.z() = std::clamp(w.z(), -c.limits.rate_yaw_max_rad_s, c.limits.rate_yaw_max_rad_s);
   return w;

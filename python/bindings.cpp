@@ -454,7 +454,7 @@ PYBIND11_MODULE(_quadsim, m) {
       .def(py::init(&env_options), py::arg("action") = "rotor_speeds", py::arg("ticks_per_step") = 10,
            py::arg("start_dispersion_m") = 0.0, py::arg("arena_m") = 5.0, py::arg("crash_speed_m_s") = 0.0,
            py::arg("normalized_actions") = false, py::arg("normalized_observations") = false,
-           "action: 'rotor_speeds', 'thrust_rates', 'control' or 'pilot'; ticks_per_step: physics ticks per step; "
+           "action: one of ACTION_MODES; ticks_per_step: physics ticks per step; "
            "start_dispersion_m: the start's std per axis [m]; arena_m: the episode ends this far from the set point "
            "[m]; crash_speed_m_s: a contact this fast or faster is a crash [m/s] (0: any); normalized_actions: "
            "actions in [-1, 1] mapped onto the mode's bounds; normalized_observations: observations scaled to about "
@@ -467,6 +467,8 @@ PYBIND11_MODULE(_quadsim, m) {
       .def_readonly("normalized_actions", &EnvOptions::normalized_actions)
       .def_readonly("normalized_observations", &EnvOptions::normalized_observations);
 
+  m.attr("ACTION_MODES") = py::cast(std::vector<std::string>(EnumNames<ActionMode>::names.begin(),
+                                                                EnumNames<ActionMode>::names.end()));
   m.attr("EPISODE_ENDS") = py::cast(std::vector<std::string>(EnumNames<EpisodeEnd>::names.begin(),
                                                                 EnumNames<EpisodeEnd>::names.end()));
   m.attr("OBSERVATION_VELOCITY_M_S") = kObservationVelocity_m_s;

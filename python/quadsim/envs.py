@@ -115,7 +115,7 @@ except ImportError:
             return self.contains(x)
 
 
-ACTIONS = ("rotor_speeds", "thrust_rates", "control", "pilot")
+ACTIONS = tuple(_quadsim.ACTION_MODES)
 OBSERVATIONS = ("state", "rgb", "depth", "rgbd")  # the state vector alone, or with camera images
 RENDER_MODES = ("rgb_array", "depth_array")
 EPISODE_ENDS = tuple(_quadsim.EPISODE_ENDS[1:])  # 'none' is not an end
@@ -193,7 +193,8 @@ class ScenarioEnv(_EnvBase):
 
     action: 'rotor_speeds' (4,) [rad/s] in [0, w_max]; 'thrust_rates' (4,) collective
     thrust [N] and body rates p, q, r [rad/s] (a first-order body-rate loop, 0.05 s);
-    'control' (4,) U = [T N, tau_phi, tau_theta, tau_psi N m]; or 'pilot', the scenario's
+    'thrust_attitude' (4,) collective thrust [N], roll and pitch [rad] within 0.5 rad and
+    yaw rate [rad/s] (an attitude loop of 0.15 s over the rate loop); 'control' (4,) U = [T N, tau_phi, tau_theta, tau_psi N m]; or 'pilot', the scenario's
     own controller flying (the action space is [0, 0]^4). normalize_actions: the action
     space is [-1, 1]^4, mapped affinely onto the mode's bounds. Actions are clipped to
     the bounds; a wrong shape or a non-finite value raises ValueError.

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "quadsim/controllers/cascade.hpp"
 #include "quadsim/engine/random.hpp"
 #include "quadsim/models/airframe.hpp"
 #include "quadsim/models/rigid_body.hpp"
@@ -55,6 +56,9 @@ void check(const EnvOptions& o) {
   if (!(o.crash_speed_m_s >= 0.0)) throw std::invalid_argument("crash_speed_m_s must be >= 0");
   if (!(o.rate_time_constant_s > 0.0)) throw std::invalid_argument("rate_time_constant_s must be > 0");
   if (!(o.max_rate_rad_s > 0.0)) throw std::invalid_argument("max_rate_rad_s must be > 0");
+  if (!(o.attitude_time_constant_s > 0.0)) throw std::invalid_argument("attitude_time_constant_s must be > 0");
+  if (!(o.max_tilt_rad > 0.0 && o.max_tilt_rad < 0.5 * std::numbers::pi))
+    throw std::invalid_argument("max_tilt_rad must be in (0, pi/2)");
 }
 
 double wrapped(double angle_rad) { return std::remainder(angle_rad, 2.0 * std::numbers::pi); }
@@ -89,6 +93,10 @@ ActionBounds action_bounds(const SimModel& model, const EnvOptions& options, int
     case ActionMode::thrust_rates: {
       const double r = options.max_rate_rad_s;
       return {{0, -r, -r, -r}, {4.0 * f_max, r, r, r}};
+    }
+    case ActionMode::thrust_attitude: {
+      const double tilt = options.max_tilt_rad, r = options.max_rate_rad_s;
+      return {{0, -tilt, -tilt, -r}, {4.0 * f_max, tilt, tilt, r}};
     }
     case ActionMode::control: {
       // Roll and pitch: one pair of rotors at full speed against the other stopped (l f_max);
@@ -133,8 +141,20 @@ Observation Env::reset(std::optional<std::uint64_t> seed) {
   return o;
 }
 
+// The body rates a thrust_rates or thrust_attitude action asks for [rad/s], B: its own; or
+// roll and pitch through the attitude loop e_R / T_att to R_WB_d = R(phi_d, theta_d, psi)
+// at the present yaw, and its yaw rate.
+Eigen::Vector3d Env::desired_rates_rad_s(const Action& a, const RigidBodyState& x) const {
+  if (options_.action == ActionMode::thrust_rates) return {a[1], a[2], a[3]};
+  const Eigen::Matrix3d R_WB = x.q_WB.toRotationMatrix();
+  const EulerAngles eta_d(a[1], a[2], euler_from_rotation(R_WB).z());
+  Eigen::Vector3d w_des = attitude_error_B_rad(R_WB, rotation_from_euler(eta_d)) / options_.attitude_time_constant_s;
+  w_des.z() = a[3];
+  return w_des;
+}
+
 // One physics tick with the actions; thrust and rates through the body-rate loop
-// tau = I (w_des - w_B) / T_rate + w_B x I w_B (Euler's equations, the loop first order).
+// tau = I (w_des - w_B) / T_rate + w_B x I w_B (rate_loop_torque_Nm).
 // An ended agent's rotors are commanded to stop; in pilot mode the others fly their pilots.
 void Env::tick(std::span<const Action> actions) {
   commands_.clear();
@@ -152,12 +172,11 @@ void Env::tick(std::span<const Action> actions) {
       case ActionMode::control:
         commands_.push_back(VehicleCommand::control(v, ControlInput(a[0], a[1], a[2], a[3])));
         break;
-      case ActionMode::thrust_rates: {
-        const Eigen::Vector3d I = airframe(session_.model(), v).inertia_kg_m2;
-        const Eigen::Vector3d w = session_.data().state[static_cast<std::size_t>(v)].w_B;
-        const Eigen::Vector3d w_des(a[1], a[2], a[3]);
-        const Eigen::Vector3d tau =
-            I.cwiseProduct(w_des - w) / options_.rate_time_constant_s + w.cross(I.cwiseProduct(w));
+      case ActionMode::thrust_rates:
+      case ActionMode::thrust_attitude: {
+        const RigidBodyState& x = session_.data().state[static_cast<std::size_t>(v)];
+        const Eigen::Vector3d tau = rate_loop_torque_Nm(airframe(session_.model(), v).inertia_kg_m2, x.w_B,
+                                                        desired_rates_rad_s(a, x), options_.rate_time_constant_s);
         commands_.push_back(VehicleCommand::control(v, ControlInput(a[0], tau.x(), tau.y(), tau.z())));
         break;
       }

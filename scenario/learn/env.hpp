@@ -23,12 +23,14 @@
 namespace quadsim {
 
 // What an environment's action holds: rotor speed commands [rad/s]; collective thrust [N]
-// and body rates [rad/s]; the control vector U; or nothing, the scenario's own controller
-// flying (to evaluate a scenario's controller, or its gains).
-enum class ActionMode { rotor_speeds, thrust_rates, control, pilot };
+// and body rates [rad/s]; collective thrust [N], roll and pitch [rad] and yaw rate [rad/s]
+// (an autopilot's attitude set point); the control vector U; or nothing, the scenario's own
+// controller flying (to evaluate a scenario's controller, or its gains).
+enum class ActionMode { rotor_speeds, thrust_rates, thrust_attitude, control, pilot };
 template <>
 struct EnumNames<ActionMode> {
-  static constexpr std::array<std::string_view, 4> names{"rotor_speeds", "thrust_rates", "control", "pilot"};
+  static constexpr std::array<std::string_view, 5> names{"rotor_speeds", "thrust_rates", "thrust_attitude", "control",
+                                                         "pilot"};
 };
 
 struct EnvOptions {
@@ -44,8 +46,12 @@ struct EnvOptions {
   // A contact ends the episode as a crash when its relative speed is at least this [m/s]:
   // 0, any contact; above 0, a vehicle may rest on the ground (a start on the ground).
   double crash_speed_m_s = 0.0;
-  double rate_time_constant_s = 0.05;   // thrust_rates: the body-rate loop's time constant [s]
+  double rate_time_constant_s = 0.05;   // thrust_rates, thrust_attitude: the body-rate loop's time constant [s]
   double max_rate_rad_s = 6.0;          // thrust_rates: the body rates an action may ask for [rad/s]
+  // thrust_attitude: the attitude loop w_des = e_R / T (attitude_error_B_rad) [s], and the
+  // roll and pitch an action may ask for [rad]; its yaw rate is bounded by max_rate_rad_s.
+  double attitude_time_constant_s = 0.15;
+  double max_tilt_rad = 0.5;
 };
 
 // Position error to the set point (3) [m], velocity (3) [m/s], q_WB (w, x, y, z) (4), body
@@ -129,6 +135,7 @@ class Env {
     bool done = false;  // its episode ended
   };
   void tick(std::span<const Action> actions);
+  Eigen::Vector3d desired_rates_rad_s(const Action& a, const RigidBodyState& x) const;
   Observation observe(const Agent& agent) const;
   StepResult judge(Agent& agent, const std::optional<ContactEvent>& crash) const;
 

@@ -33,7 +33,7 @@ def test_the_gymnasium_api_and_spaces():
     assert len(result) == 5 and result[0].shape == (17,)
     for name in envs.ACTIONS:
         assert envs.ScenarioEnv("scenarios/envs/hover.yaml", action=name).action_space.shape == (4,)
-    with pytest.raises(ValueError, match="^action must be one of 'rotor_speeds', 'thrust_rates', 'control', 'pilot', got 'rpm'$"):
+    with pytest.raises(ValueError, match="^action must be one of 'rotor_speeds', 'thrust_rates', 'thrust_attitude', 'control', 'pilot', got 'rpm'$"):
         envs.ScenarioEnv("scenarios/envs/hover.yaml", action="rpm")
 
 
@@ -158,3 +158,33 @@ def test_wrong_actions_are_refused_naming_the_shape():
     bad[1, 2] = np.nan
     with pytest.raises(ValueError, match="the actions must be finite"):
         vec.step(bad)
+
+
+def euler_of(q):
+    """Roll, pitch, yaw [rad] of q_WB (w, x, y, z), Z-Y-X as models/rigid_body.hpp's."""
+    w, x, y, z = q
+    return (np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)), np.arcsin(2 * (w * y - x * z)),
+            np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
+
+
+def test_thrust_attitude_holds_the_commanded_roll_and_pitch_and_turns_at_the_yaw_rate():
+    env = envs.ScenarioEnv("scenarios/envs/hover.yaml", action="thrust_attitude")
+    assert np.allclose(env.action_space.low[1:], [-0.5, -0.5, -6.0]) and np.allclose(env.action_space.high[1:],
+                                                                                        [0.5, 0.5, 6.0])
+    weight_N = 0.468 * 9.81
+    env.reset(seed=1)
+    phi_d, theta_d = 0.2, -0.1
+    # Thrust that keeps the vertical component at the weight once tilted (E12's 1/(C C)).
+    thrust_N = weight_N / (np.cos(phi_d) * np.cos(theta_d))
+    for _ in range(150):  # 1.5 s at 100 Hz: the loops (0.15 s over 0.05 s, zeta 0.87) settled
+        obs, *_ = env.step(np.array([thrust_N, phi_d, theta_d, 0.0]))
+    phi, theta, _ = euler_of(obs[6:10])
+    # The yaw rate asked for is the body rate r (the Euler yaw moved by q sin(phi) while
+    # both tilted, 0.01 rad), held at 0.
+    assert abs(phi - phi_d) < 2e-3 and abs(theta - theta_d) < 2e-3 and abs(obs[12]) < 1e-3
+    assert abs(obs[5]) < 0.05  # the weight held: no climb or sink [m/s]
+    env.reset(seed=1)
+    for _ in range(100):
+        obs, *_ = env.step(np.array([weight_N, 0.0, 0.0, 1.0]))
+    assert abs(obs[12] - 1.0) < 1e-2  # r [rad/s]
+    assert abs(euler_of(obs[6:10])[0]) < 2e-3  # level while it turns
