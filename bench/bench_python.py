@@ -14,6 +14,9 @@
   4. camera observations: HoverEnv's steps per second with the state alone and with the
      64x48 sensor's RGB and range at every step (observation="rgbd"), and the cost of a
      frame;
+  5. domain randomization: VecEnv(64) on 2 threads with each episode's mass and wind drawn
+     (a new world per episode, built on the workers) against the same without, episodes
+     of 0.5 s (50 steps) so that resets weigh, and the cost of a randomized reset.
 Each pair of figures is timed in alternating rounds (the machines here are shared and
 their speed drifts): the best of each, and the median of the rounds' ratios. The two
 cores of a shared virtual machine can differ in speed by a third (another tenant on
@@ -90,6 +93,17 @@ class NumpyPd:
         return [0.468 * (9.81 + a[2]) / (np.cos(m.eta_rad[0]) * np.cos(m.eta_rad[1])), *tau]
 
 
+RANDOMIZE = [{"key": "airframe.mass_kg", "mode": "scale", "uniform": {"low": 0.8, "high": 1.2}},
+             {"key": "world.wind.mean_W_m_s[0]", "normal": {"mean": 0.0, "std": 1.0}}]
+
+
+def short_hover():
+    """HoverEnv's scenario cut to 0.5 s."""
+    spec = quadsim.read_spec(os.path.join(quadsim.ASSET_ROOT, "scenarios", "envs", "hover.yaml"))
+    spec["duration_s"] = 0.5
+    return spec.compile()
+
+
 def run_seconds(scenario):
     start = time.perf_counter()
     quadsim.run(scenario)
@@ -160,6 +174,17 @@ def main():
     print(f"4. camera observations (HoverEnv, the 64x48 sensor's RGB and range each step), best of {args.rounds}")
     print(f"   state only {plain:10.0f} steps/s   with images {seeing:8.0f} steps/s   "
           f"{1e6 * (1 / seeing - 1 / plain):.0f} us per frame")
+    scenario = short_hover()
+    fixed, drawn = (quadsim.VecEnv(64, scenario, threads=2, randomize=r) for r in (None, RANDOMIZE))
+    fixed.reset(0)
+    drawn.reset(0)
+    same, randomized = interleaved(args.rounds, lambda: vec_env_steps_per_s(fixed, args.seconds),
+                                   lambda: vec_env_steps_per_s(drawn, args.seconds))[:2]
+    steps_per_episode = int(round(scenario.duration_s / (10 * scenario.dt_s)))
+    print(f"5. domain randomization (VecEnv(64), 2 threads, episodes of {steps_per_episode} steps), best of {args.rounds}")
+    print(f"   fixed plant {same:10.0f} steps/s   mass and wind drawn per episode {randomized:10.0f} steps/s   "
+          f"{randomized / same:.3f}x, {1e6 * steps_per_episode * 2 * (1 / randomized - 1 / same):.0f} us per reset "
+          f"on a thread")
 
 
 if __name__ == "__main__":

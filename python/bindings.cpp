@@ -296,16 +296,36 @@ struct RenderedEnv : Env {
 
 // VecEnv's core with a camera per env.
 struct RenderedVecEnv : VecEnv {
-  RenderedVecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads)
-      : VecEnv(scenarios, options, threads), views(scenarios.size()) {}
+  RenderedVecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads,
+                 EpisodeScenarioFn randomize)
+      : VecEnv(scenarios, options, threads, std::move(randomize)), scenes(scenarios.size()), views(scenarios.size()) {}
   py::object render(std::size_t i, const std::string& camera, bool depth, std::optional<bool> hud) {
     if (i >= size()) throw py::index_error("env " + std::to_string(i) + " is not in [0, " + std::to_string(size()) + ")");
     const Env& e = env(i);
-    return views[i].render(renderers.of(e.session().model()), e.session(), camera, depth, 0, hud, env_controller(e));
+    Scene& scene = scenes[i];
+    if (!scene.renderer || scene.world != worlds_built(i)) {  // a randomized episode's world is new
+      scene.renderer = std::make_unique<Renderer>(scene_from_model(e.session().model()));
+      scene.world = worlds_built(i);
+    }
+    return views[i].render(*scene.renderer, e.session(), camera, depth, 0, hud, env_controller(e));
   }
-  SceneRenderers renderers;
+  struct Scene {
+    std::uint64_t world = 0;  // the worlds_built(i) its renderer was made for
+    std::unique_ptr<Renderer> renderer;
+  };
+  std::vector<Scene> scenes;
   std::vector<CameraView> views;
 };
+
+// Each env's episode scenario drawn from its randomization (a sweep's vary entries over
+// its scenario) with the episode's seed, as ScenarioEnv's reset draws.
+EpisodeScenarioFn episode_scenarios(std::vector<SweepSpec> randomizations) {
+  if (randomizations.empty()) return {};
+  return [specs = std::move(randomizations)](std::size_t i, std::uint64_t seed) {
+    const SampleDraw d = draw_sample(specs[i], 0, seed);
+    return EpisodeScenario{sample_scenario(specs[i], d), d.values};
+  };
+}
 
 Action env_action(const py::handle& value) {
   const Eigen::VectorXd a = action(value, kActionSize, "action");
@@ -487,7 +507,15 @@ PYBIND11_MODULE(_quadsim, m) {
             return py::make_tuple(sample_scenario(spec, d), values);
           },
           py::arg("seed"),
-          "The scenario with this episode seed's draws, and the values drawn by key (as samples.csv writes them).");
+          "The scenario with this episode seed's draws, and the values drawn by key (as samples.csv writes them).")
+      .def_property_readonly(
+          "keys",
+          [](const SweepSpec& spec) {
+            std::vector<std::string> keys;
+            for (const auto& v : spec.vary) keys.push_back(v.key_path);
+            return keys;
+          },
+          "The randomized fields' keys, in the order of its draws' values.");
   m.def(
       "camera_size",
       [](const std::filesystem::path& preset) {
@@ -550,11 +578,19 @@ PYBIND11_MODULE(_quadsim, m) {
       .def_property_readonly("t_s", [](const RenderedEnv& e) { return e.session().data().t_s; });
 
   py::class_<RenderedVecEnv>(m, "VecEnvCore", "The C++ core of quadsim.VecEnv (use that).")
-      .def(py::init([](const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads) {
+      .def(py::init([](const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads,
+                       std::vector<SweepSpec> randomizations) {
+             if (!randomizations.empty() && randomizations.size() != scenarios.size()) {
+               throw py::value_error("randomizations: one per scenario or none, got " +
+                                     std::to_string(randomizations.size()) + " for " +
+                                     std::to_string(scenarios.size()));
+             }
+             EpisodeScenarioFn randomize = episode_scenarios(std::move(randomizations));
              const py::gil_scoped_release unlocked;  // the envs' worlds are built on the workers
-             return std::make_unique<RenderedVecEnv>(scenarios, options, threads);
+             return std::make_unique<RenderedVecEnv>(scenarios, options, threads, std::move(randomize));
            }),
-           py::arg("scenarios"), py::arg("options"), py::arg("threads"))
+           py::arg("scenarios"), py::arg("options"), py::arg("threads"),
+           py::arg("randomizations") = std::vector<SweepSpec>{})
       .def("reset", [](RenderedVecEnv& v, std::uint64_t seed) {
         const py::gil_scoped_release unlocked;
         v.reset(seed);
@@ -568,6 +604,8 @@ PYBIND11_MODULE(_quadsim, m) {
         return py::none();
       })
       .def("episode_seed", [](const RenderedVecEnv& v, std::size_t i) { return v.env(i).episode_seed(); })
+      .def("drawn", &RenderedVecEnv::drawn, py::arg("i"),
+           "Env i's present episode's randomized values as text, in the randomization's order.")
       .def("t_s", [](const RenderedVecEnv& v, std::size_t i) { return v.env(i).session().data().t_s; })
       .def("render", &RenderedVecEnv::render, py::arg("i"), py::arg("camera"), py::arg("depth") = false,
            py::arg("hud") = py::none())

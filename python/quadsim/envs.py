@@ -145,6 +145,22 @@ def _value(text: str):
         return text
 
 
+def randomization(scenario, randomize) -> Optional["_quadsim.Randomization"]:
+    """randomize (a sweep's vary entries as a list of dicts or YAML text, or None) over the
+    scenario, its keys and values checked now rather than at the first reset."""
+    if randomize is None:
+        return None
+    text = randomize if isinstance(randomize, str) else json.dumps(list(randomize))  # JSON is YAML
+    out = _quadsim.Randomization(scenario, text, "randomize")
+    out.draw(0)
+    return out
+
+
+def randomized_values(keys, texts) -> Dict[str, Any]:
+    """info['randomized']: each key's drawn value, as samples.csv writes it."""
+    return {key: _value(text) for key, text in zip(keys, texts)}
+
+
 def check_seed(seed, name: str = "seed") -> Optional[int]:
     """seed as an int in [0, 2**64), or None; else ValueError naming it."""
     if seed is None:
@@ -226,11 +242,7 @@ class ScenarioEnv(_EnvBase):
         self.options = env_options(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s,
                                    normalize_actions, normalize_observations)
         self._env = _quadsim.Env(self.scenario, self.options)
-        self._randomization = None
-        if randomize is not None:
-            text = randomize if isinstance(randomize, str) else json.dumps(list(randomize))  # JSON is YAML
-            self._randomization = _quadsim.Randomization(self.scenario, text, "randomize")
-            self._randomization.draw(0)  # the keys and values checked now, not at the first reset
+        self._randomization = randomization(self.scenario, randomize)
         self.action_space, self.observation_space = spaces(self._env, self.options)
         self.observation, self.observation_camera = observation, _asset(observation_camera)
         if observation != "state":
@@ -263,7 +275,7 @@ class ScenarioEnv(_EnvBase):
         if self._randomization is not None:
             scenario, drawn = self._randomization.draw(seed)
             self._env = _quadsim.Env(scenario, self.options)  # a new world: the drawn plant
-            info["randomized"] = {key: _value(text) for key, text in drawn.items()}
+            info["randomized"] = randomized_values(drawn.keys(), drawn.values())
         observation = self._observe(self._env.reset(seed))
         self._needs_reset = False
         return observation, info

@@ -9,7 +9,7 @@ import numpy as np
 
 from . import _quadsim
 from .envs import EPISODE_ENDS, MAX_SEED, RENDER_MODES, ScenarioLike, _asset, _scenario, check_render_mode, \
-    check_seed, env_options, spaces
+    check_seed, env_options, randomization, randomized_values, spaces
 
 try:  # pragma: no cover - depends on what is installed
     from stable_baselines3.common.vec_env import VecEnv as _VecEnvBase
@@ -89,14 +89,17 @@ class VecEnv(_VecEnvBase):
     rewards and dones are views of buffers rewritten in place by the next step (no
     allocation per step), for loops that consume them before stepping again.
     render_mode 'rgb_array' or 'depth_array': get_images() gives each env's view through
-    `camera`, render() the images tiled. Other arguments: as ScenarioEnv's."""
+    `camera`, render() the images tiled. randomize: as ScenarioEnv's, over each env's
+    scenario, each episode's world built anew from its seed's draws on the workers;
+    reset_infos[i] holds env i's present episode's seed and draws ('randomized'), renewed
+    when it resets inside a step (as DummyVecEnv's). Other arguments: as ScenarioEnv's."""
 
     def __init__(self, n: Optional[int], scenario: Union[ScenarioLike, Sequence[ScenarioLike]] = "scenarios/envs/hover.yaml",
                  threads: Optional[int] = None, action: str = "rotor_speeds", ticks_per_step: int = 10,
                  start_dispersion_m: float = 0.3, arena_m: float = 3.0, crash_speed_m_s: float = 0.0,
                  normalize_actions: bool = False, normalize_observations: bool = False, copy: bool = True,
                  render_mode: Optional[str] = None, camera: str = "cameras/chase_720p.yaml",
-                 hud: Optional[bool] = None):
+                 hud: Optional[bool] = None, randomize: Optional[Union[str, List[dict]]] = None):
         if isinstance(scenario, (list, tuple)):
             if n is not None and n != len(scenario):
                 raise ValueError(f"n is {n} but {len(scenario)} scenarios were given")
@@ -112,7 +115,9 @@ class VecEnv(_VecEnvBase):
         threads = threads if threads is not None else (os.cpu_count() or 1)
         self.options = env_options(action, ticks_per_step, start_dispersion_m, arena_m, crash_speed_m_s,
                                    normalize_actions, normalize_observations)
-        self._core = _quadsim.VecEnvCore(self.scenarios, self.options, threads)
+        specs = {id(s): randomization(s, randomize) for s in self.scenarios}  # one per distinct scenario
+        self._randomizations = [specs[id(s)] for s in self.scenarios] if randomize is not None else []
+        self._core = _quadsim.VecEnvCore(self.scenarios, self.options, threads, self._randomizations)
         buffers = self._core.buffers()
         self.actions = buffers["actions"]
         self.observations = buffers["observations"]
@@ -159,7 +164,7 @@ class VecEnv(_VecEnvBase):
         elif seed + self.num_envs - 1 > MAX_SEED:
             raise ValueError(f"seed + {self.num_envs - 1} must be below 2**64, got {seed}")
         core.reset(seed)
-        self.reset_infos = [{"episode_seed": seed + i} for i in range(self.num_envs)]
+        self.reset_infos = [self._reset_info(i) for i in range(self.num_envs)]
         self._seeds = [None] * self.num_envs
         return self.observations.copy() if self.copy else self.observations
 
@@ -186,9 +191,17 @@ class VecEnv(_VecEnvBase):
             contact = core.end_contact(int(i))
             if contact is not None:
                 info["contact"] = contact
+            self.reset_infos[i] = self._reset_info(i)
         if self.copy:
             return self.observations.copy(), self.rewards.copy(), dones, infos
         return self.observations, self.rewards, dones, infos
+
+    def _reset_info(self, i: int) -> Dict[str, Any]:
+        core = self._open()
+        info: Dict[str, Any] = {"episode_seed": core.episode_seed(int(i))}
+        if self._randomizations:
+            info["randomized"] = randomized_values(self._randomizations[i].keys, core.drawn(int(i)))
+        return info
 
     def step(self, actions=None) -> Tuple[np.ndarray, np.ndarray, np.ndarray, List[Dict[str, Any]]]:
         """step_async(actions), then step_wait()."""

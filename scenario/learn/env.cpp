@@ -267,7 +267,8 @@ StepResult Env::step(const Action& action, Observation& observation) {
 VecEnv::VecEnv(const Scenario& scenario, const EnvOptions& options, std::size_t n, int threads)
     : VecEnv(std::vector<Scenario>(n, scenario), options, threads) {}
 
-VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads)
+VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads,
+               EpisodeScenarioFn randomize)
     : envs_(scenarios.size()),
       actions_(scenarios.size() * kActionSize, 0.0),
       observations_(scenarios.size() * kObservationSize, 0.0),
@@ -277,6 +278,10 @@ VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options
       truncated_(scenarios.size(), 0),
       ends_(scenarios.size(), 0),
       end_contacts_(scenarios.size()),
+      options_(options),
+      randomize_(std::move(randomize)),
+      drawn_(scenarios.size()),
+      worlds_built_(scenarios.size(), 1),
       threads_(std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(scenarios.size(), 1)))),
       cursors_(static_cast<std::size_t>(threads_)) {
   if (scenarios.empty()) throw std::invalid_argument("a VecEnv needs n >= 1 environments");
@@ -295,11 +300,22 @@ VecEnv::~VecEnv() {
   for (std::thread& t : workers_) t.join();
 }
 
-void VecEnv::reset(std::uint64_t seed) {
-  for (std::size_t i = 0; i < envs_.size(); ++i) {
-    const Observation o = envs_[i]->reset(seed + i);
-    std::copy(o.begin(), o.end(), observations_.begin() + static_cast<std::ptrdiff_t>(i * kObservationSize));
+Observation VecEnv::start_episode(std::size_t i, std::uint64_t seed) {
+  if (randomize_) {
+    EpisodeScenario drawn = randomize_(i, seed);
+    envs_[i] = std::make_unique<Env>(std::move(drawn.scenario), options_);
+    drawn_[i] = std::move(drawn.values);
+    ++worlds_built_[i];
   }
+  return envs_[i]->reset(seed);
+}
+
+void VecEnv::reset(std::uint64_t seed) {
+  // A randomized reset builds n worlds: on the workers too.
+  detail::for_each_index(envs_.size(), randomize_ ? threads_ : 1, [&](std::uint64_t i) {
+    const Observation o = start_episode(i, seed + i);
+    std::copy(o.begin(), o.end(), observations_.begin() + static_cast<std::ptrdiff_t>(i * kObservationSize));
+  });
 }
 
 void VecEnv::step_env(std::size_t i) {
@@ -315,7 +331,7 @@ void VecEnv::step_env(std::size_t i) {
   auto row = [&](std::vector<double>& buffer) { return buffer.begin() + static_cast<std::ptrdiff_t>(i * kObservationSize); };
   if (r.terminated || r.truncated) {
     std::copy(o.begin(), o.end(), row(final_observations_));
-    o = envs_[i]->reset();
+    o = start_episode(i, splitmix64(envs_[i]->episode_seed(), 1));  // as Env::reset() without a seed
   }
   std::copy(o.begin(), o.end(), row(observations_));
 }

@@ -12,8 +12,10 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <functional>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <thread>
 #include <vector>
@@ -148,16 +150,27 @@ class Env {
   std::uint64_t seed_ = 1;
 };
 
+// Domain randomization: the scenario of env i's episode with this seed, and the values
+// drawn for it as text (the Python binding draws a sweep's vary entries; docs/python.md).
+// Called on the VecEnv's workers, so it must not change shared state.
+struct EpisodeScenario {
+  Scenario scenario;
+  std::vector<std::string> values;
+};
+using EpisodeScenarioFn = std::function<EpisodeScenario(std::size_t env, std::uint64_t episode_seed)>;
+
 // n environments stepped together on `threads` workers (the caller's thread among them):
 // n of one scenario, or one per scenario given (a gain or a plant per env). Env i gets
 // the actions' row i and writes row i of the outputs. Results do not depend on the thread
 // count: an env's step depends on its own state alone, whichever thread takes it, and env
-// i's episodes are those of an Env reset with seed + i, then without a seed.
+// i's episodes are those of an Env reset with seed + i, then without a seed. With a
+// randomization, each episode's world is built anew from randomize(i, its seed).
 class VecEnv {
  public:
   VecEnv(const Scenario& scenario, const EnvOptions& options, std::size_t n, int threads);
   // Throws std::invalid_argument for no scenarios.
-  VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads);
+  VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads,
+         EpisodeScenarioFn randomize = {});
   ~VecEnv();
   VecEnv(const VecEnv&) = delete;
   VecEnv& operator=(const VecEnv&) = delete;
@@ -180,8 +193,13 @@ class VecEnv {
   // Per env, its last step's EpisodeEnd, and the contact that ended a crash.
   std::vector<std::uint8_t>& ends() { return ends_; }
   const std::optional<ContactEvent>& end_contact(std::size_t i) const { return end_contacts_[i]; }
+  // With a randomization: env i's present episode's values drawn, and how many worlds it
+  // has built (a renderer of its scene is stale once this changes).
+  const std::vector<std::string>& drawn(std::size_t i) const { return drawn_[i]; }
+  std::uint64_t worlds_built(std::size_t i) const { return worlds_built_[i]; }
 
  private:
+  Observation start_episode(std::size_t i, std::uint64_t seed);  // a new world first, if randomized
   void step_env(std::size_t i);
   void step_share(int thread);  // its own share, then what is left of the others'
   void work(int thread);
@@ -193,6 +211,10 @@ class VecEnv {
   std::vector<double> actions_, observations_, final_observations_, rewards_;
   std::vector<std::uint8_t> terminated_, truncated_, ends_;
   std::vector<std::optional<ContactEvent>> end_contacts_;
+  EnvOptions options_;
+  EpisodeScenarioFn randomize_;
+  std::vector<std::vector<std::string>> drawn_;
+  std::vector<std::uint64_t> worlds_built_;
   int threads_;
   struct alignas(64) Cursor {  // a cache line each: the threads take from them at once
     std::atomic<std::size_t> next{0};  // how many of the share's envs are taken this generation

@@ -396,3 +396,51 @@ def test_randomization_errors_name_the_entry():
         envs.HoverEnv(randomize=[{"key": "airframe.mass_kg", "grid": [0.4, 0.5]}])
     with pytest.raises(quadsim.ScenarioError, match=r"^randomize:1:9: episode seed 0 sets airframe.mass_kg = -.*: 'airframe.mass_kg' must be > 0"):
         envs.HoverEnv(randomize="- {key: airframe.mass_kg, normal: {mean: 0, std: 1}}")
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_a_randomized_vecenv_is_randomized_scenarioenvs_across_its_resets(threads):
+    # Env i's first episode is a ScenarioEnv's reset with seed 5 + i, its next ones (after
+    # a crash, leaving the arena or the time limit) that env's resets without a seed: the same draws
+    # in reset_infos, the same observations, bit for bit, whatever the thread count.
+    kw = dict(action="thrust_attitude", ticks_per_step=50, start_dispersion_m=0.2, randomize=MASS_AND_WIND)
+    vec = quadsim.VecEnv(3, threads=threads, **kw)
+    singles = [envs.HoverEnv(**kw) for _ in range(3)]
+    obs = vec.reset(seed=5)
+    expected = [env.reset(seed=5 + i) for i, env in enumerate(singles)]
+    assert all(np.array_equal(obs[i], o) for i, (o, _) in enumerate(expected))
+    assert [info["randomized"] for info in vec.reset_infos] == [info["randomized"] for _, info in expected]
+    rng = np.random.default_rng(0)
+    renewed = np.zeros(3, dtype=int)
+    for _ in range(130):
+        actions = rng.uniform(-0.2, 0.2, size=(3, 4))
+        actions[:, 0] = -0.53  # about the hover thrust, normalised; the rest random: crashes too
+        obs, rewards, dones, infos = vec.step(actions)
+        for i, env in enumerate(singles):
+            o, r, terminated, truncated, _ = env.step(actions[i])
+            assert (terminated or truncated) == dones[i] and r == rewards[i]
+            if dones[i]:
+                assert np.array_equal(infos[i]["terminal_observation"], o)
+                o, info = env.reset()
+                assert vec.reset_infos[i] == info  # the new episode's seed and draws
+                renewed[i] += 1
+            assert np.array_equal(obs[i], o), i
+    assert np.all(renewed >= 1) and vec.reset_infos[0]["randomized"] != expected[0][1]["randomized"]
+
+
+def test_a_randomized_vecenv_renders_each_episodes_own_world():
+    # The second episode's drawn mass changes nothing seen, but its world is a new one:
+    # the view after the auto-reset equals a ScenarioEnv's at the same step.
+    kw = dict(action="thrust_attitude", ticks_per_step=50, randomize=MASS_AND_WIND, render_mode="rgb_array",
+              camera="cameras/sensor_64x48.yaml")
+    vec = quadsim.VecEnv(1, **kw)
+    single = envs.HoverEnv(**kw)
+    vec.reset(seed=2)
+    single.reset(seed=2)
+    action = np.array([-0.53, 0.0, 0.0, 0.0])
+    for k in range(103):
+        vec.step(action[None, :])
+        *_, terminated, truncated, _ = single.step(action)
+        if terminated or truncated:
+            single.reset()
+    assert np.array_equal(vec.get_images()[0], single.render())
