@@ -297,9 +297,11 @@ struct RenderedEnv : Env {
 // VecEnv's core with a camera per env.
 struct RenderedVecEnv : VecEnv {
   RenderedVecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads,
-                 EpisodeScenarioFn randomize)
-      : VecEnv(scenarios, options, threads, std::move(randomize)), scenes(scenarios.size()), views(scenarios.size()) {}
-  py::object render(std::size_t i, const std::string& camera, bool depth, std::optional<bool> hud) {
+                 EpisodeScenarioFn randomize, std::vector<int> agents)
+      : VecEnv(scenarios, options, threads, std::move(randomize), std::move(agents)),
+        scenes(scenarios.size()),
+        views(scenarios.size()) {}
+  py::object render(std::size_t i, const std::string& camera, bool depth, std::optional<bool> hud, int vehicle) {
     if (i >= size()) throw py::index_error("env " + std::to_string(i) + " is not in [0, " + std::to_string(size()) + ")");
     const Env& e = env(i);
     Scene& scene = scenes[i];
@@ -307,7 +309,11 @@ struct RenderedVecEnv : VecEnv {
       scene.renderer = std::make_unique<Renderer>(scene_from_model(e.session().model()));
       scene.world = worlds_built(i);
     }
-    return views[i].render(*scene.renderer, e.session(), camera, depth, 0, hud, env_controller(e));
+    if (vehicle < 0 || vehicle >= e.session().model().vehicle_count()) {
+      throw py::index_error("vehicle " + std::to_string(vehicle) + " is not in [0, " +
+                            std::to_string(e.session().model().vehicle_count()) + ")");
+    }
+    return views[i].render(*scene.renderer, e.session(), camera, depth, vehicle, hud, env_controller(e));
   }
   struct Scene {
     std::uint64_t world = 0;  // the worlds_built(i) its renderer was made for
@@ -579,7 +585,7 @@ PYBIND11_MODULE(_quadsim, m) {
 
   py::class_<RenderedVecEnv>(m, "VecEnvCore", "The C++ core of quadsim.VecEnv (use that).")
       .def(py::init([](const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads,
-                       std::vector<SweepSpec> randomizations) {
+                       std::vector<SweepSpec> randomizations, std::vector<int> agents) {
              if (!randomizations.empty() && randomizations.size() != scenarios.size()) {
                throw py::value_error("randomizations: one per scenario or none, got " +
                                      std::to_string(randomizations.size()) + " for " +
@@ -587,10 +593,12 @@ PYBIND11_MODULE(_quadsim, m) {
              }
              EpisodeScenarioFn randomize = episode_scenarios(std::move(randomizations));
              const py::gil_scoped_release unlocked;  // the envs' worlds are built on the workers
-             return std::make_unique<RenderedVecEnv>(scenarios, options, threads, std::move(randomize));
+             return std::make_unique<RenderedVecEnv>(scenarios, options, threads, std::move(randomize),
+                                                     std::move(agents));
            }),
            py::arg("scenarios"), py::arg("options"), py::arg("threads"),
-           py::arg("randomizations") = std::vector<SweepSpec>{})
+           py::arg("randomizations") = std::vector<SweepSpec>{}, py::arg("agents") = std::vector<int>{0},
+           "Raises ValueError for bad options or agents (vehicle indices, the same in every env).")
       .def("reset", [](RenderedVecEnv& v, std::uint64_t seed) {
         const py::gil_scoped_release unlocked;
         v.reset(seed);
@@ -608,13 +616,14 @@ PYBIND11_MODULE(_quadsim, m) {
            "Env i's present episode's randomized values as text, in the randomization's order.")
       .def("t_s", [](const RenderedVecEnv& v, std::size_t i) { return v.env(i).session().data().t_s; })
       .def("render", &RenderedVecEnv::render, py::arg("i"), py::arg("camera"), py::arg("depth") = false,
-           py::arg("hud") = py::none())
+           py::arg("hud") = py::none(), py::arg("vehicle") = 0)
       .def_property_readonly("size", &VecEnv::size)
       .def("buffers", [](py::object self) {
         VecEnv& v = self.cast<RenderedVecEnv&>();
-        const auto n = static_cast<py::ssize_t>(v.size());
+        const auto n = static_cast<py::ssize_t>(v.size() * v.agent_count());  // a row per agent of each env
         const auto obs = static_cast<py::ssize_t>(kObservationSize);
         py::dict out;
+        out["world_done"] = view(v.world_done(), {static_cast<py::ssize_t>(v.size())}, self);
         out["actions"] = view(v.actions(), {n, static_cast<py::ssize_t>(kActionSize)}, self);
         out["observations"] = view(v.observations(), {n, obs}, self);
         out["final_observations"] = view(v.final_observations(), {n, obs}, self);

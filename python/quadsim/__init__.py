@@ -30,7 +30,7 @@ set_asset_root(ASSET_ROOT)
 from .runs import check, controllers, read_spec, run, sweep  # noqa: E402
 from . import envs  # noqa: E402  (after the asset root: it loads the shipped scenarios)
 from .vec_env import VecEnv  # noqa: E402
-from .multi_agent import MultiAgentEnv  # noqa: E402
+from .multi_agent import MultiAgentEnv, MultiAgentVecEnv  # noqa: E402
 
-__all__ = ["ASSET_ROOT", "Contact", "Measurement", "MultiAgentEnv", "Scenario", "ScenarioError", "Sim", "Spec", "VecEnv", "check",
+__all__ = ["ASSET_ROOT", "Contact", "Measurement", "MultiAgentEnv", "MultiAgentVecEnv", "Scenario", "ScenarioError", "Sim", "Spec", "VecEnv", "check",
            "controllers", "envs", "load_scenario", "read_spec", "run", "set_asset_root", "sweep"]

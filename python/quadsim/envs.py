@@ -161,6 +161,15 @@ def randomized_values(keys, texts) -> Dict[str, Any]:
     return {key: _value(text) for key, text in zip(keys, texts)}
 
 
+def view_of(render, mode: Optional[str]):
+    """The image a render mode asks for from render(depth) (an RGB image, or with depth
+    (RGB, range)): (H, W, 3) uint8 for 'rgb_array', (H, W) float32 [m] for 'depth_array',
+    None for no mode."""
+    if mode is None:
+        return None
+    return render(False) if mode == "rgb_array" else render(True)[1]
+
+
 def check_seed(seed, name: str = "seed") -> Optional[int]:
     """seed as an int in [0, 2**64), or None; else ValueError naming it."""
     if seed is None:
@@ -295,11 +304,7 @@ class ScenarioEnv(_EnvBase):
         """The world now through the camera: per render_mode, an (H, W, 3) uint8 image or an
         (H, W) float32 range image [m]; None without a render_mode."""
         core = self._core()
-        if self.render_mode is None:
-            return None
-        if self.render_mode == "rgb_array":
-            return core.render(self.camera, False, self.hud)
-        return core.render(self.camera, True, self.hud)[1]
+        return view_of(lambda depth: core.render(self.camera, depth, self.hud), self.render_mode)
 
     def close(self) -> None:
         """Frees the world; again does nothing. Afterwards reset, step and render raise."""

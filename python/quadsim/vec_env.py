@@ -9,7 +9,7 @@ import numpy as np
 
 from . import _quadsim
 from .envs import EPISODE_ENDS, MAX_SEED, RENDER_MODES, ScenarioLike, _asset, _scenario, check_render_mode, \
-    check_seed, env_options, randomization, randomized_values, spaces
+    check_seed, env_options, randomization, randomized_values, spaces, view_of
 
 try:  # pragma: no cover - depends on what is installed
     from stable_baselines3.common.vec_env import VecEnv as _VecEnvBase
@@ -30,6 +30,25 @@ def tile_images(images: Sequence[np.ndarray]) -> np.ndarray:
     grid = padded.reshape(rows, cols, *images.shape[1:])
     grid = np.moveaxis(grid, 2, 1)  # (rows, h, cols, w, ...)
     return grid.reshape(rows * images.shape[1], cols * images.shape[2], *images.shape[3:])
+
+
+def os_seed() -> int:
+    """A seed from the OS's entropy, for a reset without one."""
+    return int(np.random.SeedSequence().entropy % 2 ** 32)
+
+
+def check_seeds_fit(seed: int, n: int) -> None:
+    """Env i is seeded with seed + i: each must be below 2**64."""
+    if seed + n - 1 > MAX_SEED:
+        raise ValueError(f"seed + {n - 1} must be below 2**64, got {seed}")
+
+
+def episode_info(core: "_quadsim.VecEnvCore", i: int, spec) -> Dict[str, Any]:
+    """reset_infos[i]: env i's present episode's seed, and what its randomization drew."""
+    info: Dict[str, Any] = {"episode_seed": core.episode_seed(int(i))}
+    if spec is not None:
+        info["randomized"] = randomized_values(spec.keys, core.drawn(int(i)))
+    return info
 
 
 class SubEnv:
@@ -148,9 +167,8 @@ class VecEnv(_VecEnvBase):
         returns those seeds."""
         seed = check_seed(seed)
         if seed is None:
-            seed = int(np.random.SeedSequence().entropy % 2 ** 32)
-        if seed + self.num_envs - 1 > MAX_SEED:
-            raise ValueError(f"seed + {self.num_envs - 1} must be below 2**64, got {seed}")
+            seed = os_seed()
+        check_seeds_fit(seed, self.num_envs)
         self._seeds = [seed + i for i in range(self.num_envs)]
         return list(self._seeds)
 
@@ -161,8 +179,7 @@ class VecEnv(_VecEnvBase):
         seed = check_seed(seed)
         if seed is None:
             seed = self._seeds[0] if self._seeds[0] is not None else self.seed()[0]
-        elif seed + self.num_envs - 1 > MAX_SEED:
-            raise ValueError(f"seed + {self.num_envs - 1} must be below 2**64, got {seed}")
+        check_seeds_fit(seed, self.num_envs)
         core.reset(seed)
         self.reset_infos = [self._reset_info(i) for i in range(self.num_envs)]
         self._seeds = [None] * self.num_envs
@@ -197,11 +214,7 @@ class VecEnv(_VecEnvBase):
         return self.observations, self.rewards, dones, infos
 
     def _reset_info(self, i: int) -> Dict[str, Any]:
-        core = self._open()
-        info: Dict[str, Any] = {"episode_seed": core.episode_seed(int(i))}
-        if self._randomizations:
-            info["randomized"] = randomized_values(self._randomizations[i].keys, core.drawn(int(i)))
-        return info
+        return episode_info(self._open(), i, self._randomizations[i] if self._randomizations else None)
 
     def step(self, actions=None) -> Tuple[np.ndarray, np.ndarray, np.ndarray, List[Dict[str, Any]]]:
         """step_async(actions), then step_wait()."""
@@ -243,11 +256,7 @@ class VecEnv(_VecEnvBase):
 
     def _image(self, i: int, mode: Optional[str]):
         core = self._open()
-        if mode is None:
-            return None
-        if mode == "rgb_array":
-            return core.render(i, self.camera, False, self.hud)
-        return core.render(i, self.camera, True, self.hud)[1]
+        return view_of(lambda depth: core.render(i, self.camera, depth, self.hud), mode)
 
     def _chosen(self, indices) -> List[SubEnv]:
         if indices is None:

@@ -268,16 +268,20 @@ VecEnv::VecEnv(const Scenario& scenario, const EnvOptions& options, std::size_t 
     : VecEnv(std::vector<Scenario>(n, scenario), options, threads) {}
 
 VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads,
-               EpisodeScenarioFn randomize)
+               EpisodeScenarioFn randomize, std::vector<int> agents)
     : envs_(scenarios.size()),
-      actions_(scenarios.size() * kActionSize, 0.0),
-      observations_(scenarios.size() * kObservationSize, 0.0),
-      final_observations_(scenarios.size() * kObservationSize, 0.0),
-      rewards_(scenarios.size(), 0.0),
-      terminated_(scenarios.size(), 0),
-      truncated_(scenarios.size(), 0),
-      ends_(scenarios.size(), 0),
-      end_contacts_(scenarios.size()),
+      agents_(std::move(agents)),
+      actions_(scenarios.size() * agents_.size() * kActionSize, 0.0),
+      observations_(scenarios.size() * agents_.size() * kObservationSize, 0.0),
+      final_observations_(scenarios.size() * agents_.size() * kObservationSize, 0.0),
+      rewards_(scenarios.size() * agents_.size(), 0.0),
+      terminated_(scenarios.size() * agents_.size(), 0),
+      truncated_(scenarios.size() * agents_.size(), 0),
+      ends_(scenarios.size() * agents_.size(), 0),
+      world_done_(scenarios.size(), 0),
+      scratch_(scenarios.size(), Scratch{std::vector<Action>(agents_.size()), std::vector<Observation>(agents_.size()),
+                                         std::vector<StepResult>(agents_.size())}),
+      end_contacts_(scenarios.size() * agents_.size()),
       options_(options),
       randomize_(std::move(randomize)),
       drawn_(scenarios.size()),
@@ -287,7 +291,7 @@ VecEnv::VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options
   if (scenarios.empty()) throw std::invalid_argument("a VecEnv needs n >= 1 environments");
   // Building an env (its world) takes milliseconds: on the workers too.
   detail::for_each_index(envs_.size(), threads_,
-                         [&](std::uint64_t i) { envs_[i] = std::make_unique<Env>(scenarios[i], options); });
+                         [&](std::uint64_t i) { envs_[i] = std::make_unique<Env>(scenarios[i], options, agents_); });
   for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
@@ -300,40 +304,64 @@ VecEnv::~VecEnv() {
   for (std::thread& t : workers_) t.join();
 }
 
-Observation VecEnv::start_episode(std::size_t i, std::uint64_t seed) {
+namespace {
+
+// Rows first, first + 1, ... of a row-major buffer, into or out of an env's rows.
+template <class Row>
+void read_rows(const std::vector<double>& buffer, std::size_t first, std::vector<Row>& rows) {
+  for (std::size_t a = 0; a < rows.size(); ++a) {
+    std::copy_n(buffer.begin() + static_cast<std::ptrdiff_t>((first + a) * rows[a].size()), rows[a].size(), rows[a].begin());
+  }
+}
+template <class Row>
+void write_rows(const std::vector<Row>& rows, std::vector<double>& buffer, std::size_t first) {
+  for (std::size_t a = 0; a < rows.size(); ++a) {
+    std::copy(rows[a].begin(), rows[a].end(), buffer.begin() + static_cast<std::ptrdiff_t>((first + a) * rows[a].size()));
+  }
+}
+
+}  // namespace
+
+void VecEnv::start_episode(std::size_t i, std::uint64_t seed) {
   if (randomize_) {
     EpisodeScenario drawn = randomize_(i, seed);
-    envs_[i] = std::make_unique<Env>(std::move(drawn.scenario), options_);
+    envs_[i] = std::make_unique<Env>(std::move(drawn.scenario), options_, agents_);
     drawn_[i] = std::move(drawn.values);
     ++worlds_built_[i];
   }
-  return envs_[i]->reset(seed);
+  Scratch& scratch = scratch_[i];
+  envs_[i]->reset(seed, scratch.observations);
+  write_rows(scratch.observations, observations_, i * agents_.size());
 }
 
 void VecEnv::reset(std::uint64_t seed) {
   // A randomized reset builds n worlds: on the workers too.
-  detail::for_each_index(envs_.size(), randomize_ ? threads_ : 1, [&](std::uint64_t i) {
-    const Observation o = start_episode(i, seed + i);
-    std::copy(o.begin(), o.end(), observations_.begin() + static_cast<std::ptrdiff_t>(i * kObservationSize));
-  });
+  detail::for_each_index(envs_.size(), randomize_ ? threads_ : 1,
+                         [&](std::uint64_t i) { start_episode(i, seed + i); });
 }
 
 void VecEnv::step_env(std::size_t i) {
-  Action a;
-  std::copy_n(actions_.begin() + static_cast<std::ptrdiff_t>(i * kActionSize), kActionSize, a.begin());
-  Observation o;
-  const StepResult r = envs_[i]->step(a, o);
-  rewards_[i] = r.reward;
-  terminated_[i] = r.terminated;
-  truncated_[i] = r.truncated;
-  ends_[i] = static_cast<std::uint8_t>(r.end);
-  end_contacts_[i] = r.contact;
-  auto row = [&](std::vector<double>& buffer) { return buffer.begin() + static_cast<std::ptrdiff_t>(i * kObservationSize); };
-  if (r.terminated || r.truncated) {
-    std::copy(o.begin(), o.end(), row(final_observations_));
-    o = start_episode(i, splitmix64(envs_[i]->episode_seed(), 1));  // as Env::reset() without a seed
+  const std::size_t k = agents_.size(), first = i * k;
+  Scratch& scratch = scratch_[i];
+  read_rows(actions_, first, scratch.actions);
+  envs_[i]->step(scratch.actions, scratch.observations, scratch.results);
+  bool all_ended = true;
+  for (std::size_t a = 0; a < k; ++a) {
+    const StepResult& r = scratch.results[a];
+    rewards_[first + a] = r.reward;
+    terminated_[first + a] = r.terminated;
+    truncated_[first + a] = r.truncated;
+    ends_[first + a] = static_cast<std::uint8_t>(r.end);
+    end_contacts_[first + a] = r.contact;
+    all_ended = all_ended && envs_[i]->agent_done(a);
   }
-  std::copy(o.begin(), o.end(), row(observations_));
+  world_done_[i] = all_ended;
+  if (all_ended) {
+    write_rows(scratch.observations, final_observations_, first);
+    start_episode(i, splitmix64(envs_[i]->episode_seed(), 1));  // as Env::reset() without a seed
+  } else {
+    write_rows(scratch.observations, observations_, first);
+  }
 }
 
 // Waits until ready(): spinning first, then asleep on `signal`. A step of 64 envs takes

@@ -160,30 +160,34 @@ struct EpisodeScenario {
 using EpisodeScenarioFn = std::function<EpisodeScenario(std::size_t env, std::uint64_t episode_seed)>;
 
 // n environments stepped together on `threads` workers (the caller's thread among them):
-// n of one scenario, or one per scenario given (a gain or a plant per env). Env i gets
-// the actions' row i and writes row i of the outputs. Results do not depend on the thread
-// count: an env's step depends on its own state alone, whichever thread takes it, and env
-// i's episodes are those of an Env reset with seed + i, then without a seed. With a
-// randomization, each episode's world is built anew from randomize(i, its seed).
+// n of one scenario, or one per scenario given (a gain or a plant per env), each with the
+// same agents (vehicles; one by default). Row i k + a of every buffer is agent a of env
+// i. Results do not depend on the thread count: an env's step depends on its own state
+// alone, whichever thread takes it, and env i's episodes are those of an Env reset with
+// seed + i, then without a seed. With a randomization, each episode's world is built
+// anew from randomize(i, its seed).
 class VecEnv {
  public:
   VecEnv(const Scenario& scenario, const EnvOptions& options, std::size_t n, int threads);
-  // Throws std::invalid_argument for no scenarios.
+  // Throws std::invalid_argument for no scenarios, or agents as Env's constructor does.
   VecEnv(const std::vector<Scenario>& scenarios, const EnvOptions& options, int threads,
-         EpisodeScenarioFn randomize = {});
+         EpisodeScenarioFn randomize = {}, std::vector<int> agents = {0});
   ~VecEnv();
   VecEnv(const VecEnv&) = delete;
   VecEnv& operator=(const VecEnv&) = delete;
 
   void reset(std::uint64_t seed);  // every env; observations written
-  // Every env steps on its row of actions(); an env whose episode ended writes its last
-  // observation to final_observations(), sets done(), and is reset (observations() then
-  // holds the new episode's first). Throws std::invalid_argument for a non-finite action.
+  // Every env steps on its rows of actions(); an agent's rows say what Env::step said of
+  // it (an agent ended earlier: reward 0, no flags). An env whose agents have all ended
+  // writes their last observations to final_observations(), sets world_done(), and is
+  // reset (observations() then holds the new episode's first). Throws
+  // std::invalid_argument for a non-finite action.
   void step();
 
   std::size_t size() const { return envs_.size(); }
+  std::size_t agent_count() const { return agents_.size(); }
   const Env& env(std::size_t i) const { return *envs_[i]; }
-  // Row-major n x kActionSize, n x kObservationSize, n.
+  // Row-major n k x kActionSize, n k x kObservationSize, n k; world_done() n.
   std::vector<double>& actions() { return actions_; }
   std::vector<double>& observations() { return observations_; }
   std::vector<double>& final_observations() { return final_observations_; }
@@ -192,14 +196,15 @@ class VecEnv {
   std::vector<std::uint8_t>& truncated() { return truncated_; }
   // Per env, its last step's EpisodeEnd, and the contact that ended a crash.
   std::vector<std::uint8_t>& ends() { return ends_; }
-  const std::optional<ContactEvent>& end_contact(std::size_t i) const { return end_contacts_[i]; }
+  std::vector<std::uint8_t>& world_done() { return world_done_; }
+  const std::optional<ContactEvent>& end_contact(std::size_t row) const { return end_contacts_[row]; }
   // With a randomization: env i's present episode's values drawn, and how many worlds it
   // has built (a renderer of its scene is stale once this changes).
   const std::vector<std::string>& drawn(std::size_t i) const { return drawn_[i]; }
   std::uint64_t worlds_built(std::size_t i) const { return worlds_built_[i]; }
 
  private:
-  Observation start_episode(std::size_t i, std::uint64_t seed);  // a new world first, if randomized
+  void start_episode(std::size_t i, std::uint64_t seed);  // a new world first, if randomized
   void step_env(std::size_t i);
   void step_share(int thread);  // its own share, then what is left of the others'
   void work(int thread);
@@ -208,8 +213,15 @@ class VecEnv {
   void await(std::condition_variable& signal, Ready ready);
 
   std::vector<std::unique_ptr<Env>> envs_;
+  std::vector<int> agents_;
   std::vector<double> actions_, observations_, final_observations_, rewards_;
-  std::vector<std::uint8_t> terminated_, truncated_, ends_;
+  std::vector<std::uint8_t> terminated_, truncated_, ends_, world_done_;
+  struct Scratch {  // per env: its rows as Env::reset and Env::step take them
+    std::vector<Action> actions;
+    std::vector<Observation> observations;
+    std::vector<StepResult> results;
+  };
+  std::vector<Scratch> scratch_;
   std::vector<std::optional<ContactEvent>> end_contacts_;
   EnvOptions options_;
   EpisodeScenarioFn randomize_;

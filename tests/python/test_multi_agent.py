@@ -126,3 +126,68 @@ def test_an_ended_agent_drops_and_the_others_fly_on():
     high_z = env.state()[0][2]
     assert high_z < -3.0, "high fell to the ground, 3.5 m below its set point"
     assert all(np.linalg.norm(obs[a][:3]) < 1.0 for a in env.agents), "the others track their moving set points"
+
+
+# --- The vectorised form --------------------------------------------------------------------
+
+def vec_actions(obs, cut):
+    """The cascade for every agent of every world; world w's agents in cut[w] cut thrust."""
+    out = np.array([[thrust_rates_policy(o) for o in world] for world in obs])
+    for w, names in cut.items():
+        for name in names:
+            out[w, NAMES.index(name)] = 0.0
+    return out
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_a_multi_agent_vecenv_is_multi_agent_envs_world_by_world(threads):
+    # World 0 flies; in world 1 'high' cuts its thrust and drops; in world 2 every agent
+    # does, so that world ends and resets while the others fly on.
+    cut = {1: ["high"], 2: NAMES}
+    vec = quadsim.MultiAgentVecEnv(3, SWAP, threads=threads, action="thrust_rates", start_dispersion_m=0.05)
+    singles = [quadsim.MultiAgentEnv(SWAP, action="thrust_rates", start_dispersion_m=0.05) for _ in range(3)]
+    obs = vec.reset(seed=11)
+    assert obs.shape == (3, 4, 17) and vec.possible_agents == NAMES
+    assert [info["episode_seed"] for info in vec.reset_infos] == [11, 12, 13]
+    single_obs = [env.reset(seed=11 + w)[0] for w, env in enumerate(singles)]
+    ended_in_world = {w: set() for w in range(3)}
+    resets = 0
+    for _ in range(250):
+        actions = vec_actions(obs, cut)
+        obs, rewards, terminated, truncated, infos = vec.step(actions)
+        for w, env in enumerate(singles):
+            live = list(env.agents)
+            o, r, te, tr, inf = env.step({a: actions[w, NAMES.index(a)] for a in live})
+            for a in NAMES:
+                k = NAMES.index(a)
+                if a in live:
+                    assert rewards[w, k] == r[a] and terminated[w, k] == te[a] and truncated[w, k] == tr[a]
+                    if te[a] or tr[a]:
+                        assert infos[w]["episode_end"][a] == inf[a]["episode_end"]
+                        ended_in_world[w].add(a)
+                else:
+                    assert rewards[w, k] == 0.0 and not terminated[w, k] and not truncated[w, k]
+            if not env.agents:  # the world reset inside the vec's step
+                assert vec.world_done[w] and np.array_equal(infos[w]["terminal_observation"], env.state())
+                o, _ = env.reset()
+                assert vec.reset_infos[w]["episode_seed"] == env._core().episode_seed
+                resets += 1
+                assert vec.alive[w].all()
+            else:
+                assert not vec.world_done[w] and "terminal_observation" not in infos[w]
+                assert list(vec.alive[w]) == [a in env.agents for a in NAMES]
+            assert all(np.array_equal(obs[w, NAMES.index(a)], o[a]) for a in o), w
+    assert ended_in_world[0] == set() and ended_in_world[1] == {"high"} and resets >= 1
+
+
+def test_a_multi_agent_vecenv_refuses_bad_input_by_name():
+    with pytest.raises(ValueError, match="^agent 'nobody' is not a vehicle of swarm_swap_corners \\(high, low, east, west\\)$"):
+        quadsim.MultiAgentVecEnv(2, SWAP, agents=["high", "nobody"])
+    vec = quadsim.MultiAgentVecEnv(2, SWAP, agents=["high", "low"])
+    vec.reset(seed=0)
+    with pytest.raises(ValueError, match="^actions must have shape \\(2, 2, 4\\), got \\(2, 4\\)$"):
+        vec.step(np.zeros((2, 4)))
+    vec.close()
+    vec.close()
+    with pytest.raises(RuntimeError, match="^the MultiAgentVecEnv is closed$"):
+        vec.reset(seed=0)
