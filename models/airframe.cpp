@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace quadsim {
@@ -14,6 +15,7 @@ void describe(Binder& b, MotorParams& m) {
 
 void describe(Binder& b, AirframeParams& a) {
   b(a.mass_kg, {"mass_kg", "kg", kPositive, "m"});
+  b(a.layout, {"layout", "-", kAny, "plus: rotor 1 on +x, then -y, -x, +y; x: turned 45 deg clockwise, rotor 1 front right"});
   b(a.arm_length_m, {"arm_length_m", "m", kPositive, "l, centre of mass to rotor axis"});
   b(a.thrust_coeff_N_s2, {"thrust_coeff_N_s2", "N s^2", kPositive, "k: T_i = k w_i^2"});
   b(a.drag_torque_coeff_Nm_s2, {"drag_torque_coeff_Nm_s2", "N m s^2", kNonNegative, "b: tau_i = b w_i^2"});
@@ -54,10 +56,16 @@ void validate(const AirframeParams& p) {
 }
 
 Eigen::Vector3d rotor_position_B_m(const AirframeParams& p, int rotor) {
-  // Rotors 1..4 on +x, -y, -x, +y.
-  static constexpr double kArm[4][2] = {{1.0, 0.0}, {0.0, -1.0}, {-1.0, 0.0}, {0.0, 1.0}};
+  // Rotor i's arm at -90 (i - 1) deg from +x ("+": +x, -y, -x, +y), 45 deg further
+  // clockwise in "x" (+x-y, -x-y, -x+y, +x+y, over sqrt 2).
+  static constexpr double kPlus[4][2] = {{1.0, 0.0}, {0.0, -1.0}, {-1.0, 0.0}, {0.0, 1.0}};
+  static constexpr double kX[4][2] = {{1.0, -1.0}, {-1.0, -1.0}, {-1.0, 1.0}, {1.0, 1.0}};
   const auto i = static_cast<std::size_t>(rotor - 1);
-  return {p.arm_length_m * kArm[i][0], p.arm_length_m * kArm[i][1], p.rotor_height_m};
+  if (p.layout == RotorLayout::x) {
+    const double a = p.arm_length_m / std::numbers::sqrt2;
+    return {a * kX[i][0], a * kX[i][1], p.rotor_height_m};
+  }
+  return {p.arm_length_m * kPlus[i][0], p.arm_length_m * kPlus[i][1], p.rotor_height_m};
 }
 
 double hover_rotor_speed_rad_s(const AirframeParams& p, double gravity_m_s2) {

@@ -4,6 +4,7 @@
 // SI units on every field.
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <string>
 #include <string_view>
@@ -19,8 +20,18 @@ struct MotorParams {
   double idle_throttle = 0.05;    // below this throttle fraction the motor cuts off [-]
 };
 
+// Where the four rotors sit (docs/conventions.md): "+", rotor 1 on the +x arm, then -y,
+// -x, +y; "x", the same rotors turned 45 deg clockwise seen from above, rotor 1 front
+// right, then rear right, rear left, front left. Spins CCW, CW, CCW, CW in both.
+enum class RotorLayout { plus, x };
+template <>
+struct EnumNames<RotorLayout> {
+  static constexpr std::array<std::string_view, 2> names{"plus", "x"};
+};
+
 struct AirframeParams {
   double mass_kg = 0.468;                                       // m [kg]
+  RotorLayout layout = RotorLayout::plus;                       // the rotors' places about the centre of mass
   double arm_length_m = 0.225;                                  // l, centre of mass to rotor axis [m]
   double thrust_coeff_N_s2 = 2.980e-6;                          // k: T_i = k w_i^2 [N s^2]
   double drag_torque_coeff_Nm_s2 = 1.140e-7;                    // b: tau_i = b w_i^2 [N m s^2]
@@ -50,8 +61,8 @@ AirframeParams airframe_preset(std::string_view name);
 // relative to the airframe, and its value, e.g. "mass_kg must be > 0 (got -1)".
 void validate(const AirframeParams& params);
 
-// Rotor i's hub (1..4) in the body frame: l along its arm (docs/conventions.md), at the
-// rotor discs' height [m].
+// Rotor i's hub (1..4) in the body frame: l along its arm of the layout
+// (docs/conventions.md), at the rotor discs' height [m].
 Eigen::Vector3d rotor_position_B_m(const AirframeParams& params, int rotor);
 
 // Rotor speed at which the four rotors together carry the weight: sqrt(m g / 4k) [rad/s].

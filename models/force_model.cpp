@@ -1,11 +1,12 @@
 #include "quadsim/models/force_model.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace quadsim {
 
 namespace {
-// Spin signs of the "+" configuration, rotor 1..4: CCW, CW, CCW, CW.
+// Spin signs of both layouts, rotor 1..4: CCW, CW, CCW, CW.
 const RotorVector kSpinCcw(1.0, -1.0, 1.0, -1.0);
 
 struct BodyFrameWrench {
@@ -28,6 +29,20 @@ BodyFrameWrench rotor_drag_B(const AirframeParams& p, const Eigen::Vector3d& v_a
   return out;
 }
 
+// The roll and pitch torques of thrusts k t2_i along z_B at the rotors: tau = sum r_i x
+// (0, 0, k t2_i), so tau_phi = k sum y_i t2_i, tau_theta = -k sum x_i t2_i [N m]. "+":
+// l k (t2_4 - t2_2), l k (t2_3 - t2_1) (Eq. 9, E7); "x": l k / sqrt 2 times the left
+// rotors' less the right's, and the rear's less the front's.
+Eigen::Vector2d thrust_torque_B_Nm(const AirframeParams& p, const RotorVector& t2) {
+  const double k = p.thrust_coeff_N_s2;
+  if (p.layout == RotorLayout::x) {
+    const double ak = k * (p.arm_length_m / std::numbers::sqrt2);
+    return {ak * ((t2[2] + t2[3]) - (t2[0] + t2[1])), ak * ((t2[1] + t2[2]) - (t2[0] + t2[3]))};
+  }
+  const double kl = k * p.arm_length_m;
+  return {kl * (t2[3] - t2[1]), kl * (t2[2] - t2[0])};
+}
+
 // The third column of the rotation by angle_rad about the unit axis n (Rodrigues), with
 // Eigen's AngleAxis::toRotationMatrix arithmetic, so that it is that column bit for bit.
 Eigen::Vector3d rotated_unit_z(double angle_rad, const Eigen::Vector3d& n) {
@@ -45,7 +60,6 @@ double rotor_angular_momentum(const AirframeParams& p, const RotorVector& w) {
 BodyWrench body_wrench(const AirframeParams& p, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& v_W,
                        const Eigen::Vector3d& w_B, const RotorState& rotors, const AirAtBody& air) {
   const double k = p.thrust_coeff_N_s2;
-  const double kl = k * p.arm_length_m;
   const RotorVector w2 = rotors.w_rad_s.cwiseProduct(rotors.w_rad_s);
   const RotorVector t2 = w2.cwiseProduct(air.thrust_ratio);  // T_i / k
   const double thrust_N = k * t2.sum();
@@ -55,8 +69,7 @@ BodyWrench body_wrench(const AirframeParams& p, const Eigen::Matrix3d& R_WB, con
   BodyWrench out;
   const Eigen::Vector3d v_air_W = v_W - air.wind_W_m_s;
   out.f_W_N = R_WB.col(2) * thrust_N - p.linear_drag_kg_s.cwiseProduct(v_air_W);
-  out.tau_B_Nm.x() = kl * (t2[3] - t2[1]);
-  out.tau_B_Nm.y() = kl * (t2[2] - t2[0]);
+  out.tau_B_Nm.head<2>() = thrust_torque_B_Nm(p, t2);
   out.tau_B_Nm.z() = -p.drag_torque_coeff_Nm_s2 * kSpinCcw.dot(w2) - hdot;
   // -w_B x (h e_z) = (-q h, p h, 0).
   out.tau_B_Nm.x() -= w_B.y() * h;

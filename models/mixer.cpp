@@ -6,17 +6,18 @@
 
 namespace quadsim {
 
-RotorGeometry plus_configuration(double l) {
+RotorGeometry rotor_geometry(const AirframeParams& p) {
   RotorGeometry g;
-  g.r_B_m << l, 0.0, -l, 0.0,  //
-      0.0, -l, 0.0, l,         //
-      0.0, 0.0, 0.0, 0.0;
+  for (int i = 0; i < 4; ++i) {
+    g.r_B_m.col(i) = rotor_position_B_m(p, i + 1);
+    g.r_B_m(2, i) = 0.0;  // the discs' height moves no torque of a thrust along z_B
+  }
   g.spin_ccw << 1.0, -1.0, 1.0, -1.0;
   return g;
 }
 
 Eigen::Matrix4d allocation_matrix(const AirframeParams& p) {
-  const RotorGeometry g = plus_configuration(p.arm_length_m);
+  const RotorGeometry g = rotor_geometry(p);
   const double k = p.thrust_coeff_N_s2;
   const double b = p.drag_torque_coeff_Nm_s2;
   Eigen::Matrix4d M;
@@ -32,19 +33,18 @@ Eigen::Matrix4d allocation_matrix(const AirframeParams& p) {
 }
 
 Eigen::Matrix4d allocation_inverse(const AirframeParams& p) {
-  const double k = p.thrust_coeff_N_s2;
-  const double l = p.arm_length_m;
-  const double b = p.drag_torque_coeff_Nm_s2;
-  const double t = 1.0 / (4.0 * k);
-  const double a = 1.0 / (2.0 * l * k);
-  // With b = 0 the yaw row of M vanishes: yaw is uncontrollable and its column is zero.
-  const double y = b > 0.0 ? 1.0 / (4.0 * b) : 0.0;
-  Eigen::Matrix4d Minv;
-  Minv << t, 0.0, -a, -y,  //
-      t, -a, 0.0, y,       //
-      t, 0.0, a, -y,       //
-      t, a, 0.0, y;
-  return Minv;
+  // Each row of M has m nonzero entries of one magnitude c (k; l k or l k / sqrt 2; b), so
+  // M^T / |row|^2 is sign / (m c): 1 / 4k, 1 / 2lk, 1 / 4b for "+", as Eq. 43 writes them.
+  const Eigen::Matrix4d M = allocation_matrix(p);
+  Eigen::Matrix4d M_inv = Eigen::Matrix4d::Zero();
+  for (int j = 0; j < 4; ++j) {
+    const double c = M.row(j).cwiseAbs().maxCoeff();
+    const auto m = static_cast<double>((M.row(j).array() != 0.0).count());
+    for (int i = 0; i < 4; ++i) {
+      if (M(j, i) != 0.0) M_inv(i, j) = (M(j, i) > 0.0 ? 1.0 : -1.0) / (m * c);
+    }
+  }
+  return M_inv;
 }
 
 namespace {

@@ -18,13 +18,17 @@ struct RotorGeometry {
   RotorVector spin_ccw;               // +1 for a counter-clockwise rotor seen from above, -1 for CW
 };
 
-RotorGeometry plus_configuration(double arm_length_m);
+// The airframe's rotors: rotor_position_B_m of each, spins CCW, CW, CCW, CW.
+RotorGeometry rotor_geometry(const AirframeParams& params);
 
 // M such that U = M * [w1^2 .. w4^2], built from the geometry: thrust k w^2 along z_B,
 // torque r_i x (k w^2 e_z), and the drag reaction -spin_i * b w^2 about z_B.
 Eigen::Matrix4d allocation_matrix(const AirframeParams& params);
 
-// The exact inverse of allocation_matrix (closed form of Eq. 43 with E8 applied).
+// The exact inverse of allocation_matrix. Both layouts' rows are orthogonal (sum x_i y_i
+// = 0, sum s_i x_i = sum s_i y_i = 0), so M^-1 = M^T diag(1 / |row_j|^2): for "+" the
+// closed form of Eq. 43 with E8 applied. A zero row (b = 0: yaw uncontrollable) gives a
+// zero column.
 Eigen::Matrix4d allocation_inverse(const AirframeParams& params);
 
 struct MixerOutput {

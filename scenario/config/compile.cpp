@@ -147,6 +147,15 @@ WindParams wind(const WindSpec& w) {
   return out;
 }
 
+// The default mesh follows the rotors: an "x" airframe's default is meshes/quadcopter_x.glb
+// (docs/conventions.md); a mesh the scenario names is its own.
+VehicleDesc vehicle_for_layout(VehicleDesc vehicle, RotorLayout layout) {
+  if (layout == RotorLayout::x && vehicle.mesh_file == VehicleDesc{}.mesh_file) {
+    vehicle.mesh_file = asset_path("meshes/quadcopter_x.glb");
+  }
+  return vehicle;
+}
+
 SimConfig sim_config(const ScenarioSpec& s, const std::vector<Pilot>& pilots) {
   SimConfig c;
   c.world.g_W_m_s2 = s.world.g_W_m_s2;
@@ -168,7 +177,7 @@ SimConfig sim_config(const ScenarioSpec& s, const std::vector<Pilot>& pilots) {
     VehicleConfig& vc = c.vehicles.emplace_back();
     if (s.listed) vc.name = v.name;
     vc.airframe = v.airframe.params;
-    vc.vehicle = v.vehicle;
+    vc.vehicle = vehicle_for_layout(v.vehicle, vc.airframe.layout);
     vc.sensors = v.sensors.config;
     vc.measurement = v.sensors.measurement;
     vc.initial = initial_condition(v, *pilots[i].design, s.world.g_W_m_s2.norm());

@@ -68,6 +68,12 @@ class LinkController final : public Controller {
 
 std::unique_ptr<Controller> make_link(const SitlParams& p, const ControllerContext& c) {
   const std::string_view stack = VariantNames<SitlStack>::names[p.stack.index()];
+  // The bridges' motor tables and the shipped firmware configurations are "+" frames.
+  if (c.airframe.layout != RotorLayout::plus) {
+    throw std::runtime_error("controller (sitl, " + std::string(stack) + "): airframe.layout " +
+                             std::string(name_of(c.airframe.layout)) +
+                             " has no motor table in the SITL bridges (plus only; docs/sitl.md)");
+  }
   const double w_max_rad_s = c.airframe.motor.w_max_rad_s;
   if (const auto* betaflight = std::get_if<BetaflightLinkParams>(&p.stack)) {
     return std::make_unique<LinkController<BetaflightLink>>(

@@ -24,6 +24,69 @@ TEST(Mixer, AllocationMatchesHandComputedMatrix) {
   EXPECT_LT((allocation_matrix(kParams) - expected).cwiseAbs().maxCoeff(), 1e-20);
 }
 
+TEST(Mixer, PlusInverseIsEquation43CorrectedBitForBit) {
+  // The closed form of Eq. 43 with E8, as written by hand: 1/4k, 1/2lk, 1/4b.
+  const double k = kParams.thrust_coeff_N_s2, l = kParams.arm_length_m, b = kParams.drag_torque_coeff_Nm_s2;
+  const double t = 1.0 / (4.0 * k), a = 1.0 / (2.0 * l * k), y = 1.0 / (4.0 * b);
+  Eigen::Matrix4d expected;
+  expected << t, 0.0, -a, -y,  //
+      t, -a, 0.0, y,           //
+      t, 0.0, a, -y,           //
+      t, a, 0.0, y;
+  EXPECT_EQ(allocation_inverse(kParams), expected);
+}
+
+AirframeParams x_layout() {
+  AirframeParams p = kParams;
+  p.layout = RotorLayout::x;
+  return p;
+}
+
+TEST(Mixer, XLayoutAllocationMatchesHandComputedMatrix) {
+  // Rotors at l / sqrt 2 (+x -y, -x -y, -x +y, +x +y): tau_phi = k y_i, tau_theta = -k x_i.
+  const double k = 2.980e-6, b = 1.140e-7, ak = 0.225 / std::sqrt(2.0) * k;
+  Eigen::Matrix4d expected;
+  expected << k, k, k, k,  //
+      -ak, -ak, ak, ak,    //
+      -ak, ak, ak, -ak,    //
+      -b, b, -b, b;
+  EXPECT_LT((allocation_matrix(x_layout()) - expected).cwiseAbs().maxCoeff(), 1e-20);
+  for (int i = 1; i <= 4; ++i) {
+    const Eigen::Vector3d r = rotor_position_B_m(x_layout(), i);
+    EXPECT_NEAR(std::hypot(r.x(), r.y()), 0.225, 1e-15) << i;  // l from the centre of mass
+    EXPECT_EQ(r.z(), kParams.rotor_height_m) << i;
+  }
+}
+
+TEST(Mixer, XLayoutInverseIsTheGeneralInverse) {
+  // The closed form against Eigen's LU inverse of the general allocation matrix.
+  const Eigen::Matrix4d M = allocation_matrix(x_layout());
+  const Eigen::Matrix4d general = M.inverse();
+  const Eigen::Matrix4d closed = allocation_inverse(x_layout());
+  EXPECT_LT(((closed - general).array() / general.array().abs().max(1e-300)).abs().maxCoeff(), 1e-12);
+  EXPECT_LT((M * closed - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+  // The same command on both layouts: one collective thrust, a roll torque the X reaches
+  // with all four rotors (front and rear left against front and rear right).
+  const ControlInput U(4.6, 0.02, 0.0, 0.0);
+  const RotorVector w_x = mix(x_layout(), U).w_cmd_rad_s, w_plus = mix(kParams, U).w_cmd_rad_s;
+  EXPECT_NEAR(w_x[2], w_x[3], 1e-9);  // left rotors (3 rear left, 4 front left) alike
+  EXPECT_GT(w_x[3], w_x[0]);          // left faster than right: a positive roll
+  EXPECT_EQ(w_plus[0], w_plus[2]);    // "+": the roll is rotors 2 and 4 alone
+}
+
+TEST(Mixer, XLayoutAgreesWithForceModel) {
+  const ControlInput U(4.0, 0.02, 0.01, -0.002);
+  AirframeParams p = x_layout();
+  p.rotor_inertia_kg_m2 = 0.0;
+  RotorState rotors;
+  rotors.w_rad_s = mix(p, U).w_cmd_rad_s;
+  const BodyWrench wrench =
+      body_wrench(p, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), rotors,
+                  AirAtBody{});
+  EXPECT_NEAR(wrench.f_W_N.z(), U[0], 1e-12);
+  EXPECT_LT((wrench.tau_B_Nm - U.tail<3>()).cwiseAbs().maxCoeff(), 1e-14);
+}
+
 TEST(Mixer, InverseIsExactInverse) {
   const Eigen::Matrix4d product = allocation_matrix(kParams) * allocation_inverse(kParams);
   EXPECT_LT((product - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
