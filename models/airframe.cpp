@@ -1,9 +1,11 @@
 #include "quadsim/models/airframe.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 namespace quadsim {
 
@@ -31,15 +33,62 @@ void describe(Binder& b, AirframeParams& a) {
 
 AirframeParams luukkonen2011() { return AirframeParams{}; }
 
+// Every number's source is in docs/airframes.md.
+AirframeParams crazyflie2() {
+  AirframeParams a;
+  a.mass_kg = 0.027;
+  a.layout = RotorLayout::x;
+  a.arm_length_m = 0.043;
+  a.thrust_coeff_N_s2 = 2.3e-8;
+  a.drag_torque_coeff_Nm_s2 = 0.005964552 * 2.3e-8;  // Foerster's torque-to-thrust ratio [m] times k
+  a.rotor_inertia_kg_m2 = 0.0;  // not published: no gyroscopic term
+  a.rotor_radius_m = 0.0225;
+  a.rotor_height_m = 0.035 * (0.043 / 0.225);  // the default mesh scaled to the arm
+  a.rotor_drag_coeff_kg_rad = 10.2506e-7;
+  a.inertia_kg_m2 = {1.657171e-5, 1.6655602e-5, 2.9261652e-5};
+  a.linear_drag_kg_s = {0.0, 0.0, 0.0};
+  a.motor.w_max_rad_s = 2500.0;
+  a.motor.time_constant_s = 0.072;
+  return a;
+}
+
+AirframeParams x500() {
+  AirframeParams a;
+  a.mass_kg = 2.0;
+  a.layout = RotorLayout::x;
+  a.arm_length_m = 0.174 * std::numbers::sqrt2;  // rotors at (+-0.174, +-0.174) m
+  a.thrust_coeff_N_s2 = 8.54858e-6;
+  a.drag_torque_coeff_Nm_s2 = 0.016 * 8.54858e-6;  // momentConstant times motorConstant
+  a.rotor_inertia_kg_m2 = 2.649858234714004e-5;
+  a.rotor_radius_m = 0.2792307692307692 / 2.0;
+  a.rotor_height_m = 0.06;
+  a.rotor_drag_coeff_kg_rad = 8.06428e-5;
+  a.inertia_kg_m2 = {0.02166666666666667, 0.02166666666666667, 0.04000000000000001};
+  a.linear_drag_kg_s = {0.0, 0.0, 0.0};
+  a.motor.w_max_rad_s = 1000.0;
+  a.motor.time_constant_s = 0.0125;  // timeConstantUp; its 0.025 s down is not modelled
+  return a;
+}
+
 namespace {
 
-constexpr std::array<std::string_view, 1> kPresetNames{"luukkonen2011"};
+// Name i is made by kPresetMakers[i].
+constexpr std::array<std::string_view, 3> kPresetNames{"luukkonen2011", "crazyflie2", "x500"};
+constexpr std::array<AirframeParams (*)(), 3> kPresetMakers{luukkonen2011, crazyflie2, x500};
 
 }  // namespace
 
 std::span<const std::string_view> airframe_preset_names() { return kPresetNames; }
 
-AirframeParams airframe_preset(std::string_view) { return luukkonen2011(); }
+AirframeParams airframe_preset(std::string_view name) {
+  const auto it = std::find(kPresetNames.begin(), kPresetNames.end(), name);
+  if (it == kPresetNames.end()) {
+    std::string known;
+    for (std::string_view n : kPresetNames) known += (known.empty() ? "" : ", ") + std::string(n);
+    throw std::invalid_argument("no airframe preset named '" + std::string(name) + "' (" + known + ")");
+  }
+  return kPresetMakers[static_cast<std::size_t>(it - kPresetNames.begin())]();
+}
 
 void validate(const AirframeParams& p) {
   check_fields(p);

@@ -52,8 +52,13 @@ void describe(Binder& b, AirframeParams& a);
 
 // The default airframe: Luukkonen 2011, "Modelling and control of quadcopter".
 AirframeParams luukkonen2011();
+// Bitcraze's Crazyflie 2.x, 27 g, "x" (Foerster 2015's identification; RotorPy's rotor).
+AirframeParams crazyflie2();
+// Holybro's X500 class, 2 kg, "x" (PX4's Gazebo x500 model).
+AirframeParams x500();
 
-// The airframe presets by name ("luukkonen2011" first, the default), and the one named so.
+// The airframe presets by name ("luukkonen2011" first, the default), and the one named
+// so; std::invalid_argument naming the presets for another name.
 std::span<const std::string_view> airframe_preset_names();
 AirframeParams airframe_preset(std::string_view name);
 

@@ -77,6 +77,10 @@ struct WorldDesc {
 // The vehicle's collision shape: one convex hull per part of the mesh (rotor discs
 // included). The mesh frame is the body frame B; mass and inertia come from the
 // airframe, never from the mesh.
+// The arm length of the default vehicle meshes (assets/meshes/README.md): an airframe's
+// default mesh is scaled by its arm length over this [m].
+inline constexpr double kDefaultMeshArm_m = 0.225;
+
 struct VehicleDesc {
   std::filesystem::path mesh_file = asset_path("meshes/quadcopter.glb");
   double mesh_scale = 1.0;           // [-]

@@ -147,12 +147,16 @@ WindParams wind(const WindSpec& w) {
   return out;
 }
 
-// The default mesh follows the rotors: an "x" airframe's default is meshes/quadcopter_x.glb
-// (docs/conventions.md); a mesh the scenario names is its own.
-VehicleDesc vehicle_for_layout(VehicleDesc vehicle, RotorLayout layout) {
-  if (layout == RotorLayout::x && vehicle.mesh_file == VehicleDesc{}.mesh_file) {
-    vehicle.mesh_file = asset_path("meshes/quadcopter_x.glb");
+// The default mesh follows the airframe (docs/airframes.md): its layout's file
+// (meshes/quadcopter_x.glb for "x"), scaled by l / 0.225 m so that its rotors sit at the
+// arm length. A mesh the scenario names, or scales, is its own.
+VehicleDesc vehicle_for_airframe(VehicleDesc vehicle, const AirframeParams& airframe) {
+  const VehicleDesc default_vehicle;
+  if (vehicle.mesh_file != default_vehicle.mesh_file || vehicle.mesh_scale != default_vehicle.mesh_scale) {
+    return vehicle;
   }
+  if (airframe.layout == RotorLayout::x) vehicle.mesh_file = asset_path("meshes/quadcopter_x.glb");
+  vehicle.mesh_scale = airframe.arm_length_m / kDefaultMeshArm_m;
   return vehicle;
 }
 
@@ -177,7 +181,7 @@ SimConfig sim_config(const ScenarioSpec& s, const std::vector<Pilot>& pilots) {
     VehicleConfig& vc = c.vehicles.emplace_back();
     if (s.listed) vc.name = v.name;
     vc.airframe = v.airframe.params;
-    vc.vehicle = vehicle_for_layout(v.vehicle, vc.airframe.layout);
+    vc.vehicle = vehicle_for_airframe(v.vehicle, vc.airframe);
     vc.sensors = v.sensors.config;
     vc.measurement = v.sensors.measurement;
     vc.initial = initial_condition(v, *pilots[i].design, s.world.g_W_m_s2.norm());

@@ -138,7 +138,7 @@ GroupRef make_group(AirframeSpec& a) {
     Fields f;
     Binder b(f);
     const std::span<const std::string_view> names = airframe_preset_names();
-    b.add({"preset", "-", kAny, "the airframe the other keys start from (docs/conventions.md)"},
+    b.add({"preset", "-", kAny, "the airframe the other keys start from (docs/airframes.md)"},
           ChoiceRef{names, [&s, names] { return std::optional(index_of(names, s.preset)); },
                     [&s, names](std::optional<std::size_t> i) {
                       s.preset = names[*i];

@@ -26,6 +26,29 @@ TEST(AirframeValidation, DefaultPresetIsValidAndHoversAt620) {
   EXPECT_NEAR(hover_rotor_speed_rad_s(luukkonen2011(), 9.81), 620.6, 0.05);
 }
 
+TEST(AirframePresets, EveryPresetIsValidAndHoversBelowItsTopSpeed) {
+  ASSERT_EQ(airframe_preset_names().size(), 3u);
+  for (std::string_view name : airframe_preset_names()) {
+    const AirframeParams p = airframe_preset(name);
+    EXPECT_EQ(validation_error(p), "") << name;
+    // Thrust to weight (w_max / w_hover)^2 between 1.5 and 3: each can climb, none is a racer.
+    const double ratio = std::pow(p.motor.w_max_rad_s / hover_rotor_speed_rad_s(p, 9.81), 2);
+    EXPECT_GT(ratio, 1.5) << name;
+    EXPECT_LT(ratio, 3.0) << name;
+  }
+  EXPECT_EQ(airframe_preset("crazyflie2").layout, RotorLayout::x);
+  EXPECT_NEAR(airframe_preset("x500").arm_length_m, 0.2461, 1e-4);  // PX4's rotors at (+-0.174, +-0.174) m
+}
+
+TEST(AirframePresets, AnUnknownNameIsRefusedNamingThePresets) {
+  try {
+    airframe_preset("crazyflie");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "no airframe preset named 'crazyflie' (luukkonen2011, crazyflie2, x500)");
+  }
+}
+
 TEST(AirframeValidation, RejectsNonPositiveMass) {
   AirframeParams p;
   p.mass_kg = 0.0;

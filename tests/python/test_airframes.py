@@ -2,8 +2,8 @@
 U the two produce the same body wrench (the mixer inverts each layout's allocation), so
 where nothing saturates, motors are ideal and the rotors carry no angular momentum (whose
 gyroscopic term depends on the rotor speeds, not their squares) they fly the same
-trajectory to round-off; the X hovers at the closed-form rotor speed; the SITL bridges,
-whose motor tables are "+" frames, refuse an X by name."""
+trajectory to round-off; every preset hovers at the closed-form rotor speed; the SITL
+bridges, whose motor tables are "+" frames, refuse an X by name."""
 
 import os
 import subprocess
@@ -45,13 +45,20 @@ def test_an_x_flies_the_plus_trajectory_where_their_wrenches_agree(backend, tole
     assert 1e-9 < np.max(np.abs(x["psi"] - plus["psi"])) < 1e-3
 
 
-def test_an_x_hovers_at_the_closed_form_rotor_speed():
-    spec = quadsim.read_spec(os.path.join(quadsim.ASSET_ROOT, "scenarios", "vehicles", "x_layout_steps.yaml"))
+# Each preset's mass and thrust coefficient (docs/airframes.md) and the scenario that
+# hovers it before its first step at t = 2 s.
+PRESETS = [("x_layout_steps.yaml", 0.468, 2.980e-6), ("crazyflie2_steps.yaml", 0.027, 2.3e-8),
+           ("x500_steps.yaml", 2.0, 8.54858e-6)]
+
+
+@pytest.mark.parametrize("scenario, mass_kg, k_N_s2", PRESETS)
+def test_each_airframe_hovers_at_the_closed_form_rotor_speed(scenario, mass_kg, k_N_s2):
+    spec = quadsim.read_spec(os.path.join(quadsim.ASSET_ROOT, "scenarios", "vehicles", scenario))
     spec["backend"] = "analytical"
     sim = quadsim.Sim(spec.compile())
     sim.run(1.9)  # before the first step
     w = sim.state()["w_rad_s"]
-    closed = np.sqrt(0.468 * 9.81 / (4 * 2.980e-6))
+    closed = np.sqrt(mass_kg * 9.81 / (4 * k_N_s2))  # sqrt(m g / 4 k)
     assert np.max(np.abs(w / closed - 1.0)) < 1e-9, w
 
 
