@@ -96,6 +96,14 @@ py::object contact_record(const ContactEvent& c) {
                 vector(c.n_W), c.normal_impulse_N_s, c.relative_speed_m_s);
 }
 
+// IndexError for a vehicle index the model does not have.
+void check_vehicle(const SimModel& model, int v) {
+  if (v < 0 || v >= model.vehicle_count()) {
+    throw py::index_error("vehicle " + std::to_string(v) + " is not in [0, " + std::to_string(model.vehicle_count()) +
+                          ")");
+  }
+}
+
 class SceneRenderers {
  public:
   Renderer& of(const SimModel& model) {
@@ -156,7 +164,7 @@ class Sim {
   }
 
   void step(std::optional<py::object> w_cmd, std::optional<py::object> U, int vehicle) {
-    check_vehicle(vehicle);
+    check_vehicle(session_.model(), vehicle);
     if (w_cmd && U) throw py::value_error("give w_cmd or U, not both");
     const std::optional<Eigen::VectorXd> w = w_cmd ? std::optional(action(*w_cmd, 4, "w_cmd")) : std::nullopt;
     const std::optional<Eigen::VectorXd> u = U ? std::optional(action(*U, 4, "U")) : std::nullopt;
@@ -177,7 +185,7 @@ class Sim {
   }
 
   py::dict state(int vehicle) const {
-    check_vehicle(vehicle);
+    check_vehicle(session_.model(), vehicle);
     const auto v = static_cast<std::size_t>(vehicle);
     const SimData& d = session_.data();
     py::dict out;
@@ -192,7 +200,7 @@ class Sim {
   }
 
   py::dict sensors(int vehicle) const {
-    check_vehicle(vehicle);
+    check_vehicle(session_.model(), vehicle);
     const SensorReadings& s = session_.data().sensors[static_cast<std::size_t>(vehicle)];
     py::dict imu, pose, range, baro, mag, gps;
     imu["t_s"] = s.imu.t_s;
@@ -240,7 +248,7 @@ class Sim {
 
   // The rows since the reset as columns named as in telemetry.csv.
   py::dict telemetry(int vehicle) const {
-    check_vehicle(vehicle);
+    check_vehicle(session_.model(), vehicle);
     const std::vector<TelemetryValues>& rows = session_.rows(vehicle);
     std::istringstream names(telemetry_columns());
     py::dict out;
@@ -255,7 +263,7 @@ class Sim {
   }
 
   py::object render(const std::string& camera, bool depth, int vehicle, std::optional<bool> hud) {
-    check_vehicle(vehicle);
+    check_vehicle(session_.model(), vehicle);
     return view_.render(renderers_.of(session_.model()), session_, camera, depth, vehicle, hud,
                         session_.scenario().pilots[static_cast<std::size_t>(vehicle)].controller_display);
   }
@@ -266,13 +274,6 @@ class Sim {
   const Session& session() const { return session_; }
 
  private:
-  void check_vehicle(int v) const {
-    if (v < 0 || v >= session_.model().vehicle_count()) {
-      throw py::index_error("vehicle " + std::to_string(v) + " is not in [0, " +
-                            std::to_string(session_.model().vehicle_count()) + ")");
-    }
-  }
-
   Session session_;
   SceneRenderers renderers_;  // made on the first render()
   CameraView view_;
@@ -288,6 +289,7 @@ std::string env_controller(const Env& e) {
 struct RenderedEnv : Env {
   using Env::Env;
   py::object render(const std::string& camera, bool depth, std::optional<bool> hud, int vehicle) {
+    check_vehicle(session().model(), vehicle);
     return view.render(renderers.of(session().model()), session(), camera, depth, vehicle, hud, env_controller(*this));
   }
   SceneRenderers renderers;
@@ -309,10 +311,7 @@ struct RenderedVecEnv : VecEnv {
       scene.renderer = std::make_unique<Renderer>(scene_from_model(e.session().model()));
       scene.world = worlds_built(i);
     }
-    if (vehicle < 0 || vehicle >= e.session().model().vehicle_count()) {
-      throw py::index_error("vehicle " + std::to_string(vehicle) + " is not in [0, " +
-                            std::to_string(e.session().model().vehicle_count()) + ")");
-    }
+    check_vehicle(e.session().model(), vehicle);
     return views[i].render(*scene.renderer, e.session(), camera, depth, vehicle, hud, env_controller(e));
   }
   struct Scene {
