@@ -3,7 +3,7 @@ find_package(CLI11 REQUIRED)
 add_executable(quadsim-models model_demo.cpp)
 target_link_libraries(quadsim-models PRIVATE quadsim_models CLI11::CLI11)
 
-add_executable(quadsim quadsim.cpp paper.cpp gallery.cpp compare.cpp plot.cpp flight_plots.cpp sweep_outputs.cpp suite_outputs.cpp progress.cpp shard_source.cpp
+add_executable(quadsim quadsim.cpp paper.cpp gallery.cpp compare.cpp fit.cpp plot.cpp flight_plots.cpp sweep_outputs.cpp suite_outputs.cpp progress.cpp shard_source.cpp
   stop_signals.cpp output_space.cpp ${PROJECT_SOURCE_DIR}/render/lsan_suppressions.cpp)
 target_include_directories(quadsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(quadsim PRIVATE quadsim::quadsim CLI11::CLI11)

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "apps/compare.hpp"
+#include "apps/fit.hpp"
 #include "apps/flight_plots.hpp"
 #include "apps/gallery.hpp"
 #include "apps/output_space.hpp"
@@ -117,6 +118,17 @@ std::map<std::string, std::string> column_map(const std::vector<std::string>& pa
   }
   return out;
 }
+
+struct FitArgs {
+  fs::path log;
+  std::string airframe;
+  std::vector<std::string> fit;
+  std::vector<std::string> columns;  // NAME=LOG_NAME renamings of its columns
+  std::optional<fs::path> out_dir;
+  identification::FitSettings settings;
+  double held_out_fraction = 0.3;
+  bool no_plots = false;
+};
 
 struct PaperArgs {
   fs::path out_dir = "quadsim-out";
@@ -477,6 +489,65 @@ void add_compare(CLI::App& app, CompareArgs& args) {
                       "the --tolerance is exceeded"));
 }
 
+int fit_subcommand(const FitArgs& args) {
+  FitRequest request;
+  request.log = args.log;
+  request.columns = column_map(args.columns);
+  request.base_name = args.airframe;
+  request.base = base_airframe(args.airframe);
+  request.settings = args.settings;
+  for (const std::string& name : args.fit) request.settings.fit.push_back(enum_named<identification::FitParameter>(name));
+  request.held_out_fraction = args.held_out_fraction;
+  const fs::path out_dir = args.out_dir.value_or(fs::path("quadsim-out") / (args.log.stem().string() + "-fit"));
+  try {
+    return fit_command(request, out_dir, !args.no_plots, std::cout);
+  } catch (const identification::FitError& e) {
+    std::cerr << args.log.string() << ": " << e.what() << '\n';
+    return code(ExitCode::bad_input);
+  }
+}
+
+void add_fit(CLI::App& app, FitArgs& args) {
+  CLI::App* fit = app.add_subcommand("fit", "Fit an airframe's parameters to a flight log; the held-out prediction error");
+  fit->add_option("log", args.log, "Flight log (CSV, telemetry.csv's column names; docs/fit.md)")
+      ->required()
+      ->type_name("LOG.csv");
+  fit->add_option("--airframe", args.airframe, "The base: an airframe preset, or a scenario file of one vehicle")
+      ->required()
+      ->type_name("BASE");
+  const auto& names = EnumNames<identification::FitParameter>::names;
+  fit->add_option("--fit", args.fit, "What to estimate")
+      ->required()
+      ->delimiter(',')
+      ->check(CLI::IsMember(std::vector<std::string>(names.begin(), names.end())))
+      ->type_name("k_thrust,k_torque,inertia,drag,rotor_drag,motor_time_constant");
+  fit->add_option("--columns", args.columns, "The log's names for telemetry columns")
+      ->delimiter(',')
+      ->type_name("NAME=COLUMN,...");
+  fit->add_option("-o,--out", args.out_dir, "Output directory [default: quadsim-out/LOG-fit]")->type_name("DIR");
+  fit->add_option("--window", args.settings.window_s, "The equation error's window [s]")->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->type_name("S");
+  fit->add_option("--refine-window", args.settings.refine_window_s,
+                  "The refinement's simulation-error window; 0: no refinement [s]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("S");
+  fit->add_option("--held-out", args.held_out_fraction, "The log's last part, never fitted on")->capture_default_str()
+      ->check(CLI::Range(0.05, 0.95))
+      ->type_name("FRACTION");
+  fit->add_option("--gravity", args.settings.gravity_m_s2, "g [m/s^2]")->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->type_name("M_S2");
+  fit->add_flag("--no-plots", args.no_plots, "Skip DIR/fit.png (gnuplot)");
+  fit->footer(
+      "Fits on the log's first part (Gauss-Newton on the Newton-Euler equation error over windows, refined on the "
+      "simulation error over short windows; the motor lag by instrumental variables), with standard errors; prints the base's and the fit's prediction error on the held-out "
+      "part over 0.5, 1 and 2 s windows; writes DIR/airframe.yaml (the fitted airframe, a scenario's airframe: "
+      "block), DIR/fit.json, DIR/prediction.csv and DIR/fit.png.\n" +
+      exit_codes_help({ExitCode::ok, ExitCode::bad_input}, ""));
+}
+
 int paper_command(const PaperArgs& args) {
   PaperOptions options;
   options.out_dir = args.out_dir;
@@ -582,6 +653,8 @@ int run_cli(int argc, char** argv) {
   add_keys(app, keys_args);
   GalleryArgs gallery_args;
   add_gallery(app, gallery_args);
+  FitArgs fit_args;
+  add_fit(app, fit_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -594,6 +667,7 @@ int run_cli(int argc, char** argv) {
     if (app.got_subcommand("run")) return run_command(run_args);
     if (app.got_subcommand("paper")) return paper_command(paper_args);
     if (app.got_subcommand("compare")) return compare_subcommand(compare_args);
+    if (app.got_subcommand("fit")) return fit_subcommand(fit_args);
     if (app.got_subcommand("sweep")) return sweep_command(sweep_args);
     if (app.got_subcommand("merge")) return merge_command(merge_args);
     if (app.got_subcommand("keys")) return keys_command(keys_args);

@@ -16,12 +16,6 @@ struct Overloaded : F... {
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;
 
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 void check_table(const TableRef& t, const FieldPath& at) {
   const std::vector<std::vector<double>>& rows = t.value->rows;
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -106,6 +100,12 @@ void set_choice(const ChoiceRef& c, const FieldValue& v) {
 }
 
 }  // namespace
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
 
 void check_number(double v, const Range& range, const FieldPath& at) {
   if (!range.contains(v)) throw ConfigError(at, "must be " + range.describe() + " (got " + number_text(v) + ")");

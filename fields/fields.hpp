@@ -411,6 +411,9 @@ GroupRef group_of(T& t) {
   return Binder::group_of(t);
 }
 
+// A number as every message prints it: six significant digits (0.1, 2.98e-06).
+std::string number_text(double v);
+
 // Throws ConfigError(at, "must be <range> (got <v>)") unless the range contains v.
 void check_number(double v, const Range& range, const FieldPath& at);
 

@@ -19,7 +19,7 @@ target_link_libraries(quadsim_config PUBLIC quadsim_engine quadsim_controllers q
 
 quadsim_add_library(run
   run/monitors.cpp run/telemetry.cpp run/estimate_log.cpp run/json_output.cpp run/summary.cpp run/run.cpp run/session.cpp run/input_export.cpp
-  run/comparison.cpp run/trajectory.cpp)
+  run/comparison.cpp run/trajectory.cpp run/fit.cpp)
 target_link_libraries(quadsim_run PUBLIC quadsim_config nlohmann_json::nlohmann_json)
 
 quadsim_add_library(batch

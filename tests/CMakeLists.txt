@@ -15,6 +15,7 @@ function(quadsim_unit_tests name)
 endfunction()
 
 add_subdirectory(models)
+add_subdirectory(estimation)
 add_subdirectory(controllers)
 add_subdirectory(world)
 add_subdirectory(engine)

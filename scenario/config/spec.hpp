@@ -300,6 +300,9 @@ std::vector<double> numbers_at(const ScenarioSpec& spec, const std::string& key_
 // as its file's name.
 std::string scenario_yaml(const ScenarioSpec& spec);
 
+// An airframe as a scenario's `airframe:` block, YAML: its preset and what differs from it.
+std::string airframe_yaml(const AirframeSpec& airframe);
+
 // A ScenarioError about these fields (first the main one), at the first one's position or
 // the nearest value above it that has one, with the overrides applied named.
 [[noreturn]] void fail_at(const ScenarioSpec& spec, const std::vector<FieldPath>& fields, const std::string& message);

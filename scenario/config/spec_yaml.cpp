@@ -474,6 +474,15 @@ std::string scenario_yaml(const ScenarioSpec& spec) {
   return std::string(out.c_str()) + "\n";
 }
 
+std::string airframe_yaml(const AirframeSpec& airframe) {
+  AirframeSpec& view = const_cast<AirframeSpec&>(airframe);  // read-only, as scenario_yaml's
+  YAML::Node root(YAML::NodeType::Map);
+  root["airframe"] = write_group(make_group(view), true)->node;
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
 void fail_at(const SourceMap& sources, const fs::path& file, const std::vector<FieldPath>& fields,
              const std::string& message) {
   const std::string field = fields.empty() ? "" : fields.front().str();
