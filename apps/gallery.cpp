@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apps/compare.hpp"
+#include "apps/fit.hpp"
 #include "apps/flight_plots.hpp"
 #include "apps/paper.hpp"
 #include "apps/sweep_outputs.hpp"
@@ -160,6 +161,26 @@ void compare_figure(Gallery& g) {
          "`quadsim compare hover.yaml`: Bullet against the analytical model, the deviation of each quantity.");
 }
 
+void fit_figure(Gallery& g) {
+  const Scenario s = shipped("fit/x500_excitation.yaml");
+  RunRequest request;
+  request.out_dir = g.work() / "fit_log";
+  request.stop_flag = g.stop_flag();
+  run_scenario(s, request);
+  FitRequest fit;
+  fit.log = g.work() / "fit_log" / "telemetry.csv";
+  fit.base_name = "x500";
+  fit.base = base_airframe(fit.base_name);
+  fit.settings.fit = {identification::FitParameter::k_thrust, identification::FitParameter::k_torque,
+                      identification::FitParameter::inertia, identification::FitParameter::drag};
+  std::ostringstream table;
+  fit_command(fit, g.work() / "fit", true, table);
+  g.keep(g.work() / "fit" / "fit.png", "fit_x500_excitation.png",
+         "`quadsim fit telemetry.csv --airframe x500 --fit k_thrust,k_torque,inertia,drag` on fit/x500_excitation's "
+         "own telemetry (docs/fit.md): over the held-out last 30 %, each 1 s window integrated from its first "
+         "logged state with the logged rotor speeds, the x500 preset against the fitted airframe.");
+}
+
 void surface_figure(Gallery& g) {
   write_fuzzy_surface(g.work());
   g.keep(g.work() / "fuzzy_z_surface.png", "fuzzy_z_surface.png",
@@ -231,7 +252,7 @@ void write_markdown(const Gallery& g, const fs::path& file) {
 int write_gallery(const fs::path& dir, const StopFlag* stop_flag, std::ostream& log) {
   Gallery g(dir, stop_flag, log);
   for (void (*make)(Gallery&) : {flight_figures, paper_figure, estimate_figure, power_figure, sweep_figures,
-                                 compare_figure, surface_figure}) {
+                                 compare_figure, fit_figure, surface_figure}) {
     if (g.stopped()) break;
     make(g);
   }

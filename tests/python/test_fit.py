@@ -1,5 +1,6 @@
-"""quadsim fit end to end: a log flown by quadsim from a known airframe (the X500 moved
-away from its preset in every fitted parameter), with Gaussian noise added to each logged
+"""quadsim fit end to end: a log flown by quadsim from a known airframe
+(fit/x500_excitation.yaml, the X500 moved away from its preset in every fitted
+parameter), with Gaussian noise added to each logged
 column, fitted from the preset: each parameter within 3 of its standard errors, the thrust
 and torque coefficients within 2 %, the inertia within 5 %; the fitted airframe.yaml
 flies as a scenario's airframe block; the held-out prediction error is printed for each
@@ -18,10 +19,14 @@ import quadsim
 
 CLI = os.environ["QUADSIM_CLI"]
 SCENARIO = os.path.join(quadsim.ASSET_ROOT, "scenarios", "fit", "x500_excitation.yaml")
-TRUTH = {"thrust_coeff_N_s2": 9.1e-6, "drag_torque_coeff_Nm_s2": 1.25e-7, "inertia_kg_m2[0]": 0.024,
-         "inertia_kg_m2[1]": 0.020, "inertia_kg_m2[2]": 0.043, "linear_drag_kg_s[0]": 0.3,
-         "linear_drag_kg_s[1]": 0.25, "linear_drag_kg_s[2]": 0.4, "motor.time_constant_s": 0.015,
-         "motor.time_constant_down_s": 0.03}
+# The airframe the scenario flies, by the fit's keys.
+SPEC = quadsim.read_spec(SCENARIO)
+TRUTH = {"thrust_coeff_N_s2": SPEC["airframe.thrust_coeff_N_s2"],
+         "drag_torque_coeff_Nm_s2": SPEC["airframe.drag_torque_coeff_Nm_s2"],
+         **{f"inertia_kg_m2[{i}]": SPEC["airframe.inertia_kg_m2"][i] for i in range(3)},
+         **{f"linear_drag_kg_s[{i}]": SPEC["airframe.linear_drag_kg_s"][i] for i in range(3)},
+         "motor.time_constant_s": SPEC["airframe.motor.time_constant_s"],
+         "motor.time_constant_down_s": SPEC["airframe.motor.time_constant_down_s"]}
 BANDS = {"thrust_coeff_N_s2": 0.02, "drag_torque_coeff_Nm_s2": 0.02, "inertia_kg_m2[0]": 0.05,
          "inertia_kg_m2[1]": 0.05, "inertia_kg_m2[2]": 0.05}
 # The noise added to the logged columns: mocap-grade pose, a gyro's rate noise, rotor
@@ -32,17 +37,10 @@ NOISE = {"x": 1e-3, "y": 1e-3, "z": 1e-3, "vx": 0.01, "vy": 0.01, "vz": 0.01, "p
 FIT = "k_thrust,k_torque,inertia,drag,motor_time_constant"
 
 
-def overrides():
-    sets = ["--set", "airframe.thrust_coeff_N_s2=9.1e-6", "--set", "airframe.drag_torque_coeff_Nm_s2=1.25e-7",
-            "--set", "airframe.inertia_kg_m2=[0.024, 0.020, 0.043]", "--set", "airframe.linear_drag_kg_s=[0.3, 0.25, 0.4]",
-            "--set", "airframe.motor.time_constant_s=0.015", "--set", "airframe.motor.time_constant_down_s=0.03"]
-    return sets
-
-
 @pytest.fixture(scope="module")
 def noisy_log(tmp_path_factory):
     run = tmp_path_factory.mktemp("run")
-    subprocess.run([CLI, "run", SCENARIO, *overrides(), "--no-plots", "-q", "--out", str(run)], check=True)
+    subprocess.run([CLI, "run", SCENARIO, "--no-plots", "-q", "--out", str(run)], check=True)
     with open(run / "telemetry.csv") as f:
         rows = list(csv.DictReader(f))
     rng = np.random.default_rng(11)
@@ -86,7 +84,9 @@ def test_the_fitted_airframe_block_flies_in_a_scenario_with_the_fitted_values(no
     block = (tmp_path / "airframe.yaml").read_text()
     assert block.startswith("# quadsim fit ") and "\nairframe:\n  preset: x500\n" in block, block
     with open(SCENARIO) as f:
-        scenario = f.read().replace("airframe: x500\n", block.split("\n", 1)[1])
+        text = f.read()
+    start, end = text.index("airframe:\n"), text.index("initial:\n")
+    scenario = text[:start] + block.split("\n", 1)[1] + text[end:]
     path = tmp_path / "fitted.yaml"
     path.write_text(scenario)
     spec = quadsim.read_spec(str(path))
