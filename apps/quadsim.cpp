@@ -498,12 +498,16 @@ int fit_subcommand(const FitArgs& args) {
   request.settings = args.settings;
   for (const std::string& name : args.fit) request.settings.fit.push_back(enum_named<identification::FitParameter>(name));
   request.held_out_fraction = args.held_out_fraction;
+  request.settings.stopped = [] { return stop_flag().load() != 0; };
   const fs::path out_dir = args.out_dir.value_or(fs::path("quadsim-out") / (args.log.stem().string() + "-fit"));
   try {
     return fit_command(request, out_dir, !args.no_plots, std::cout);
   } catch (const identification::FitError& e) {
     std::cerr << args.log.string() << ": " << e.what() << '\n';
     return code(ExitCode::bad_input);
+  } catch (const identification::FitStopped&) {
+    std::cerr << "quadsim fit: stopped by signal " << stop_flag().load() << " before the fit was made; nothing written\n";
+    return code(stopped_by(stop_flag().load()));
   }
 }
 
@@ -545,7 +549,7 @@ void add_fit(CLI::App& app, FitArgs& args) {
       "simulation error over short windows; the motor lag by instrumental variables), with standard errors; prints the base's and the fit's prediction error on the held-out "
       "part over 0.5, 1 and 2 s windows; writes DIR/airframe.yaml (the fitted airframe, a scenario's airframe: "
       "block), DIR/fit.json, DIR/prediction.csv and DIR/fit.png.\n" +
-      exit_codes_help({ExitCode::ok, ExitCode::bad_input}, ""));
+      exit_codes_help({ExitCode::ok, ExitCode::bad_input, ExitCode::interrupted}, ""));
 }
 
 int paper_command(const PaperArgs& args) {

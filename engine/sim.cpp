@@ -366,8 +366,7 @@ void blow_wakes(const SimModel& m, SimData& d) {
   for (std::size_t v = 0; v < n; ++v) {
     const AirframeParams& a = m.config.vehicles[v].airframe;
     const RotorVector& w = d.rotors[v].w_rad_s;
-    const double thrust_N = quadratic_propeller(a) ? a.thrust_coeff_N_s2 * w.squaredNorm()
-                                                   : w.unaryExpr([&a](double w_i) { return static_thrust_N(a, w_i); }).sum();
+    const double thrust_N = a.thrust_coeff_N_s2 * static_thrust_units(a, w).sum();
     d.wakes[v] = WakeSource{d.state[v].p_W, -(d.state[v].q_WB * Eigen::Vector3d::UnitZ()), thrust_N, a.rotor_radius_m};
   }
   for (std::size_t v = 0; v < n; ++v) {

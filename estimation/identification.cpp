@@ -360,8 +360,11 @@ FitResult fit(const AirframeParams& base, std::span<const LogSample> samples, co
     const Eigen::Vector3d g_W(0.0, 0.0, -settings.gravity_m_s2);
     const auto stage = [&](const AirframeParams& start, double window_s, auto error, FitStage& out_stage) {
       const std::vector<Window> windows = windows_for(samples, window_s, coords.size());
-      const GaussNewton gn = solve(
-          start, coords, [&](const AirframeParams& a) { return error(a, g_W, samples, windows); }, windows.size());
+      const auto of = [&](const AirframeParams& a) {
+        if (settings.stopped && settings.stopped()) throw FitStopped("the fit was stopped");
+        return error(a, g_W, samples, windows);
+      };
+      const GaussNewton gn = solve(start, coords, of, windows.size());
       out_stage = {gn.iterations, windows.size(), gn.rms};
       return gn;
     };

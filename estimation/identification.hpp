@@ -19,6 +19,7 @@
 // left out); the mass, the arm and the layout are the base's.
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <span>
 #include <stdexcept>
@@ -64,6 +65,12 @@ class FitError : public std::runtime_error {
   using runtime_error::runtime_error;
 };
 
+// The fit was stopped by FitSettings::stopped (a signal): nothing was estimated.
+class FitStopped : public std::runtime_error {
+ public:
+  using runtime_error::runtime_error;
+};
+
 struct FitSettings {
   std::vector<FitParameter> fit;
   double gravity_m_s2 = 9.81;  // g, along -z_W [m/s^2]
@@ -72,6 +79,9 @@ struct FitSettings {
   // starts from a logged, noisy state, so on logs with state noise the refinement's
   // estimates scatter more than the equation error's (docs/fit.md measures it) [s]
   double refine_window_s = 0.0;
+  // Polled before each evaluation of the model over the log; true stops the fit with
+  // FitStopped. None: never stopped.
+  std::function<bool()> stopped = nullptr;
 };
 
 // One airframe field's estimate.
@@ -98,7 +108,8 @@ struct FitResult {
   std::size_t motor_rows = 0;  // the motor lag's rows (rotors times rows)
 };
 
-// Fits `settings.fit` from the samples (times increasing). Throws FitError.
+// Fits `settings.fit` from the samples (times increasing). Throws FitError, and
+// FitStopped when settings.stopped says so.
 FitResult fit(const AirframeParams& base, std::span<const LogSample> samples, const FitSettings& settings);
 
 // One window's prediction error at its end.

@@ -34,13 +34,6 @@ BodyFrameWrench rotor_drag_B(const AirframeParams& p, const Eigen::Vector3d& v_a
   return out;
 }
 
-// The static thrust units of the four rotors (models/propeller.hpp).
-RotorVector static_units(const AirframeParams& p, const RotorVector& w) {
-  if (quadratic_propeller(p)) return w.cwiseProduct(w);
-  const ThrustUnits u = thrust_units(p);
-  return w.unaryExpr([&u](double w_i) { return units_at(u, w_i); });
-}
-
 // The inflow's factors, from each hub's air-relative velocity along z_B: the body's
 // v_air_B plus w_B x r_i (climb positive).
 RotorVector inflow_factors(const AirframeParams& p, const Eigen::Vector3d& v_air_B, const Eigen::Vector3d& w_B,
@@ -86,7 +79,7 @@ BodyWrench body_wrench(const AirframeParams& p, const Eigen::Matrix3d& R_WB, con
                        const Eigen::Vector3d& w_B, const RotorState& rotors, const AirAtBody& air) {
   const double k = p.thrust_coeff_N_s2;
   const Eigen::Vector3d v_air_W = v_W - air.wind_W_m_s;
-  const RotorVector s = static_units(p, rotors.w_rad_s);  // T_s,i / k: w_i^2 for the paper's propeller
+  const RotorVector s = static_thrust_units(p, rotors.w_rad_s);  // T_s,i / k: w_i^2 for the paper's propeller
   RotorVector t2 = s.cwiseProduct(air.thrust_ratio);      // T_i / k
   if (p.zero_thrust_advance_ratio) t2 = t2.cwiseProduct(inflow_factors(p, R_WB.transpose() * v_air_W, w_B, rotors.w_rad_s));
   const double thrust_N = k * t2.sum();

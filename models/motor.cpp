@@ -46,13 +46,12 @@ RotorVector throttle_to_target_speed(const MotorParams& m, const RotorVector& th
 
 RotorVector motor_current_A(const AirframeParams& a, const RotorVector& w, const RotorVector& wdot) {
   const MotorElectricParams& e = *a.motor.electric;
-  const ThrustUnits u = thrust_units(a);
+  const RotorVector units = static_thrust_units(a, w);
   RotorVector current;
   for (int i = 0; i < 4; ++i) {
     // The shaft torque the motor supplies: the propeller's drag and the rotor's spin-up;
     // a rotor slowing faster than its drag alone would coasts (no regenerative braking).
-    const double torque_Nm =
-        std::max(a.drag_torque_coeff_Nm_s2 * units_at(u, w[i]) + a.rotor_inertia_kg_m2 * wdot[i], 0.0);
+    const double torque_Nm = std::max(a.drag_torque_coeff_Nm_s2 * units[i] + a.rotor_inertia_kg_m2 * wdot[i], 0.0);
     current[i] = w[i] > 0.0 ? e.kv_rad_s_V * torque_Nm + e.no_load_current_A : 0.0;
   }
   return current;

@@ -15,6 +15,12 @@ double units_at(const ThrustUnits& u, double w) {
   return std::max(w * w + u.p_rad_s * w + u.q_rad2_s2, 0.0);
 }
 
+Eigen::Vector4d static_thrust_units(const AirframeParams& a, const Eigen::Vector4d& w) {
+  if (quadratic_propeller(a)) return w.cwiseProduct(w);
+  const ThrustUnits u = thrust_units(a);
+  return w.unaryExpr([&u](double w_i) { return units_at(u, w_i); });
+}
+
 double speed_for_units(const ThrustUnits& u, double s) {
   if (u.quadratic()) return std::sqrt(std::max(s, 0.0));
   // w^2 + p w + (q - s) = 0, its larger root.

@@ -25,6 +25,8 @@ inline bool quadratic_propeller(const AirframeParams& a) {
 }
 // T_s(w) / k, clamped at 0 (w^2 itself for the paper's propeller) [rad^2/s^2].
 double units_at(const ThrustUnits& u, double w_rad_s);
+// The four rotors' T_s / k, w_i^2 bit for bit for the paper's propeller [rad^2/s^2].
+Eigen::Vector4d static_thrust_units(const AirframeParams& a, const Eigen::Vector4d& w_rad_s);
 // The speed whose T_s / k is s: the polynomial's larger root, the zero-thrust speed for
 // s <= 0 (sqrt(s) for the paper's propeller) [rad/s].
 double speed_for_units(const ThrustUnits& u, double s_rad2_s2);

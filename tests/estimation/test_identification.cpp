@@ -257,6 +257,11 @@ TEST(Identification, RefusesWhatTheLogCannotTell) {
   } catch (const FitError& e) {
     EXPECT_STREQ(e.what(), "motor_time_constant needs the commands the motors followed (w1_cmd .. w4_cmd)");
   }
+  FitSettings stopped{kRigidBody};
+  int polls = 0;
+  stopped.stopped = [&polls] { return ++polls == 3; };  // a signal after two evaluations
+  EXPECT_THROW(fit(base, log, stopped), FitStopped);
+  EXPECT_EQ(polls, 3);
   try {
     fit(base, log, {{FitParameter::drag, FitParameter::drag}});
     FAIL() << "no error";
