@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "quadsim/fields/config_error.hpp"
+#include "quadsim/models/motor.hpp"
 #include "quadsim/models/newton_euler.hpp"
 
 namespace quadsim::identification {
@@ -14,6 +15,7 @@ namespace quadsim::identification {
 namespace {
 
 using Eigen::MatrixXd;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 using Eigen::VectorXd;
 
 // One scalar airframe field that the rigid-body fit moves.
@@ -50,20 +52,34 @@ std::vector<Coordinate> coordinates_of(FitParameter p) {
   return {};
 }
 
+// The motor's time constants as coordinates, for a log of throttles (the spin-down's
+// made explicit).
+std::vector<Coordinate> motor_lag_coordinates() {
+  return {{"motor.time_constant_s", [](AirframeParams& a) -> double& { return a.motor.time_constant_s; }, 1e-3},
+          {"motor.time_constant_down_s",
+           [](AirframeParams& a) -> double& {
+             if (!a.motor.time_constant_down_s) a.motor.time_constant_down_s = a.motor.time_constant_s;
+             return *a.motor.time_constant_down_s;
+           },
+           1e-3}};
+}
+
 AirframeParams with_values(AirframeParams a, const std::vector<Coordinate>& coords, const VectorXd& theta) {
   for (std::size_t j = 0; j < coords.size(); ++j) coords[j].at(a) = theta[static_cast<Eigen::Index>(j)];
   return a;
 }
 
-// Disjoint runs of samples spanning at least window_s each,
-// none in contact. Disjoint, they share no logged sample, so their errors are independent.
+// Disjoint runs of samples spanning at least window_s each, from the first row at or
+// after from_s, none in contact. Disjoint, they share no logged sample, so their errors
+// are independent.
 struct Window {
   std::size_t first = 0, last = 0;
 };
 
-std::vector<Window> disjoint_windows(std::span<const LogSample> s, double window_s) {
+std::vector<Window> disjoint_windows(std::span<const LogSample> s, double window_s, double from_s = -kInf) {
   std::vector<Window> out;
-  std::size_t first = 0;
+  std::size_t first = static_cast<std::size_t>(
+      std::lower_bound(s.begin(), s.end(), from_s, [](const LogSample& x, double t) { return x.t_s < t; }) - s.begin());
   while (first < s.size()) {
     std::size_t last = first + 1;
     while (last < s.size() && s[last].t_s - s[first].t_s < window_s * (1.0 - 1e-9)) ++last;
@@ -327,9 +343,15 @@ std::pair<Lag, Lag> fit_motor_lag(const AirframeParams& base, std::span<const Lo
   return {lag_from(up, h, "spin-up"), lag_from(down, h, "spin-down")};
 }
 
-// A stage's windows, at least 5 per fitted value and 20.
-std::vector<Window> windows_for(std::span<const LogSample> samples, double window_s, std::size_t values) {
-  std::vector<Window> windows = disjoint_windows(samples, window_s);
+// A stage's windows, at least 5 per fitted value and 20. A log of throttles starts after
+// 10 of the base's motor time constants, once its rotors' unknown initial speeds have
+// decayed out of the reconstruction (to e^-10 of their error).
+std::vector<Window> windows_for(std::span<const LogSample> samples, const AirframeParams& base, double window_s,
+                                std::size_t values) {
+  const MotorParams& m = base.motor;
+  const double settle_s = 10.0 * std::max(m.time_constant_s, m.time_constant_down_s.value_or(m.time_constant_s));
+  const double from_s = logs_throttle(samples) ? samples.front().t_s + settle_s : -kInf;
+  std::vector<Window> windows = disjoint_windows(samples, window_s, from_s);
   const std::size_t needed = std::max<std::size_t>(20, 5 * values);
   if (windows.size() < needed) {
     throw FitError("the log has " + std::to_string(windows.size()) + " windows of " + number_text(window_s) +
@@ -348,21 +370,55 @@ std::vector<FitParameter> checked(const std::vector<FitParameter>& fit) {
 
 }  // namespace
 
+bool logs_throttle(std::span<const LogSample> samples) {
+  return !samples.empty() && !std::isfinite(samples.front().w_rad_s[0]) && std::isfinite(samples.front().throttle[0]);
+}
+
+std::vector<LogSample> with_rotor_speeds(const AirframeParams& a, std::span<const LogSample> samples) {
+  const MotorParams& m = a.motor;
+  const auto target = [&](double throttle, double supply_V) {
+    return throttle < m.idle_throttle ? 0.0 : steady_speed_rad_s(a, throttle * supply_V);
+  };
+  std::vector<LogSample> out(samples.begin(), samples.end());
+  // The first row steady at the speed of the first interval's throttle (quadsim's row at
+  // t = 0 has no throttle yet).
+  const LogSample& first = out[out.size() > 1 ? 1 : 0];
+  for (int i = 0; i < 4; ++i) out[0].w_rad_s[i] = target(first.throttle[i], out[0].supply_V);
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    const MotorDecay decay = motor_decay(m, out[k].t_s - out[k - 1].t_s);
+    for (int i = 0; i < 4; ++i) {
+      const double w_target = target(out[k].throttle[i], out[k - 1].supply_V), w = out[k - 1].w_rad_s[i];
+      out[k].w_rad_s[i] = w_target + (w - w_target) * (w_target >= w ? decay.up : decay.down);
+    }
+  }
+  return out;
+}
+
 FitResult fit(const AirframeParams& base, std::span<const LogSample> samples, const FitSettings& settings) {
   const std::vector<FitParameter> fit = checked(settings.fit);
+  const bool throttle = logs_throttle(samples);
+  if (throttle && !base.motor.electric) {
+    throw FitError("a log of throttles and battery voltages (u1 .. u4, battery_V) needs the base's motor.electric to "
+                   "turn them into rotor speeds (docs/propulsion.md)");
+  }
+  const bool lag = std::find(fit.begin(), fit.end(), FitParameter::motor_time_constant) != fit.end();
   std::vector<Coordinate> coords;
   for (FitParameter p : fit) {
     for (Coordinate& c : coordinates_of(p)) coords.push_back(std::move(c));
+  }
+  if (throttle && lag) {
+    for (Coordinate& c : motor_lag_coordinates()) coords.push_back(std::move(c));
   }
   FitResult out;
   out.fitted = base;
   if (!coords.empty()) {
     const Eigen::Vector3d g_W(0.0, 0.0, -settings.gravity_m_s2);
     const auto stage = [&](const AirframeParams& start, double window_s, auto error, FitStage& out_stage) {
-      const std::vector<Window> windows = windows_for(samples, window_s, coords.size());
+      const std::vector<Window> windows = windows_for(samples, base, window_s, coords.size());
       const auto of = [&](const AirframeParams& a) {
         if (settings.stopped && settings.stopped()) throw FitStopped("the fit was stopped");
-        return error(a, g_W, samples, windows);
+        if (!throttle) return error(a, g_W, samples, windows);
+        return error(a, g_W, std::span<const LogSample>(with_rotor_speeds(a, samples)), windows);
       };
       const GaussNewton gn = solve(start, coords, of, windows.size());
       out_stage = {gn.iterations, windows.size(), gn.rms};
@@ -381,7 +437,7 @@ FitResult fit(const AirframeParams& base, std::span<const LogSample> samples, co
           {coords[j].key, coords[j].at(probe), first.theta[i], final.theta[i], std::sqrt(final.covariance(i, i))});
     }
   }
-  if (std::find(fit.begin(), fit.end(), FitParameter::motor_time_constant) != fit.end()) {
+  if (lag && !throttle) {
     const auto [up, down] = fit_motor_lag(base, samples, out.motor_rows);
     out.values.push_back({"motor.time_constant_s", base.motor.time_constant_s, up.tau_s, up.tau_s, up.std_error_s});
     out.values.push_back({"motor.time_constant_down_s", base.motor.time_constant_down_s.value_or(base.motor.time_constant_s),
@@ -397,9 +453,16 @@ FitResult fit(const AirframeParams& base, std::span<const LogSample> samples, co
   return out;
 }
 
-PredictionError prediction_error(const AirframeParams& params, std::span<const LogSample> s, double window_s,
-                                 double gravity_m_s2) {
+PredictionError prediction_error(const AirframeParams& params, std::span<const LogSample> s, double from_s,
+                                 double window_s, double gravity_m_s2) {
   const Eigen::Vector3d g_W(0.0, 0.0, -gravity_m_s2);
+  std::vector<LogSample> flown;  // a log of throttles, through this model's motors
+  if (logs_throttle(s)) {
+    flown = with_rotor_speeds(params, s);
+    s = flown;
+  }
+  const auto from = std::lower_bound(s.begin(), s.end(), from_s, [](const LogSample& x, double t) { return x.t_s < t; });
+  s = s.subspan(static_cast<std::size_t>(from - s.begin()));
   PredictionError out;
   out.window_s = window_s;
   double p_ss = 0.0, a_ss = 0.0;

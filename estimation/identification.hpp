@@ -15,6 +15,10 @@
 //     before, w_{k-2} - c_k), so the noise of the logged speeds does not bias it either;
 //   - a model's prediction error over windows of a log: the rigid body integrated from
 //     each window's first logged state with the logged rotor speeds.
+// A log of ESC throttles and battery voltages instead of rotor speeds is flown through the
+// airframe's own electric motor model (with_rotor_speeds): every evaluation of a model
+// reconstructs the rotor speeds with that model's parameters, so the motor's time
+// constants are then fitted with the rigid body's.
 // The air is still and the vehicle out of ground effect (the log's rows in contact are
 // left out); the mass, the arm and the layout are the base's.
 
@@ -37,12 +41,28 @@ namespace quadsim::identification {
 struct LogSample {
   double t_s = 0.0;
   RigidBodyState state;                       // p_W, v_W, q_WB, w_B
-  RotorVector w_rad_s = RotorVector::Zero();  // rotor speeds [rad/s]
+  RotorVector w_rad_s = RotorVector::Zero();  // rotor speeds; NaN in a log of throttles [rad/s]
   // The speed commands the motors followed over the interval that ends here (quadsim's
   // telemetry.csv w1_cmd..w4_cmd); NaN where the log has none [rad/s]
   RotorVector w_cmd_rad_s = RotorVector::Constant(std::numeric_limits<double>::quiet_NaN());
+  // A log of throttles: the ESCs' throttles over the interval that ends here, and the
+  // battery's loaded voltage at this row, which the ESCs apply over the next; NaN in a log
+  // of rotor speeds [-], [V]
+  RotorVector throttle = RotorVector::Constant(std::numeric_limits<double>::quiet_NaN());
+  double supply_V = std::numeric_limits<double>::quiet_NaN();
   bool in_contact = false;  // touching the ground or an obstacle: left out of the fit
 };
+
+// Whether the samples log throttles and voltages and no rotor speeds.
+bool logs_throttle(std::span<const LogSample> samples);
+
+// The samples with the rotor speeds airframe `a` (its motor.electric and lag) flies from
+// their throttles: at row k the target is the speed that holds steady at the voltage
+// u_k V_{k-1} (steady_speed_rad_s, 0 below the idle throttle), and the speed approaches it
+// by the first-order lag over the interval (spin-up or spin-down); the first row steady at
+// the first interval's target.
+// This inverts quadsim's own ESC (models/motor.hpp) exactly for a log at its physics rate.
+std::vector<LogSample> with_rotor_speeds(const AirframeParams& a, std::span<const LogSample> samples);
 
 // What `quadsim fit --fit` can estimate; each is one or more airframe fields.
 enum class FitParameter { k_thrust, k_torque, inertia, drag, rotor_drag, motor_time_constant };
@@ -126,11 +146,13 @@ struct PredictionError {
   double attitude_rms_deg = 0.0, attitude_max_deg = 0.0;
 };
 
-// The prediction error over back-to-back windows of window_s covering the samples (the
-// last one left out if shorter), windows with a row in contact skipped. Each window
-// integrates Newton-Euler (RK4, one step per logged interval, the rotor speeds linear
-// over it) from its first logged state. Throws FitError if no window fits.
-PredictionError prediction_error(const AirframeParams& params, std::span<const LogSample> samples, double window_s,
-                                 double gravity_m_s2);
+// The prediction error over back-to-back windows of window_s from the first row at or
+// after from_s (the last one left out if shorter), windows with a row in contact skipped.
+// Each window integrates Newton-Euler (RK4, one step per logged interval, the rotor speeds
+// linear over it) from its first logged state. A log of throttles is flown through the
+// airframe's motors from its first row, so the windows start with its rotors' own speeds.
+// Throws FitError if no window fits.
+PredictionError prediction_error(const AirframeParams& params, std::span<const LogSample> samples, double from_s,
+                                 double window_s, double gravity_m_s2);
 
 }  // namespace quadsim::identification

@@ -1,6 +1,7 @@
 #include "quadsim/scenario/run/fit.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <system_error>
 
 #include "quadsim/scenario/config/scenario.hpp"
@@ -26,10 +27,30 @@ void require_readable_size(const fs::path& file) {
   }
 }
 
-std::array<std::size_t, 4> rotor_columns(const detail::Columns& columns, const char* suffix) {
+// Four columns NAME1 .. NAME4 (w1 .. w4, w1_cmd .. w4_cmd, u1 .. u4).
+std::array<std::size_t, 4> four_columns(const detail::Columns& columns, const char* prefix, const char* suffix,
+                                        const std::string& alternative = "") {
   std::array<std::size_t, 4> out{};
-  for (std::size_t i = 0; i < 4; ++i) out[i] = columns.require(std::string("w").append(std::to_string(i + 1)).append(suffix));
+  for (std::size_t i = 0; i < 4; ++i) {
+    out[i] = columns.require(std::string(prefix).append(std::to_string(i + 1)).append(suffix), alternative);
+  }
   return out;
+}
+
+bool has_four(const detail::Columns& columns, const char* prefix, const char* suffix) {
+  for (int i = 1; i <= 4; ++i) {
+    if (!columns.find(std::string(prefix).append(std::to_string(i)).append(suffix))) return false;
+  }
+  return true;
+}
+
+// A field's number, which must be in [low, high].
+double bounded(const csv::Table& table, const csv::Line& line, std::size_t column, double low, double high,
+               const char* what) {
+  const csv::Field& field = line.fields[column];
+  const double v = table.number(line, field);
+  if (v < low || v > high) table.fail(line.number, field.column, what);
+  return v;
 }
 
 }  // namespace
@@ -39,11 +60,16 @@ std::vector<LogSample> read_flight_log(const fs::path& file, const std::map<std:
   const csv::Table table(file, "flight log");
   const detail::Columns columns(table, rename);
   for (const char* name : {"vx", "vy", "vz", "p", "q", "r"}) columns.require(name);
-  const std::array<std::size_t, 4> w = rotor_columns(columns, "");
-  const bool commanded = columns.has_all({"w1_cmd", "w2_cmd", "w3_cmd", "w4_cmd"});
-  const std::array<std::size_t, 4> w_cmd = commanded ? rotor_columns(columns, "_cmd") : std::array<std::size_t, 4>{};
+  // Rotor speeds, or the ESCs' throttles and the battery's voltage (identification.hpp).
+  const bool throttles = !has_four(columns, "w", "") && has_four(columns, "u", "") && columns.find("battery_V");
+  const std::array<std::size_t, 4> w = throttles ? four_columns(columns, "u", "")
+                                                 : four_columns(columns, "w", "", "or u1 .. u4 and battery_V");
+  const std::optional<std::size_t> supply = columns.find("battery_V");
+  const bool commanded = has_four(columns, "w", "_cmd");
+  const std::array<std::size_t, 4> w_cmd = commanded ? four_columns(columns, "w", "_cmd") : std::array<std::size_t, 4>{};
   const std::optional<std::size_t> contact = columns.find("contact");
   const detail::StateRows rows = detail::read_state_rows(table, columns);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<LogSample> out;
   out.reserve(rows.points.size());
   for (std::size_t r = 0; r < rows.points.size(); ++r) {
@@ -51,12 +77,16 @@ std::vector<LogSample> read_flight_log(const fs::path& file, const std::map<std:
     LogSample s;
     s.t_s = rows.points[r].t_s;
     s.state = rows.points[r].state;
-    for (int i = 0; i < 4; ++i) {
-      const csv::Field& field = line.fields[w[static_cast<std::size_t>(i)]];
-      s.w_rad_s[i] = table.number(line, field);
-      if (s.w_rad_s[i] < 0.0) table.fail(line.number, field.column, "a rotor speed must be >= 0 [rad/s]");
-      if (commanded) s.w_cmd_rad_s[i] = table.number(line, line.fields[w_cmd[static_cast<std::size_t>(i)]]);
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (throttles) {
+        s.throttle[static_cast<Eigen::Index>(i)] = bounded(table, line, w[i], 0.0, 1.0, "a throttle must be in [0, 1]");
+        s.w_rad_s[static_cast<Eigen::Index>(i)] = std::numeric_limits<double>::quiet_NaN();
+      } else {
+        s.w_rad_s[static_cast<Eigen::Index>(i)] = bounded(table, line, w[i], 0.0, kInf, "a rotor speed must be >= 0 [rad/s]");
+      }
+      if (commanded) s.w_cmd_rad_s[static_cast<Eigen::Index>(i)] = table.number(line, line.fields[w_cmd[i]]);
     }
+    if (throttles) s.supply_V = bounded(table, line, *supply, 1e-9, kInf, "a battery voltage must be > 0 [V]");
     s.in_contact = contact && table.number(line, line.fields[*contact]) != 0.0;
     out.push_back(s);
   }
@@ -102,8 +132,9 @@ FitReport fit_flight_log(const FitRequest& request) {
   report.held_out_from_s = held_out.front().t_s;
   const double g = request.settings.gravity_m_s2;
   for (double window_s : kPredictionWindows_s) {
-    report.predictions.push_back({identification::prediction_error(request.base.params, held_out, window_s, g),
-                                  identification::prediction_error(report.fitted.params, held_out, window_s, g)});
+    const double from_s = report.held_out_from_s;
+    report.predictions.push_back({identification::prediction_error(request.base.params, all, from_s, window_s, g),
+                                  identification::prediction_error(report.fitted.params, all, from_s, window_s, g)});
   }
   return report;
 }

@@ -17,8 +17,10 @@ namespace quadsim {
 
 // A flight log's rows, by telemetry.csv's names (docs/fit.md): t [s]; x, y, z [m]; vx, vy,
 // vz [m/s], all in W; the attitude as phi, theta, psi (ZYX) [rad] or qw, qx, qy, qz
-// (q_WB); p, q, r [rad/s] in B; w1..w4 [rad/s]; optionally w1_cmd..w4_cmd [rad/s] and
-// contact (0 or 1). `columns` maps a telemetry name to the log's. Throws ScenarioError at
+// (q_WB); p, q, r [rad/s] in B; w1..w4 [rad/s], or the ESCs' throttles u1..u4 [0, 1] and
+// the battery's loaded voltage battery_V [V] (power.csv's names); optionally
+// w1_cmd..w4_cmd [rad/s] and contact (0 or 1). `columns` maps a telemetry name to the
+// log's. Throws ScenarioError at
 // the file's line and column: a missing column, a field that is not a finite number,
 // times that do not increase, fewer than two rows; and for a file over kMaxFlightLogBytes.
 std::vector<identification::LogSample> read_flight_log(const std::filesystem::path& file,

@@ -182,6 +182,49 @@ TEST(Identification, TheMotorLagsTimeConstantsUpAndDown) {
   EXPECT_LT(noisy.values[0].std_error / 0.03, 0.05);
 }
 
+TEST(Identification, RotorSpeedsFromThrottlesAndVoltagesInvertTheElectricMotorModel) {
+  // The Crazyflie's DC machine on a sagging, rippling supply; commands that saturate it
+  // (3000 rad/s > what 3.4 V holds), cut it (below idle) and track it. quadsim's ESC
+  // applies the voltage of the row before.
+  const AirframeParams a = crazyflie2();
+  std::vector<LogSample> log;
+  RotorVector w = RotorVector::Constant(1700.0);
+  double supply_V = 4.0;
+  const MotorDecay decay = motor_decay(a.motor, kDt);
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = k * kDt;
+    // From the initial speed: the first row is taken as steady at the first command.
+    const double t0 = t - kDt;
+    const RotorVector cmd(1700 + 600 * std::sin(9 * t0), k > 1000 ? 3000.0 : 1700.0, 1700 + 400 * std::sin(23 * t0),
+                          k > 500 ? 50.0 : 1700.0);
+    LogSample s;
+    s.t_s = t;
+    if (k > 0) {
+      const MotorStep step = step_motors(a, w, cmd, kDt, decay, supply_V);
+      w = step.w_rad_s;
+      s.throttle = step.throttle;
+    } else {
+      s.throttle = step_motors(a, w, w, kDt, decay, supply_V).throttle;  // steady at the start
+    }
+    supply_V = 4.0 - 0.3 * t + 0.05 * std::sin(40 * t);
+    s.supply_V = supply_V;
+    s.w_rad_s = w;
+    log.push_back(s);
+  }
+  std::vector<LogSample> throttles = log;
+  for (LogSample& s : throttles) s.w_rad_s.setConstant(std::nan(""));
+  ASSERT_TRUE(logs_throttle(throttles));
+  EXPECT_FALSE(logs_throttle(log));  // rotor speeds logged: they are used
+  const std::vector<LogSample> flown = with_rotor_speeds(a, throttles);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < log.size(); ++k) worst = std::max(worst, (flown[k].w_rad_s - log[k].w_rad_s).cwiseAbs().maxCoeff());
+  EXPECT_LT(worst, 1e-9);
+  // Below the idle throttle the ESC cuts: the rotor coasts down by the lag alone.
+  EXPECT_EQ(throttles[1500].throttle[3], 0.0);
+  const double coasting = 1700.0 * std::exp(-1.0 / a.motor.time_constant_down_s.value_or(a.motor.time_constant_s));
+  EXPECT_NEAR(flown[1500].w_rad_s[3], coasting, 1e-9 * 1700.0);
+}
+
 TEST(Identification, ThePredictionErrorOfAWrongThrustCoefficientIsTheClosedForm) {
   // A hover of the truth: every row the same state. A model with k (1 + eps) climbs at
   // eps g against the linear drag D_z: z(T) = (eps g m / D)(T - (m / D)(1 - exp(-D T / m))).
@@ -194,11 +237,11 @@ TEST(Identification, ThePredictionErrorOfAWrongThrustCoefficientIsTheClosedForm)
     s.w_rad_s = RotorVector::Constant(hover_rotor_speed_rad_s(a, kG));
     log.push_back(s);
   }
-  EXPECT_LT(prediction_error(a, log, 1.0, kG).position_max_m, 1e-12);
+  EXPECT_LT(prediction_error(a, log, 0.0, 1.0, kG).position_max_m, 1e-12);
   const double eps = 0.01;
   AirframeParams wrong = a;
   wrong.thrust_coeff_N_s2 *= 1.0 + eps;
-  const PredictionError e = prediction_error(wrong, log, 1.0, kG);
+  const PredictionError e = prediction_error(wrong, log, 0.0, 1.0, kG);
   ASSERT_EQ(e.windows.size(), 2u);  // [0, 1] and [1.001, 2.001] s; the rest is shorter than 1 s
   const double m = a.mass_kg, D = a.linear_drag_kg_s.z(), T = 1.0;
   const double z = eps * kG * m / D * (T - m / D * (1.0 - std::exp(-D * T / m)));

@@ -1,11 +1,13 @@
-"""quadsim fit end to end: a log flown by quadsim from a known airframe
-(fit/x500_excitation.yaml, the X500 moved away from its preset in every fitted
-parameter), with Gaussian noise added to each logged
-column, fitted from the preset: each parameter within 3 of its standard errors, the thrust
-and torque coefficients within 2 %, the inertia within 5 %; the fitted airframe.yaml
-flies as a scenario's airframe block; the held-out prediction error is printed for each
-window and the fit's is below the base's; a log of another vehicle (a "+" base for an X
-log) fits worse; the same log gives the same bytes; bad logs get one message, exit 2."""
+"""quadsim fit end to end: logs flown by quadsim from known airframes, with Gaussian
+noise added to each measured column. fit/x500_excitation.yaml (the X500 moved away from
+its preset in every fitted parameter) is fitted from its rotor speeds, and
+fit/crazyflie2_excitation.yaml from its throttles and battery voltage through the
+electric motor, each from its preset: each parameter within 3 of its standard errors,
+the thrust and torque coefficients within 2 %, the inertia within 5 %. The fitted
+airframe.yaml flies as a scenario's airframe block; the held-out prediction error is
+printed for each window and the fit's is below the base's; a log of another vehicle (a
+"+" base for an X log) fits worse; the same log gives the same bytes; bad logs get one
+message, exit 2."""
 
 import csv
 import json
@@ -19,14 +21,19 @@ import quadsim
 
 CLI = os.environ["QUADSIM_CLI"]
 SCENARIO = os.path.join(quadsim.ASSET_ROOT, "scenarios", "fit", "x500_excitation.yaml")
-# The airframe the scenario flies, by the fit's keys.
-SPEC = quadsim.read_spec(SCENARIO)
-TRUTH = {"thrust_coeff_N_s2": SPEC["airframe.thrust_coeff_N_s2"],
-         "drag_torque_coeff_Nm_s2": SPEC["airframe.drag_torque_coeff_Nm_s2"],
-         **{f"inertia_kg_m2[{i}]": SPEC["airframe.inertia_kg_m2"][i] for i in range(3)},
-         **{f"linear_drag_kg_s[{i}]": SPEC["airframe.linear_drag_kg_s"][i] for i in range(3)},
-         "motor.time_constant_s": SPEC["airframe.motor.time_constant_s"],
-         "motor.time_constant_down_s": SPEC["airframe.motor.time_constant_down_s"]}
+def truth_of(scenario, keys):
+    """The airframe `scenario` flies, at the fit's keys ("inertia_kg_m2[2]", "motor.time_constant_s")."""
+    spec = quadsim.read_spec(scenario)
+    def value(key):
+        name, _, index = key.partition("[")
+        v = spec["airframe." + name]
+        return v[int(index[:-1])] if index else v
+    return {key: value(key) for key in keys}
+
+
+TRUTH = truth_of(SCENARIO, ["thrust_coeff_N_s2", "drag_torque_coeff_Nm_s2", "inertia_kg_m2[0]", "inertia_kg_m2[1]",
+                            "inertia_kg_m2[2]", "linear_drag_kg_s[0]", "linear_drag_kg_s[1]", "linear_drag_kg_s[2]",
+                            "motor.time_constant_s", "motor.time_constant_down_s"])
 BANDS = {"thrust_coeff_N_s2": 0.02, "drag_torque_coeff_Nm_s2": 0.02, "inertia_kg_m2[0]": 0.05,
          "inertia_kg_m2[1]": 0.05, "inertia_kg_m2[2]": 0.05}
 # The noise added to the logged columns: mocap-grade pose, a gyro's rate noise, rotor
@@ -55,21 +62,26 @@ def noisy_log(tmp_path_factory):
     return log
 
 
-def fitted(log, out, base="x500", extra=()):
-    result = subprocess.run([CLI, "fit", str(log), "--airframe", base, "--fit", FIT, "--out", str(out), "--no-plots",
+def fitted(log, out, base="x500", extra=(), fit=FIT):
+    result = subprocess.run([CLI, "fit", str(log), "--airframe", base, "--fit", fit, "--out", str(out), "--no-plots",
                              *extra], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     return json.loads((out / "fit.json").read_text()), result.stdout
 
 
+def assert_recovered(fit, truth, other_band):
+    """Each of the truth's values within 3 standard errors, and within BANDS (other_band for the rest)."""
+    values = {p["key"]: p for p in fit["parameters"]}
+    assert sorted(values) == sorted(truth)
+    for key, value in truth.items():
+        v = values[key]
+        assert abs(v["fitted"] - value) < 3 * v["std_error"], (key, v)
+        assert abs(v["fitted"] / value - 1) < BANDS.get(key, other_band), (key, v)
+
+
 def test_a_noisy_log_gives_each_parameter_within_three_standard_errors(noisy_log, tmp_path):
     fit, stdout = fitted(noisy_log, tmp_path)
-    values = {p["key"]: p for p in fit["parameters"]}
-    assert sorted(values) == sorted(TRUTH)
-    for key, truth in TRUTH.items():
-        v = values[key]
-        assert abs(v["fitted"] - truth) < 3 * v["std_error"], (key, v)
-        assert abs(v["fitted"] / truth - 1) < BANDS.get(key, 0.15), (key, v)
+    assert_recovered(fit, TRUTH, 0.15)
     for window, row in zip((0.5, 1.0, 2.0), fit["prediction"]):
         assert row["window_s"] == window
         assert row["fitted"]["position_rms_m"] < 0.2 * row["base"]["position_rms_m"], row
@@ -136,7 +148,7 @@ def test_bad_logs_and_options_get_one_message_and_exit_2(noisy_log, tmp_path):
     no_w3 = tmp_path / "no_w3.csv"
     no_w3.write_text(noisy_log.read_text().replace(",w3,", ",w_3,", 1))
     assert bad([str(no_w3), "--airframe", "x500", "--fit", "k_thrust"], tmp_path) == (
-        f"{no_w3}:1:1: missing column 'w3'; map another name with --columns w3=NAME")
+        f"{no_w3}:1:1: missing column 'w3' (or u1 .. u4 and battery_V); map another name with --columns w3=NAME")
     lines = noisy_log.read_text().split("\n")
     short = tmp_path / "short.csv"
     short.write_text("\n".join(lines[:1001]) + "\n")
@@ -155,3 +167,46 @@ def test_bad_logs_and_options_get_one_message_and_exit_2(noisy_log, tmp_path):
     assert "--fit: k_trust not in" in bad([str(noisy_log), "--airframe", "x500", "--fit", "k_trust"], tmp_path)
     assert bad([str(tmp_path / "none.csv"), "--airframe", "x500", "--fit", "k_thrust"], tmp_path) == (
         f"{tmp_path / 'none.csv'}: flight log not found")
+
+
+CF_SCENARIO = os.path.join(quadsim.ASSET_ROOT, "scenarios", "fit", "crazyflie2_excitation.yaml")
+
+
+@pytest.fixture(scope="module")
+def throttle_log(tmp_path_factory):
+    """The Crazyflie's flight as a log of throttles and battery voltage, no rotor speeds:
+    telemetry.csv's pose, velocity and rates with power.csv's u1..u4 and battery_V, noise
+    on every measured column (a 10 mV voltage sense; the throttles are the ESCs' own)."""
+    run = tmp_path_factory.mktemp("cf")
+    subprocess.run([CLI, "run", CF_SCENARIO, "--no-plots", "-q", "--out", str(run)], check=True)
+    with open(run / "telemetry.csv") as f:
+        telemetry = list(csv.DictReader(f))
+    with open(run / "power.csv") as f:
+        power = list(csv.DictReader(f))
+    state = ["t", "x", "y", "z", "vx", "vy", "vz", "phi", "theta", "psi", "p", "q", "r"]
+    rng = np.random.default_rng(12)
+    log = run / "throttles.csv"
+    with open(log, "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(state + ["u1", "u2", "u3", "u4", "battery_V"])
+        for t, p in zip(telemetry, power):
+            assert t["t"] == p["t"]
+            row = [float(t[c]) + rng.normal(0.0, NOISE.get(c, 0.0)) for c in state]
+            row += [float(p[c]) for c in ("u1", "u2", "u3", "u4")] + [float(p["battery_V"]) + rng.normal(0.0, 0.01)]
+            writer.writerow([repr(v) for v in row])
+    return log
+
+
+def test_a_log_of_throttles_and_battery_voltage_fits_through_the_electric_motor(throttle_log, tmp_path):
+    truth = truth_of(CF_SCENARIO, ["thrust_coeff_N_s2", "drag_torque_coeff_Nm_s2", "inertia_kg_m2[0]",
+                                   "inertia_kg_m2[1]", "inertia_kg_m2[2]", "motor.time_constant_s",
+                                   "motor.time_constant_down_s"])
+    fit, _ = fitted(throttle_log, tmp_path, base="crazyflie2", fit="k_thrust,k_torque,inertia,motor_time_constant")
+    assert_recovered(fit, truth, 0.05)
+    for row in fit["prediction"]:
+        assert row["fitted"]["position_rms_m"] < 0.1 * row["base"]["position_rms_m"], row
+    # 10 motor time constants (0.72 s) are left for the rotors' unknown initial speeds.
+    assert fit["training"]["equation_error"]["windows"] == 200, fit["training"]
+    plus_no_motor = bad([str(throttle_log), "--airframe", "x500", "--fit", "k_thrust"], tmp_path)
+    assert plus_no_motor == (f"{throttle_log}: a log of throttles and battery voltages (u1 .. u4, battery_V) needs "
+                             "the base's motor.electric to turn them into rotor speeds (docs/propulsion.md)")
