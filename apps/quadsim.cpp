@@ -545,10 +545,12 @@ void add_fit(CLI::App& app, FitArgs& args) {
       ->type_name("M_S2");
   fit->add_flag("--no-plots", args.no_plots, "Skip DIR/fit.png (gnuplot)");
   fit->footer(
-      "Fits on the log's first part (Gauss-Newton on the Newton-Euler equation error over windows, refined on the "
-      "simulation error over short windows; the motor lag by instrumental variables), with standard errors; prints the base's and the fit's prediction error on the held-out "
-      "part over 0.5, 1 and 2 s windows; writes DIR/airframe.yaml (the fitted airframe, a scenario's airframe: "
-      "block), DIR/fit.json, DIR/prediction.csv and DIR/fit.png.\n" +
+      "Fits on the log's first part, with standard errors: Gauss-Newton on the Newton-Euler equation error over "
+      "windows (then on the simulation error with --refine-window), the motor lag by instrumental variables. A log "
+      "of throttles and battery voltage (u1..u4, battery_V) flies through the base's electric motor. Prints the "
+      "base's and the fit's prediction error on the held-out part over 0.5, 1 and 2 s windows; writes "
+      "DIR/airframe.yaml (the fitted airframe, a scenario's airframe: block), DIR/fit.json, DIR/prediction.csv and "
+      "DIR/fit.png. A signal stops it before anything is written.\n" +
       exit_codes_help({ExitCode::ok, ExitCode::bad_input, ExitCode::interrupted}, ""));
 }
 
