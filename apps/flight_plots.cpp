@@ -76,6 +76,11 @@ std::vector<PlotEvent> flight_events(const RunReport& run, int vehicle) {
     last_mark_s[label] = e.t_s;
     out.push_back({e.t_s, std::move(label)});
   }
+  for (const FaultReport& f : run.faults) {  // where each of this vehicle's faults began
+    if (f.state.began_s && f.vehicle == run.vehicles[static_cast<std::size_t>(vehicle)].name) {
+      out.push_back({*f.state.began_s, f.label});
+    }
+  }
   if (ended_early(run.outcome)) out.push_back({run.status.t_s, std::string(name_of(run.outcome))});
   if (run.status.reason == StopReason::battery_depleted) out.push_back({run.status.t_s, "battery_depleted"});
   return out;

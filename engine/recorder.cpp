@@ -13,7 +13,7 @@ LogRow log_row(const SimData& d, int vehicle) {
   const ControlInput U = d.command[v] == CommandKind::control_input ? d.U[v] : ControlInput::Zero();
   LogRow row{d.t_s,          d.state[v],       euler_from_rotation(d.state[v].q_WB.toRotationMatrix()),
              d.w_rad_s[v],   d.w_cmd_rad_s[v], U,
-             d.reference[v], d.commanded[v],   touching, std::nullopt, d.power[v]};
+             d.reference[v], d.commanded[v],   touching, std::nullopt, d.power[v], d.faults_active[v]};
   if (d.estimate[v].running) row.estimate = estimate_sample(d.estimate[v].ekf);
   return row;
 }

@@ -27,6 +27,7 @@ struct LogRow {
   bool in_contact = false;                        // touching anything at the end of the tick
   std::optional<EstimateSample> estimate;         // the filter's, for a vehicle on measurement: estimate
   PowerState power;                               // the electric drive and battery (zero for the paper's motor)
+  std::uint64_t faults_active = 0;                // bit i set while SimConfig::faults[i] is active
 };
 
 LogRow log_row(const SimData& data, int vehicle);

@@ -18,30 +18,43 @@ Eigen::Quaterniond rotation_vector_to_quaternion(const Eigen::Vector3d& theta) {
 
 // One triad's chip output for the true value x: M x + turn-on bias + walk + white noise,
 // filtered, clipped and quantised. The walk advances first, as in Kalibr's discrete model.
+// A fault's bias step adds to the biases (engine/faults.hpp).
 Eigen::Vector3d sample_triad(const ImuTriadParams& p, const SensorPeriods& periods, const Eigen::Vector3d& x,
-                             bool first, TriadState& t, NormalRng& rng) {
+                             const Eigen::Vector3d& fault_bias, bool first, TriadState& t, NormalRng& rng) {
   t.bias += p.bias_walk * periods.imu_walk_per_density_rts * rng.vector3();
-  const Eigen::Vector3d sensed =
-      t.transfer.M * x + t.turn_on_bias + t.bias + p.noise_density * periods.imu_white_per_density_rthz * rng.vector3();
+  const Eigen::Vector3d sensed = t.transfer.M * x + t.turn_on_bias + t.bias + fault_bias +
+                                 p.noise_density * periods.imu_white_per_density_rthz * rng.vector3();
   t.filtered = first ? sensed : Eigen::Vector3d(t.filtered + periods.imu_filter_alpha * (sensed - t.filtered));
   return digitise(t.filtered, t.transfer);
+}
+
+// Clipped to +-range per axis; 0: not clipped.
+Eigen::Vector3d clipped(const Eigen::Vector3d& x, double range) {
+  return range > 0.0 ? Eigen::Vector3d(x.cwiseMax(-range).cwiseMin(range)) : x;
 }
 
 void sample_imu(const ImuConfig& c, bool noise, const SensorPeriods& periods, const SensorInput& in, SensorState& st,
                 ImuReading& out) {
   const RigidBodyState& s = *in.state;
   out.t_s = in.t_s;
-  // Specific force: what a proof mass feels, a - g, in the body frame.
-  const Eigen::Vector3d f_B = s.q_WB.conjugate() * (in.a_W_m_s2 - in.g_W_m_s2);
+  const SensorFaults nominal;
+  const SensorFaults& faults = in.faults ? *in.faults : nominal;
+  if (faults.imu_stuck) return;  // the chip goes on sampling, its values frozen
+  // Specific force: what a proof mass feels, a - g, in the body frame; a scale fault
+  // scales what the chip senses.
+  const Eigen::Vector3d f_B = faults.accel_scale * (s.q_WB.conjugate() * (in.a_W_m_s2 - in.g_W_m_s2));
+  const Eigen::Vector3d w_B = faults.gyro_scale * s.w_B;
   if (!noise) {
-    out.gyro_B_rad_s = s.w_B;
-    out.accel_B_m_s2 = f_B;
-    return;
+    out.gyro_B_rad_s = w_B + faults.gyro_bias_B_rad_s;
+    out.accel_B_m_s2 = f_B + faults.accel_bias_B_m_s2;
+  } else {
+    const bool first = !st.imu_started;
+    st.imu_started = true;
+    out.gyro_B_rad_s = sample_triad(c.gyro, periods, w_B, faults.gyro_bias_B_rad_s, first, st.gyro, st.imu_rng);
+    out.accel_B_m_s2 = sample_triad(c.accel, periods, f_B, faults.accel_bias_B_m_s2, first, st.accel, st.imu_rng);
   }
-  const bool first = !st.imu_started;
-  st.imu_started = true;
-  out.gyro_B_rad_s = sample_triad(c.gyro, periods, s.w_B, first, st.gyro, st.imu_rng);
-  out.accel_B_m_s2 = sample_triad(c.accel, periods, f_B, first, st.accel, st.imu_rng);
+  out.gyro_B_rad_s = clipped(out.gyro_B_rad_s, faults.gyro_range_rad_s);
+  out.accel_B_m_s2 = clipped(out.accel_B_m_s2, faults.accel_range_m_s2);
 }
 
 void sample_barometer(const BarometerConfig& c, bool noise, const SensorPeriods& periods, const SensorInput& in,
@@ -49,12 +62,14 @@ void sample_barometer(const BarometerConfig& c, bool noise, const SensorPeriods&
   const SiteParams& site = *in.site;
   const double altitude_m = site.altitude_m + in.state->p_W.z();
   out.t_s = in.t_s;
+  if (in.faults && in.faults->baro_stuck) return;  // sampling on, its values frozen
   out.temperature_K = kIsaT0_K - kIsaLapse_K_m * altitude_m;
   out.pressure_Pa = isa_pressure_Pa(altitude_m, site.sea_level_pressure_Pa);
   if (noise) {
     st.baro_drift_Pa = step(periods.baro_drift, st.baro_drift_Pa, st.baro_rng());
     out.pressure_Pa += st.baro_drift_Pa + c.noise_Pa * st.baro_rng();
   }
+  if (in.faults) out.pressure_Pa += in.faults->baro_offset_Pa;
   out.altitude_m = isa_altitude_m(out.pressure_Pa, site.sea_level_pressure_Pa);
 }
 
@@ -64,9 +79,11 @@ void sample_magnetometer(const MagnetometerConfig& c, bool noise, const SensorIn
   const Eigen::Vector3d B_B = s.q_WB.conjugate() * magnetic_field_W_uT(*in.site, s.p_W);
   out.t_s = in.t_s;
   out.field_B_uT = B_B;
-  if (!noise) return;
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> S(c.soft_iron.data());
-  out.field_B_uT = S * B_B + c.hard_iron_B_uT + c.noise_uT * rng.vector3();
+  if (noise) {
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> S(c.soft_iron.data());
+    out.field_B_uT = S * B_B + c.hard_iron_B_uT + c.noise_uT * rng.vector3();
+  }
+  if (in.faults) out.field_B_uT += in.faults->mag_offset_B_uT;
 }
 
 bool in_outage(const std::vector<Outage>& outages, double t_s) {
@@ -82,18 +99,21 @@ GpsReading measure_fix(const GpsConfig& c, bool noise, const SensorPeriods& peri
                        SensorState& st, const GpsReading& last) {
   GpsReading fix = last;
   fix.t_s = in.t_s;
-  if (in_outage(c.dropouts, in.t_s)) {
+  if (in_outage(c.dropouts, in.t_s) || (in.faults && in.faults->gps_lost)) {
     fix.fix = GpsFix::none;
     fix.satellites = 0;
     return fix;
   }
   const RigidBodyState& s = *in.state;
+  const SensorFaults nominal;
+  const SensorFaults& faults = in.faults ? *in.faults : nominal;
+  const double worse = faults.gps_accuracy_factor;  // a degraded fix's errors and accuracy
   fix.fix = GpsFix::fix_3d;
-  fix.satellites = c.satellites;
+  fix.satellites = faults.gps_satellites.value_or(c.satellites);
   fix.p_W_m = s.p_W;
   fix.v_W_m_s = s.v_W;
-  fix.horizontal_accuracy_m = std::hypot(c.horizontal_noise_m, c.horizontal_drift_m);
-  fix.vertical_accuracy_m = std::hypot(c.vertical_noise_m, c.vertical_drift_m);
+  fix.horizontal_accuracy_m = worse * std::hypot(c.horizontal_noise_m, c.horizontal_drift_m);
+  fix.vertical_accuracy_m = worse * std::hypot(c.vertical_noise_m, c.vertical_drift_m);
   if (noise) {
     NormalRng& rng = st.gps_rng;
     Eigen::Vector3d& drift = st.gps_drift_W_m;
@@ -101,9 +121,12 @@ GpsReading measure_fix(const GpsConfig& c, bool noise, const SensorPeriods& peri
     drift.y() = step(periods.gps_horizontal_drift, drift.y(), rng());
     drift.z() = step(periods.gps_vertical_drift, drift.z(), rng());
     const Eigen::Vector3d white(c.horizontal_noise_m * rng(), c.horizontal_noise_m * rng(), c.vertical_noise_m * rng());
-    fix.p_W_m += drift + white;
-    fix.v_W_m_s += c.velocity_noise_m_s * rng.vector3();
+    fix.p_W_m += worse * (drift + white);
+    fix.v_W_m_s += worse * c.velocity_noise_m_s * rng.vector3();
   }
+  // A jump or a spoofer's walk is in what the receiver reports, never in the truth.
+  fix.p_W_m += faults.gps_offset_W_m;
+  fix.v_W_m_s += faults.gps_velocity_offset_W_m_s;
   const Geodetic g = geodetic_from_enu(fix.p_W_m, site_origin(*in.site));
   fix.latitude_deg = g.latitude_rad * kRadToDeg;
   fix.longitude_deg = g.longitude_rad * kRadToDeg;
@@ -148,6 +171,9 @@ void sample_range(const RangefinderConfig& c, bool noise, const SensorInput& in,
   out.valid = hit_m.has_value();
   out.range_m = hit_m.value_or(0.0);
   if (noise && out.valid) out.range_m += c.noise_m * rng();
+  if (!in.faults) return;
+  if (in.faults->range_stuck_max) out = {in.t_s, true, c.max_range_m};
+  if (in.faults->range_lost) out = {in.t_s, false, 0.0};
 }
 
 }  // namespace

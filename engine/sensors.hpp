@@ -15,6 +15,7 @@
 
 #include "quadsim/controllers/interface.hpp"
 #include "quadsim/engine/random.hpp"
+#include "quadsim/engine/faults.hpp"
 #include "quadsim/estimation/ekf.hpp"
 #include "quadsim/fields/fields.hpp"
 #include "quadsim/models/earth.hpp"
@@ -245,6 +246,7 @@ struct SensorInput {
   Eigen::Vector3d a_W_m_s2 = Eigen::Vector3d::Zero();  // acceleration over the last tick [m/s^2]
   Eigen::Vector3d g_W_m_s2 = Eigen::Vector3d::Zero();  // gravity [m/s^2]
   const SiteParams* site = nullptr;                     // the Earth's field, air and origin
+  const SensorFaults* faults = nullptr;                 // the active sensor faults (engine/faults.hpp); none: nominal
 };
 
 // Distance [m] from from_W to the first surface on the segment to to_W, if any: the

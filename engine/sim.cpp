@@ -92,6 +92,23 @@ void validate_vehicle(const VehicleConfig& v) {
   checked(FieldPath() / "sensors", [&] { check_fields(v.sensors); });
 }
 
+// Each fault breaks a vehicle there is, in a part it has.
+void validate_faults(const SimConfig& c) {
+  if (c.faults.size() > kMaxFaults) {
+    throw ConfigError(FieldPath() / "faults", "lists " + std::to_string(c.faults.size()) + " faults; at most " +
+                                                  std::to_string(kMaxFaults));
+  }
+  for (std::size_t i = 0; i < c.faults.size(); ++i) {
+    const Fault& f = c.faults[i];
+    const FieldPath at = (FieldPath() / "faults")[i];
+    if (f.vehicle < 0 || static_cast<std::size_t>(f.vehicle) >= c.vehicles.size()) {
+      throw ConfigError(at / "vehicle", "must be a vehicle index in [0, " + std::to_string(c.vehicles.size()) +
+                                            ") (got " + std::to_string(f.vehicle) + ")");
+    }
+    checked(at, [&] { validate(f, c.vehicles[static_cast<std::size_t>(f.vehicle)].airframe); });
+  }
+}
+
 void validate_config(const SimConfig& c) {
   check_number(c.physics_rate_hz, kPhysicsRate_hz, FieldPath() / "physics_rate_hz");
   checked(FieldPath() / "world", [&] { validate_world(c.world); });
@@ -116,6 +133,7 @@ void validate_config(const SimConfig& c) {
                         "\"" + name + "\" already names " + (obstacle ? "an obstacle" : "the ground"));
     }
   }
+  validate_faults(c);
   checked(FieldPath() / "world" / "downwash", [&] { validate(c.downwash); });
   checked(FieldPath() / "world" / "wind", [&] { validate(c.wind); });
   checked(FieldPath() / "world" / "ground_effect", [&] { validate(c.ground_effect); });
@@ -244,6 +262,9 @@ VehicleConstants vehicle_constants(const SimConfig& c, std::size_t v, double dt_
   k.mixer = mixer_tables(vc.airframe);
   k.motor_decay = motor_decay(vc.airframe.motor, dt_s);
   if (vc.airframe.battery) k.battery_rc_decay = rc_decay(*vc.airframe.battery, dt_s);
+  for (std::size_t i = 0; i < c.faults.size(); ++i) {
+    if (c.faults[i].vehicle == static_cast<int>(v)) k.faults.push_back(static_cast<int>(i));
+  }
   return k;
 }
 
@@ -366,7 +387,7 @@ void blow_wakes(const SimModel& m, SimData& d) {
   for (std::size_t v = 0; v < n; ++v) {
     const AirframeParams& a = m.config.vehicles[v].airframe;
     const RotorVector& w = d.rotors[v].w_rad_s;
-    const double thrust_N = a.thrust_coeff_N_s2 * static_thrust_units(a, w).sum();
+    const double thrust_N = a.thrust_coeff_N_s2 * static_thrust_units(a, w).dot(d.rotors[v].thrust_factor);
     d.wakes[v] = WakeSource{d.state[v].p_W, -(d.state[v].q_WB * Eigen::Vector3d::UnitZ()), thrust_N, a.rotor_radius_m};
   }
   for (std::size_t v = 0; v < n; ++v) {
@@ -505,6 +526,10 @@ void restart(const SimModel& m, SimData& d, const std::vector<InitialCondition>&
   }
   d.power.clear();
   for (std::size_t v = 0; v < n; ++v) d.power.push_back(initial_power(m.config.vehicles[v].airframe));
+  d.odometer.clear();
+  for (std::size_t v = 0; v < n; ++v) d.odometer.push_back({initial[v].state.p_W, 0.0});
+  d.faults.assign(m.config.faults.size(), FaultState{});
+  d.faults_active.assign(n, 0);
   d.contacts.clear();
   d.previous_contacts.clear();
 }
@@ -604,8 +629,13 @@ void estimate(const SimModel& m, SimData& d, int v) {
 void draw_power(const SimModel& m, SimData& d, int v) {
   const auto i = static_cast<std::size_t>(v);
   const AirframeParams& a = m.config.vehicles[i].airframe;
-  const BatteryParams& battery = *a.battery;
   PowerState& p = d.power[i];
+  // A failed cell's pack, and the charge a capacity loss takes as it begins (engine/faults.hpp).
+  const std::vector<int>& faults = m.vehicles[i].faults;
+  const std::optional<BatteryParams> broken =
+      faults.empty() ? std::nullopt : faulted_battery(*a.battery, m.config.faults, faults, d.faults);
+  const BatteryParams& battery = broken ? *broken : *a.battery;
+  if (!faults.empty()) p.battery.soc *= charge_kept(m.config.faults, faults, d.faults, d.t_s);
   const RotorState& r = d.rotors[i];
   const double power_W = motor_power_W(a, r.w_rad_s + 0.5 * m.dt_s * r.wdot_rad_s2, r.wdot_rad_s2);
   const BatteryStep s = step_battery_power(battery, p.battery, power_W, m.dt_s, m.vehicles[i].battery_rc_decay);
@@ -624,7 +654,16 @@ void sense(const SimModel& m, SimData& d) {
   const SimConfig& c = m.config;
   for (int v = 0; v < m.vehicle_count(); ++v) {
     const auto i = static_cast<std::size_t>(v);
-    const SensorInput now{d.tick, d.t_s, &d.state[i], d.a_W_m_s2[i], c.world.g_W_m_s2, &c.site};
+    SensorInput now{d.tick, d.t_s, &d.state[i], d.a_W_m_s2[i], c.world.g_W_m_s2, &c.site};
+    // The tick's faults start and end here, before anything samples or acts.
+    const std::vector<int>& faults = m.vehicles[i].faults;
+    SensorFaults sensor_faults_now;
+    if (!faults.empty()) {
+      update_faults(c.faults, faults, d.t_s, d.state[i], d.w_rad_s[i], d.odometer[i], d.faults);
+      sensor_faults_now = sensor_faults(c.faults, faults, d.faults, d.t_s);
+      d.faults_active[i] = active_fault_mask(d.faults, faults);
+      now.faults = &sensor_faults_now;
+    }
     sample_sensors(c.vehicles[i].sensors, m.vehicles[i].sensor_periods, now, VehicleRays(*d.physics, v),
                    d.sensor_state[i], d.sensors[i]);
     if (c.vehicles[i].measurement == MeasurementSource::estimate) estimate(m, d, v);
@@ -648,10 +687,15 @@ void act(const SimModel& m, SimData& d) {
   for (std::size_t v = 0; v < n; ++v) {
     if (d.command[v] == CommandKind::control_input) d.w_cmd_rad_s[v] = mix(m.vehicles[v].mixer, d.U[v]).w_cmd_rad_s;
     const AirframeParams& airframe = m.config.vehicles[v].airframe;
-    const MotorStep motor = step_motors(airframe, d.w_rad_s[v], d.w_cmd_rad_s[v], m.dt_s, m.vehicles[v].motor_decay,
-                                        d.power[v].supply_V);
+    // The motors and propellers as the rotor faults leave them (engine/faults.hpp); the
+    // command stays what the controller asked for.
+    const RotorFaults broken = m.vehicles[v].faults.empty()
+                                   ? RotorFaults{d.w_cmd_rad_s[v], RotorVector::Ones()}
+                                   : rotor_faults(m.config.faults, m.vehicles[v].faults, d.faults, d.w_cmd_rad_s[v]);
+    const MotorStep motor = step_motors(airframe, d.w_rad_s[v], broken.w_drive_rad_s, m.dt_s,
+                                        m.vehicles[v].motor_decay, d.power[v].supply_V);
     // Over the tick the rotor speeds run linearly from w(t) to w(t + dt).
-    d.rotors[v] = RotorState{d.w_rad_s[v], motor.wdot_rad_s2};
+    d.rotors[v] = RotorState{d.w_rad_s[v], motor.wdot_rad_s2, broken.thrust_factor};
     d.w_rad_s[v] = motor.w_rad_s;
     d.power[v].throttle = motor.throttle;
     if (airframe.battery) draw_power(m, d, static_cast<int>(v));

@@ -27,6 +27,7 @@
 #include "quadsim/controllers/interface.hpp"
 #include "quadsim/engine/contact.hpp"
 #include "quadsim/engine/estimator.hpp"
+#include "quadsim/engine/faults.hpp"
 #include "quadsim/engine/observer.hpp"
 #include "quadsim/engine/random.hpp"
 #include "quadsim/engine/sensors.hpp"
@@ -89,6 +90,7 @@ struct SimConfig {
   std::uint64_t seed = 1;           // sensor noise and turbulence
   bool stop_on_first_contact = false;
   DivergenceLimits limits;
+  std::vector<Fault> faults;        // at most kMaxFaults (engine/faults.hpp)
 };
 
 struct CollisionAssets;  // engine-internal: the static world's Bullet shapes
@@ -102,6 +104,7 @@ struct VehicleConstants {
   MixerTables mixer;                      // the airframe's, for the mixer every tick
   MotorDecay motor_decay;                 // the motors' lag over one step, exp(-dt / tau) up and down [-]
   double battery_rc_decay = 0.0;          // the battery's RC pair over one step, exp(-dt / R1 C1) [-]
+  std::vector<int> faults;                // its faults, indices into SimConfig::faults
 };
 
 // Immutable after make_model; shared by every SimData built from it (and by threads).
@@ -204,6 +207,9 @@ struct SimData {
   std::vector<SensorState> sensor_state;
   std::vector<VehicleEstimate> estimate;  // run for a vehicle whose measurement is `estimate`
   std::vector<PowerState> power;          // the electric drive and battery (zero for the paper's motor)
+  std::vector<FaultOdometer> odometer;    // the path flown, for the faults' conditions
+  std::vector<FaultState> faults;         // per fault of SimConfig::faults: when it began and ended
+  std::vector<std::uint64_t> faults_active;  // per vehicle: bit i set while its fault i is active
 
   // Per vehicle: the commands, written by the caller between sense() and act().
   std::vector<CommandKind> command;

@@ -186,6 +186,8 @@ Eigen::Vector3d rotor_position_B_m(const AirframeParams& p, int rotor) {
   return {p.arm_length_m * kPlus[i][0], p.arm_length_m * kPlus[i][1], p.rotor_height_m};
 }
 
+int rotor_count(RotorLayout) { return 4; }  // "+" and "x" alike (models/mixer.hpp RotorVector)
+
 double hover_rotor_speed_rad_s(const AirframeParams& p, double gravity_m_s2) {
   if (!quadratic_propeller(p)) return rotor_speed_for_thrust(p, p.mass_kg * gravity_m_s2 / 4.0);
   return std::sqrt(p.mass_kg * gravity_m_s2 / (4.0 * p.thrust_coeff_N_s2));

@@ -96,6 +96,8 @@ void validate(const AirframeParams& params);
 // Rotor i's hub (1..4) in the body frame: l along its arm of the layout
 // (docs/conventions.md), at the rotor discs' height [m].
 Eigen::Vector3d rotor_position_B_m(const AirframeParams& params, int rotor);
+// How many rotors the layout has: what a rotor index (1..count) is checked against.
+int rotor_count(RotorLayout layout);
 
 // Rotor speed at which the four rotors together carry the weight: sqrt(m g / 4k) for the
 // paper's propeller, the root of T_s(w) = m g / 4 for a polynomial [rad/s].

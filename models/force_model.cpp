@@ -79,7 +79,8 @@ BodyWrench body_wrench(const AirframeParams& p, const Eigen::Matrix3d& R_WB, con
                        const Eigen::Vector3d& w_B, const RotorState& rotors, const AirAtBody& air) {
   const double k = p.thrust_coeff_N_s2;
   const Eigen::Vector3d v_air_W = v_W - air.wind_W_m_s;
-  const RotorVector s = static_thrust_units(p, rotors.w_rad_s);  // T_s,i / k: w_i^2 for the paper's propeller
+  // T_s,i d_i / k: w_i^2 for the paper's propeller, intact
+  const RotorVector s = static_thrust_units(p, rotors.w_rad_s).cwiseProduct(rotors.thrust_factor);
   RotorVector t2 = s.cwiseProduct(air.thrust_ratio);      // T_i / k
   if (p.zero_thrust_advance_ratio) t2 = t2.cwiseProduct(inflow_factors(p, R_WB.transpose() * v_air_W, w_B, rotors.w_rad_s));
   const double thrust_N = k * t2.sum();

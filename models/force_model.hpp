@@ -17,6 +17,9 @@ namespace quadsim {
 struct RotorState {
   RotorVector w_rad_s = RotorVector::Zero();      // rotor speeds, all >= 0 [rad/s]
   RotorVector wdot_rad_s2 = RotorVector::Zero();  // rotor accelerations [rad/s^2]
+  // The share of its thrust and drag torque each propeller keeps: 1 intact, less for a
+  // damaged one (a fault, engine/faults.hpp) [-]
+  RotorVector thrust_factor = RotorVector::Ones();
 };
 
 struct BodyWrench {
@@ -46,18 +49,19 @@ struct AirOverStep {
 
 // Rotor state a time offset [s] into a step over which the speeds vary linearly.
 inline RotorState rotors_at(const RotorState& start, double offset_s) {
-  return {start.w_rad_s + start.wdot_rad_s2 * offset_s, start.wdot_rad_s2};
+  return {start.w_rad_s + start.wdot_rad_s2 * offset_s, start.wdot_rad_s2, start.thrust_factor};
 }
 
 // Net rotor angular momentum about +z_B: h = I_m (w1 - w2 + w3 - w4) [kg m^2/s] (E3).
 double rotor_angular_momentum(const AirframeParams& params, const RotorVector& w_rad_s);
 
-// Rotor wrench plus drag, with T_i = T_s(w_i) c_i f_i: T_s the propeller's static thrust
-// (k w_i^2 for the paper's; models/propeller.hpp), c_i the ground effect's thrust_ratio,
+// Rotor wrench plus drag, with T_i = T_s(w_i) d_i c_i f_i: T_s the propeller's static
+// thrust (k w_i^2 for the paper's; models/propeller.hpp), d_i the propeller's
+// thrust_factor (its drag torque scales with it), c_i the ground effect's thrust_ratio,
 // f_i the axial inflow's factor (1 without zero_thrust_advance_ratio):
 //   thrust       f = R_WB (0, 0, sum T_i)                          Eq. (8)
 //   roll, pitch  tau_x = l (T_4 - T_2), tau_y = l (T_3 - T_1)       Eq. (9), E7
-//   yaw          sum -spin_i (b / k) T_s(w_i)  - dh/dt              Eq. (7), (9)
+//   yaw          sum -spin_i (b / k) T_s(w_i) d_i  - dh/dt          Eq. (7), (9)
 //   precession   -w_B x (h e_z)                                     E3
 //   drag         -D (v_W - wind_W_m_s), inertial frame                Eq. (31), E6
 //   rotor drag   f_i = -(k_d w_i + A_flap T_i) v_perp,i at hub r_i, torque r_i x f_i

@@ -264,24 +264,25 @@ void check_body_name(const std::string& name, const Names& names, const FieldPat
   }
 }
 
-// The vehicle an expectation names, else every vehicle (or the only one); `required`
-// with several vehicles when judging all of them has no meaning.
-int judged_vehicle(const ExpectationSpec& e, const Names& names, bool required, const FieldPath& at) {
+// The vehicle an expectation or a fault names at `at`/vehicle, else every vehicle (or the
+// only one); `required` with several vehicles when all of them has no meaning.
+int named_vehicle(const std::string& vehicle, const Names& names, bool required, const FieldPath& at) {
   if (!names.several()) {
-    if (!e.vehicle.empty()) throw ConfigError(at / "vehicle", "names a vehicle, but the scenario has only one");
+    if (!vehicle.empty()) throw ConfigError(at / "vehicle", "names a vehicle, but the scenario has only one");
     return 0;
   }
-  if (e.vehicle.empty()) {
+  if (vehicle.empty()) {
     if (required) throw ConfigError(at, "needs a 'vehicle' with several vehicles");
     return kAllVehicles;
   }
-  const auto it = std::find(names.vehicles.begin(), names.vehicles.end(), e.vehicle);
+  const auto it = std::find(names.vehicles.begin(), names.vehicles.end(), vehicle);
   if (it == names.vehicles.end()) {
-    names.fail(at / "vehicle", "no vehicle named " + in_quotes(e.vehicle) + "; did you mean " +
-                                   in_quotes(closest_of(e.vehicle, names.vehicles)) + "?");
+    names.fail(at / "vehicle", "no vehicle named " + in_quotes(vehicle) + "; did you mean " +
+                                   in_quotes(closest_of(vehicle, names.vehicles)) + "?");
   }
   return static_cast<int>(it - names.vehicles.begin());
 }
+
 
 struct Compiled {
   ExpectationKind kind;
@@ -295,13 +296,13 @@ Compiled compile_one(const ExpectationSpec& e, const NoCollision& k, const Names
   check_window(k.window, at);
   std::string label = "no_collision" + describe(k.window);
   if (!k.ignore.empty()) label += " (ignoring " + join(Keys(k.ignore.begin(), k.ignore.end())) + ")";
-  return {k, label, judged_vehicle(e, names, false, at)};
+  return {k, label, named_vehicle(e.vehicle, names, false, at)};
 }
 
 Compiled compile_one(const ExpectationSpec& e, const CollidesWith& k, const Names& names, const FieldPath& at) {
   check_body_name(k.name, names, at / "name");
   check_window(k.window, at);
-  const int vehicle = judged_vehicle(e, names, false, at);
+  const int vehicle = named_vehicle(e.vehicle, names, false, at);
   if (vehicle >= 0 && names.vehicles[static_cast<std::size_t>(vehicle)] == k.name) {
     names.fail(at / "name", "a vehicle cannot collide with itself");
   }
@@ -312,12 +313,12 @@ Compiled compile_one(const ExpectationSpec& e, const FinalPosition& k, const Nam
   std::ostringstream label;
   label << "final_position (" << k.p_W_m.x() << ", " << k.p_W_m.y() << ", " << k.p_W_m.z() << ") +- " << k.tolerance_m
         << " m";
-  return {k, label.str(), judged_vehicle(e, names, true, at)};
+  return {k, label.str(), named_vehicle(e.vehicle, names, true, at)};
 }
 
 Compiled compile_one(const ExpectationSpec& e, const MaxTilt& k, const Names& names, const FieldPath& at) {
   check_window(k.window, at);
-  return {k, "max_tilt " + format_number(k.max_deg) + " deg" + describe(k.window), judged_vehicle(e, names, false, at)};
+  return {k, "max_tilt " + format_number(k.max_deg) + " deg" + describe(k.window), named_vehicle(e.vehicle, names, false, at)};
 }
 
 // Clearance is analytic, so only primitive obstacles qualify.
@@ -338,7 +339,7 @@ Compiled compile_one(const ExpectationSpec& e, const MinClearance& k, const Name
   if (out.obstacles.empty()) out.obstacles = primitives;
   if (out.obstacles.empty()) names.fail(at, "min_clearance: the world has no primitive obstacles");
   return {out, "min_clearance " + format_number(k.min_m) + " m to " + join(Keys(out.obstacles.begin(), out.obstacles.end())),
-          judged_vehicle(e, names, false, at)};
+          named_vehicle(e.vehicle, names, false, at)};
 }
 
 Compiled compile_one(const ExpectationSpec& e, const MetricBound& k, const Names& names, const FieldPath& at) {
@@ -352,13 +353,13 @@ Compiled compile_one(const ExpectationSpec& e, const MetricBound& k, const Names
   std::string label = metric + " <= " + format_number(k.max);
   if (!has_max) label = metric + " >= " + format_number(k.min);
   if (has_max && has_min) label = format_number(k.min) + " <= " + label;
-  return {k, label + describe(k.window), judged_vehicle(e, names, true, at)};
+  return {k, label + describe(k.window), named_vehicle(e.vehicle, names, true, at)};
 }
 
 // Every judged vehicle has a battery.
 Compiled compile_one(const ExpectationSpec& e, const MinBatteryVoltage& k, const Names& names, const FieldPath& at) {
   check_window(k.window, at);
-  const int vehicle = judged_vehicle(e, names, false, at);
+  const int vehicle = named_vehicle(e.vehicle, names, false, at);
   for (std::size_t v = 0; v < names.vehicles.size(); ++v) {
     if (vehicle != kAllVehicles && static_cast<int>(v) != vehicle) continue;
     if (names.spec.vehicles[v].airframe.params.battery) continue;
@@ -366,6 +367,53 @@ Compiled compile_one(const ExpectationSpec& e, const MinBatteryVoltage& k, const
                        (names.several() ? " (vehicle " + in_quotes(names.vehicles[v]) + " has none)" : std::string()));
   }
   return {k, "min_battery_voltage " + format_number(k.min_V) + " V" + describe(k.window), vehicle};
+}
+
+// Whether a fault of the spec breaks vehicle v (or, for kAllVehicles, each vehicle).
+bool faulted(const Names& names, int vehicle) {
+  const auto breaks = [&](std::size_t v) {
+    return std::any_of(names.spec.faults.begin(), names.spec.faults.end(), [&](const FaultSpec& f) {
+      return !names.several() || f.vehicle == names.vehicles[v];
+    });
+  };
+  if (vehicle != kAllVehicles) return breaks(static_cast<std::size_t>(vehicle));
+  for (std::size_t v = 0; v < names.vehicles.size(); ++v) {
+    if (!breaks(v)) return false;
+  }
+  return true;
+}
+
+// "Where the fault began" needs a fault of each judged vehicle.
+void require_fault(const Names& names, int vehicle, const FieldPath& at, const std::string& what) {
+  if (!faulted(names, vehicle)) names.fail(at, what + " needs a fault of its vehicle (`faults:`), where it is measured from");
+}
+
+Compiled compile_one(const ExpectationSpec& e, const Landed& k, const Names& names, const FieldPath& at) {
+  check_window(k.window, at);
+  const int vehicle = named_vehicle(e.vehicle, names, false, at);
+  std::string from = "of where the fault began";
+  if (k.p_W_m.empty()) {
+    require_fault(names, vehicle, at, "landed without p_W_m");
+  } else if (k.p_W_m.size() != 3) {
+    throw ConfigError(at / "p_W_m", "must be 3 numbers, x, y, z (got " + std::to_string(k.p_W_m.size()) + ")");
+  } else {
+    from = "of (" + format_number(k.p_W_m[0]) + ", " + format_number(k.p_W_m[1]) + ")";
+  }
+  std::string label = "landed within " + format_number(k.within_m) + " m " + from;
+  if (k.max_vertical_speed_m_s != kInf) label += " at <= " + format_number(k.max_vertical_speed_m_s) + " m/s";
+  return {k, label + describe(k.window), vehicle};
+}
+
+Compiled compile_one(const ExpectationSpec& e, const NoFlyAway& k, const Names& names, const FieldPath& at) {
+  const int vehicle = named_vehicle(e.vehicle, names, false, at);
+  require_fault(names, vehicle, at, "no_fly_away");
+  return {k, "no_fly_away " + format_number(k.max_m) + " m from where the fault began", vehicle};
+}
+
+Compiled compile_one(const ExpectationSpec& e, const MinAltitude& k, const Names& names, const FieldPath& at) {
+  check_window(k.window, at);
+  return {k, "min_altitude " + format_number(k.min_m) + " m" + describe(k.window),
+          named_vehicle(e.vehicle, names, false, at)};
 }
 
 // Between the listed vehicles, else between every pair.
@@ -391,9 +439,41 @@ Compiled compile_one(const ExpectationSpec&, const MinSeparationSpec& k, const N
   return {out, "min_separation " + format_number(k.min_m) + " m (" + which + ")", kAllVehicles};
 }
 
-std::vector<Expectation> compile_expectations(const ScenarioSpec& s, const SimConfig& config) {
+Names names_of(const ScenarioSpec& s, const SimConfig& config) {
   Names names{s, config.world, {}};
   for (const VehicleConfig& v : config.vehicles) names.vehicles.push_back(v.name);
+  return names;
+}
+
+// --- the faults ----------------------------------------------------------------------------
+
+// A sensor fault reaches the controller only if it reads that sensor from quadsim.
+void check_reaches(const ScenarioSpec& s, const FaultSpec& f, int vehicle, const FieldPath& at) {
+  const std::optional<std::string_view> sensor = fault_sensor(f.kind);
+  const ControllerSpec& c = s.vehicles[static_cast<std::size_t>(vehicle)].controller;
+  const ControllerType* type = s.controllers->find(c.type);
+  if (!sensor || !type || !type->simulated_sensors) return;
+  const SimulatedSensors simulated = type->simulated_sensors(c.params);
+  if (std::find(simulated.sensors.begin(), simulated.sensors.end(), *sensor) == simulated.sensors.end()) return;
+  throw ConfigError(at / "kind", std::string(VariantNames<FaultKind>::names[f.kind.index()]) + " cannot reach " +
+                                     simulated.by + ", which makes its own " + std::string(*sensor) +
+                                     " from the state quadsim sends (docs/faults.md)");
+}
+
+std::vector<Fault> compile_faults(const ScenarioSpec& s, const SimConfig& config) {
+  const Names names = names_of(s, config);
+  std::vector<Fault> out;
+  for (std::size_t i = 0; i < s.faults.size(); ++i) {
+    const FaultSpec& f = s.faults[i];
+    const int vehicle = named_vehicle(f.vehicle, names, true, key("faults")[i]);
+    check_reaches(s, f, vehicle, key("faults")[i]);
+    out.push_back({f.kind, vehicle, f.timing});
+  }
+  return out;
+}
+
+std::vector<Expectation> compile_expectations(const ScenarioSpec& s, const SimConfig& config) {
+  const Names names = names_of(s, config);
   std::vector<Expectation> out;
   for (std::size_t i = 0; i < s.expectations.size(); ++i) {
     const ExpectationSpec& e = s.expectations[i];
@@ -435,7 +515,8 @@ Scenario compile(const ScenarioSpec& spec) {
       out.pilots.push_back({v.controller.type, display_name(*s.controllers->find(v.controller.type)),
                             std::move(design), ReferenceSpec{}});
     }
-    const SimConfig config = sim_config(s, out.pilots);
+    SimConfig config = sim_config(s, out.pilots);
+    config.faults = compile_faults(s, config);
     for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
       const std::optional<ReferenceSpec>& r = s.vehicles[i].reference;
       out.pilots[i].reference = r ? *r : ReferenceSpec{hold(config.vehicles[i].initial)};

@@ -96,6 +96,12 @@ class ControllerDesign {
   virtual bool follows_reference() const { return true; }
 };
 
+// Who simulates which sensors itself ("ArduPilot's SITL"; fault_sensor()'s names).
+struct SimulatedSensors {
+  std::string by;
+  std::vector<std::string_view> sensors;
+};
+
 struct ControllerType {
   std::string name;
   std::string doc;  // one line: docs/controllers.md and `quadsim check --help`
@@ -107,6 +113,10 @@ struct ControllerType {
   // and compiles them. Throws ConfigError naming a field relative to the controller's
   // mapping ("config.loops.z.poles_rad_s").
   std::function<std::shared_ptr<const ControllerDesign>(const ControllerParams&, const ControllerContext&)> compile;
+  // The sensors it simulates itself from the truth instead of reading quadsim's (ArduPilot's
+  // SITL: its GPS, barometer and magnetometer): a fault of one of them would not reach it,
+  // and is refused. Empty: none.
+  std::function<SimulatedSensors(const ControllerParams&)> simulated_sensors;
 };
 
 // The type's display name: `display`, else its name.

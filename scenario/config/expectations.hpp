@@ -79,8 +79,32 @@ struct MinBatteryVoltage {
   TimeWindow window;
 };
 
+// Failsafe behaviour after a fault (docs/faults.md). "Where the fault began" is the
+// vehicle's position at the first logged row at which one of its faults is active.
+
+// A touchdown (a contact with the ground begins) inside the window, within within_m
+// horizontally of p_W_m (empty: where the fault began), the centre of mass coming down at
+// no more than max_vertical_speed_m_s.
+struct Landed {
+  double within_m = 1.0;                    // horizontal distance [m]
+  std::vector<double> p_W_m;                // x, y, z [m]; empty: where the fault began
+  double max_vertical_speed_m_s = std::numeric_limits<double>::infinity();  // before the touchdown [m/s]
+  TimeWindow window;
+};
+
+// Once a fault began, the vehicle stays within max_m horizontally of where it began.
+struct NoFlyAway {
+  double max_m = 5.0;  // [m]
+};
+
+// The centre of mass stays at z_W >= min_m at every logged sample inside the window.
+struct MinAltitude {
+  double min_m = 0.0;  // [m]
+  TimeWindow window;
+};
+
 using ExpectationKind = std::variant<NoCollision, CollidesWith, FinalPosition, MaxTilt, MinClearance, MetricBound,
-                                     MinSeparation, MinBatteryVoltage>;
+                                     MinSeparation, MinBatteryVoltage, Landed, NoFlyAway, MinAltitude>;
 
 // Expectation::vehicle of one that judges every vehicle (the worst of them).
 inline constexpr int kAllVehicles = -1;

@@ -269,10 +269,37 @@ std::vector<Section> sections() {
       {"min_clearance", "{min_m: 0.2}"},
       {"metric", "{signal: z, name: rms_error, max: 1}"},
       {"min_separation", "{min_m: 1}"},
-      {"min_battery_voltage", "{min_V: 10.5}"}};
+      {"min_battery_voltage", "{min_V: 10.5}"},
+      {"landed", "{within_m: 3, p_W_m: [0, 0, 0]}"},
+      {"no_fly_away", "{max_m: 5}"},
+      {"min_altitude", "{min_m: 1}"}};
   for (const auto& [kind, body] : expectations) {
     out.push_back({std::string("expectation ") + kind, std::string("expectations[0].") + kind,
                    given("expectations", std::string("[{") + kind + ": " + body + "}]")});
+  }
+  const std::pair<const char*, const char*> faults[] = {
+      {"rotor_stop", ", rotor: 1"},
+      {"rotor_thrust_loss", ", rotor: 1, fraction: 0.5"},
+      {"rotor_stuck", ", rotor: 1"},
+      {"imu_stuck", ""},
+      {"imu_bias_step", ""},
+      {"imu_scale", ""},
+      {"imu_saturation", ""},
+      {"imu_vibration", ""},
+      {"baro_stuck", ""},
+      {"baro_drift", ", rate_Pa_s: 0"},
+      {"mag_interference", ", field_B_uT: [0, 0, 0]"},
+      {"gps_loss", ""},
+      {"gps_jump", ", offset_W_m: [0, 0, 0]"},
+      {"gps_drift", ", rate_W_m_s: [0, 0, 0]"},
+      {"gps_degraded", ""},
+      {"rangefinder_dropout", ""},
+      {"rangefinder_stuck_max", ""},
+      {"battery_cell_failure", ""},
+      {"battery_capacity_loss", ", fraction: 0.5"}};
+  for (const auto& [kind, body] : faults) {
+    out.push_back({std::string("fault ") + kind, "faults[0]",
+                   given("faults", std::string("[{kind: ") + kind + body + "}]")});
   }
   return out;
 }

@@ -105,6 +105,12 @@ ControllerType sitl_type() {
       },
       "flight software in another process, in lockstep (docs/sitl.md): Betaflight's, ArduPilot's or PX4's SITL");
   t.display = "SITL";
+  // ArduPilot's JSON interface takes the state and makes its own GPS, barometer and
+  // magnetometer from it (docs/faults.md); Betaflight and PX4 read quadsim's.
+  t.simulated_sensors = [](const ControllerParams& p) {
+    if (!std::holds_alternative<ArduPilotLinkParams>(p.get<SitlParams>().stack)) return SimulatedSensors{};
+    return SimulatedSensors{"ArduPilot's SITL", {"gps", "barometer", "magnetometer"}};
+  };
   return t;
 }
 

@@ -278,6 +278,23 @@ void describe(Binder& b, MinSeparationSpec& e) {
   b(e.vehicles, {"vehicles", "-", kAny, "at least two (default: every vehicle)"});
 }
 
+void describe(Binder& b, Landed& e) {
+  b(e.within_m, {"within_m", "m", kPositive, "horizontal distance of the touchdown from p_W_m", Presence::required});
+  b(e.p_W_m, {"p_W_m", "m", kAny, "x, y, z; default: where the vehicle's first fault began"});
+  b(e.max_vertical_speed_m_s,
+    {"max_vertical_speed_m_s", "m/s", {0.0, kInf, true, false, false}, "descent speed before the touchdown"});
+  describe(b, e.window);
+}
+
+void describe(Binder& b, NoFlyAway& e) {
+  b(e.max_m, {"max_m", "m", kPositive, "horizontal distance from where the fault began", Presence::required});
+}
+
+void describe(Binder& b, MinAltitude& e) {
+  b(e.min_m, {"min_m", "m", kAny, "the centre of mass's z_W", Presence::required});
+  describe(b, e.window);
+}
+
 namespace {
 
 // The mapping under an expectation's one key: the vehicle it judges, then its own fields.
@@ -323,6 +340,14 @@ GroupRef make_group(ExpectationSpec& e) {
   };
   g.reset = [&e] { e = ExpectationSpec{}; };
   return g;
+}
+
+// --- faults ------------------------------------------------------------------------------
+
+void describe(Binder& b, FaultSpec& f) {
+  b.inline_variant(f.kind);
+  b(f.vehicle, {"vehicle", "-", kAny, "with several vehicles: the one it breaks"});
+  describe(b, f.timing);
 }
 
 // --- the whole scenario ----------------------------------------------------------------------
@@ -377,6 +402,7 @@ void describe(Binder& b, ScenarioSpec& s) {
   b(s.limits, {"limits", "", kAny, "a run whose state leaves these stops as diverged"});
   b(s.outputs, {"outputs"});
   b(s.expectations, {"expectations", "", kAny, "what must hold at the end"});
+  b(s.faults, {"faults", "", kAny, "what breaks, and when (docs/faults.md)"});
 }
 
 GroupRef scenario_group(ScenarioSpec& s) {

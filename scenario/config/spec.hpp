@@ -190,19 +190,26 @@ struct MinSeparationSpec {
   std::vector<std::string> vehicles;   // empty: every vehicle
 };
 using ExpectationKindSpec = std::variant<NoCollision, CollidesWith, FinalPosition, MaxTilt, MinClearance, MetricBound,
-                                         MinSeparationSpec, MinBatteryVoltage>;
+                                         MinSeparationSpec, MinBatteryVoltage, Landed, NoFlyAway, MinAltitude>;
 template <>
 struct VariantNames<ExpectationKindSpec> {
   static constexpr std::string_view tag = "";
   static constexpr std::string_view doc = "";
-  static constexpr std::array<std::string_view, 8> names{"no_collision",   "collides_with",      "final_position",
-                                                         "max_tilt",       "min_clearance",      "metric",
-                                                         "min_separation", "min_battery_voltage"};
+  static constexpr std::array<std::string_view, 11> names{
+      "no_collision",   "collides_with",       "final_position", "max_tilt",     "min_clearance", "metric",
+      "min_separation", "min_battery_voltage", "landed",         "no_fly_away", "min_altitude"};
 };
 struct ExpectationSpec {
   ExpectationKindSpec kind;
   std::string vehicle;  // with several vehicles: the one judged ("": every one, where that has a meaning)
   bool enabled = true;  // `no_collision: true` (false is no expectation: an error)
+};
+
+// A fault (engine/faults.hpp), with the vehicle it breaks.
+struct FaultSpec {
+  FaultKind kind = RotorStop{};
+  std::string vehicle;  // with several vehicles: the one it breaks
+  FaultTiming timing;
 };
 
 struct ScenarioSpec {
@@ -222,6 +229,7 @@ struct ScenarioSpec {
   DivergenceLimits limits;
   OutputsSpec outputs;
   std::vector<ExpectationSpec> expectations;
+  std::vector<FaultSpec> faults;
 
   std::shared_ptr<const ControllerRegistry> controllers;  // what `controller.type` names
   SourceMap sources;
@@ -252,7 +260,11 @@ void describe(Binder& b, MinClearance& e);
 void describe(Binder& b, MinBatteryVoltage& e);
 void describe(Binder& b, MetricBound& e);
 void describe(Binder& b, MinSeparationSpec& e);
+void describe(Binder& b, Landed& e);
+void describe(Binder& b, NoFlyAway& e);
+void describe(Binder& b, MinAltitude& e);
 GroupRef make_group(ExpectationSpec& e);
+void describe(Binder& b, FaultSpec& f);
 void describe(Binder& b, ScenarioSpec& s);
 
 // The whole spec as one mapping: the root of every path ("airframe.mass_kg").

@@ -241,6 +241,127 @@ struct MinSeparationJudge final : Judge {
   std::pair<int, int> pair{0, 0};
 };
 
+// Where each vehicle's first fault began: its position at the first row with one active.
+struct FaultOrigins {
+  explicit FaultOrigins(int vehicle_count) : p_W_m(static_cast<std::size_t>(vehicle_count)) {}
+  void on_row(int v, const LogRow& row) {
+    std::optional<Eigen::Vector3d>& p = p_W_m[static_cast<std::size_t>(v)];
+    if (!p && row.faults_active != 0) p = row.state.p_W;
+  }
+  const std::optional<Eigen::Vector3d>& of(int v) const { return p_W_m[static_cast<std::size_t>(v)]; }
+  std::vector<std::optional<Eigen::Vector3d>> p_W_m;
+};
+
+double horizontal_m(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).head<2>().norm(); }
+
+// The vehicles a judge answers for: its own, or every one.
+std::vector<int> judged(const Judge& j) {
+  if (j.vehicle != kAllVehicles) return {j.vehicle};
+  std::vector<int> all(j.names.size());
+  for (std::size_t v = 0; v < all.size(); ++v) all[v] = static_cast<int>(v);
+  return all;
+}
+
+// Over the judged vehicles: the first that failed, else the largest measured value.
+template <class Of>
+ExpectationResult worst_of(const Judge& j, Of&& of) {
+  std::optional<ExpectationResult> worst;
+  for (const int v : judged(j)) {
+    ExpectationResult r = of(v);
+    if (!r.passed) return r;
+    if (!worst || r.measured > worst->measured) worst = std::move(r);
+  }
+  return *worst;
+}
+
+// Each vehicle's first touchdown in the window (after its fault began, when measured from
+// there), its descent speed taken from the row before the contact's tick.
+struct LandedJudge final : Judge {
+  struct Track {
+    double last_t_s = kNaN, last_vz_m_s = 0.0, previous_vz_m_s = 0.0;
+    Eigen::Vector3d last_p_W_m = Eigen::Vector3d::Zero();
+    std::optional<std::pair<double, Eigen::Vector3d>> touchdown;  // (t_s, p_W_m)
+    double descent_m_s = 0.0;
+  };
+  LandedJudge(Landed e, int vehicle_count)
+      : e(std::move(e)), origins(vehicle_count), tracks(static_cast<std::size_t>(vehicle_count)) {}
+  bool from_fault() const { return e.p_W_m.empty(); }
+  void on_row(int v, const LogRow& row) override {
+    origins.on_row(v, row);
+    Track& t = tracks[static_cast<std::size_t>(v)];
+    t.previous_vz_m_s = t.last_vz_m_s;
+    t.last_vz_m_s = row.state.v_W.z();
+    t.last_t_s = row.t_s;
+    t.last_p_W_m = row.state.p_W;
+  }
+  void on_contact(const ContactEvent& c) override {
+    Track& t = tracks[static_cast<std::size_t>(c.vehicle)];
+    if (c.phase != ContactPhase::begin || c.other != kGroundName || t.touchdown || !e.window.contains(c.t_s)) return;
+    if (from_fault() && !origins.of(c.vehicle)) return;
+    t.touchdown = std::pair(c.t_s, t.last_p_W_m);
+    t.descent_m_s = -(t.last_t_s == c.t_s ? t.previous_vz_m_s : t.last_vz_m_s);
+  }
+  ExpectationResult result() const override {
+    return worst_of(*this, [this](int v) { return of(v); });
+  }
+  ExpectationResult of(int v) const {
+    const Track& t = tracks[static_cast<std::size_t>(v)];
+    const std::optional<Eigen::Vector3d> point =
+        from_fault() ? origins.of(v) : std::optional(Eigen::Vector3d(e.p_W_m[0], e.p_W_m[1], e.p_W_m[2]));
+    if (!point) return {"", false, kNaN, about(v) + "no fault began"};
+    if (!t.touchdown) return {"", false, kNaN, about(v) + "no touchdown on the ground in the window"};
+    const double d_m = horizontal_m(t.touchdown->second, *point);
+    const bool passed = d_m <= e.within_m && t.descent_m_s <= e.max_vertical_speed_m_s;
+    return {"", passed, d_m,
+            about(v) + "touched down at " + format(t.touchdown->first) + " s, " + format(d_m) + " m away, descending at " +
+                format(t.descent_m_s) + " m/s"};
+  }
+  Landed e;
+  FaultOrigins origins;
+  std::vector<Track> tracks;
+};
+
+// The farthest each vehicle got, horizontally, from where its fault began.
+struct NoFlyAwayJudge final : Judge {
+  NoFlyAwayJudge(NoFlyAway e, int vehicle_count)
+      : e(e), origins(vehicle_count), farthest_m(static_cast<std::size_t>(vehicle_count), 0.0),
+        at_s(static_cast<std::size_t>(vehicle_count), kNaN) {}
+  void on_row(int v, const LogRow& row) override {
+    origins.on_row(v, row);
+    if (!origins.of(v)) return;
+    const auto i = static_cast<std::size_t>(v);
+    const double d_m = horizontal_m(row.state.p_W, *origins.of(v));
+    if (d_m > farthest_m[i] || std::isnan(at_s[i])) farthest_m[i] = d_m, at_s[i] = row.t_s;
+  }
+  ExpectationResult result() const override {
+    return worst_of(*this, [this](int v) -> ExpectationResult {
+      const auto i = static_cast<std::size_t>(v);
+      if (!origins.of(v)) return {"", false, kNaN, about(v) + "no fault began"};
+      return {"", farthest_m[i] <= e.max_m, farthest_m[i],
+              about(v) + "farthest " + format(farthest_m[i]) + " m from where the fault began, at " + format(at_s[i]) + " s"};
+    });
+  }
+  NoFlyAway e;
+  FaultOrigins origins;
+  std::vector<double> farthest_m, at_s;
+};
+
+// The lowest the centre of mass got inside the window.
+struct MinAltitudeJudge final : Judge {
+  explicit MinAltitudeJudge(MinAltitude e) : e(e) {}
+  void on_row(int v, const LogRow& row) override {
+    if (!e.window.contains(row.t_s)) return;
+    if (row.state.p_W.z() < lowest_m || std::isnan(at_s)) lowest_m = row.state.p_W.z(), at_s = row.t_s, who = v;
+  }
+  ExpectationResult result() const override {
+    if (std::isnan(at_s)) return {"", false, kNaN, "no logged sample in the window"};
+    return {"", lowest_m >= e.min_m, lowest_m, about(who) + "lowest z " + format(lowest_m) + " m at " + format(at_s) + " s"};
+  }
+  MinAltitude e;
+  double lowest_m = kInf, at_s = kNaN;
+  int who = 0;
+};
+
 struct MetricJudge final : Judge {
   MetricJudge(MetricBound e, double r_final)
       : e(e), step(r_final, e.settling_band), steady(e.window_s), tracking(e.window.after_s, e.window.before_s) {}
@@ -302,6 +423,9 @@ std::unique_ptr<Judge> judge_for(const Scenario& s, const Expectation& x) {
         if constexpr (std::is_same_v<E, MaxTilt>) return std::make_unique<MaxTiltJudge>(e);
         if constexpr (std::is_same_v<E, MinClearance>) return std::make_unique<MinClearanceJudge>(e, *s.model);
         if constexpr (std::is_same_v<E, MinBatteryVoltage>) return std::make_unique<MinBatteryVoltageJudge>(e);
+        if constexpr (std::is_same_v<E, Landed>) return std::make_unique<LandedJudge>(e, s.model->vehicle_count());
+        if constexpr (std::is_same_v<E, NoFlyAway>) return std::make_unique<NoFlyAwayJudge>(e, s.model->vehicle_count());
+        if constexpr (std::is_same_v<E, MinAltitude>) return std::make_unique<MinAltitudeJudge>(e);
         if constexpr (std::is_same_v<E, MinSeparation>) {
           return std::make_unique<MinSeparationJudge>(e, s.model->vehicle_count());
         }

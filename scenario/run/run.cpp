@@ -26,7 +26,7 @@ std::vector<std::unique_ptr<TelemetryWriter>> open_telemetry(const SimModel& m, 
   create_output_directory(*out_dir);
   try {
     for (int v = 0; v < m.vehicle_count(); ++v) {
-      writers.push_back(std::make_unique<TelemetryWriter>(*out_dir / telemetry_file_name(m, v), v));
+      writers.push_back(std::make_unique<TelemetryWriter>(m, *out_dir / telemetry_file_name(m, v), v));
     }
   } catch (const OutputError& e) {
     throw OutputError(std::string(e.what()) + " (is the output directory writable?)");
@@ -194,6 +194,11 @@ RunReport run_scenario(const Scenario& s, const RunRequest& request) {
                           m.vehicles[i].radius_m,
                           w.metrics.results(v), std::vector<LogRow>(trace.begin(), trace.end()),
                           counters_of(inputs[i])});
+  }
+  for (std::size_t i = 0; i < m.config.faults.size(); ++i) {
+    const Fault& f = m.config.faults[i];
+    r.faults.push_back({std::string(VariantNames<FaultKind>::names[f.kind.index()]), fault_label(f.kind),
+                        m.config.vehicles[static_cast<std::size_t>(f.vehicle)].name, data.faults[i]});
   }
   r.duration_s = s.duration_s;
   r.sim_time_s = data.t_s;

@@ -56,6 +56,14 @@ struct VehicleReport {
   ControllerCounters controller_counters;  // what its controller counted of itself (a SITL link's packets)
 };
 
+// A fault of the scenario and what its timeline did (engine/faults.hpp).
+struct FaultReport {
+  std::string kind;     // VariantNames<FaultKind>, e.g. "rotor_stop"
+  std::string label;    // e.g. "rotor 3 stopped"
+  std::string vehicle;  // the vehicle it broke
+  FaultState state;     // when it began and ended; neither: it never began
+};
+
 struct RunReport {
   std::string name;
   std::filesystem::path file;
@@ -68,6 +76,7 @@ struct RunReport {
   std::vector<ContactEvent> contacts;           // begin and end events
   std::size_t contacts_dropped = 0;             // beyond ContactLog's limit
   std::vector<VehicleReport> vehicles;
+  std::vector<FaultReport> faults;  // SimConfig::faults' order: fault_I of telemetry is faults[I]
   double duration_s = 0.0;        // requested [s]
   double sim_time_s = 0.0;        // reached [s]
   double wall_time_s = 0.0;       // [s]

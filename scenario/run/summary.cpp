@@ -64,6 +64,23 @@ Json expectations(const std::vector<ExpectationResult>& results) {
   return out;
 }
 
+Json optional_time(const std::optional<double>& t_s) { return t_s ? Json(*t_s) : Json(nullptr); }
+
+// Each fault with its telemetry column and when it began and ended (null: it did not).
+Json faults(const RunReport& r) {
+  Json out = Json::array();
+  for (std::size_t i = 0; i < r.faults.size(); ++i) {
+    const FaultReport& f = r.faults[i];
+    out.push_back({{"column", "fault_" + std::to_string(i)},
+                   {"kind", f.kind},
+                   {"label", f.label},
+                   {"vehicle", f.vehicle},
+                   {"began_s", optional_time(f.state.began_s)},
+                   {"ended_s", optional_time(f.state.ended_s)}});
+  }
+  return out;
+}
+
 // {"exchanges": 5000, ...}: what the vehicle's controller counted of itself (ClosedLoop::counters).
 Json counters(const ControllerCounters& counted) {
   Json out = Json::object();
@@ -115,6 +132,7 @@ Json summary(const RunReport& r) {
     j["inter_vehicle_contacts"] = inter_vehicle_contacts(r);
   }
   j["collisions_not_listed"] = r.contacts_dropped;
+  if (!r.faults.empty()) j["faults"] = faults(r);
   if (only) j["metrics"] = metrics(only->metrics);
   return j;
 }

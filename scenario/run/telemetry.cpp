@@ -117,10 +117,25 @@ void CsvFile::finish() {
   file_.commit();
 }
 
+std::string telemetry_header(const SimModel& model, int vehicle) {
+  std::string header = telemetry_columns();
+  for (const int i : model.vehicles[static_cast<std::size_t>(vehicle)].faults) header += ",fault_" + std::to_string(i);
+  return header;
+}
+
+TelemetryWriter::TelemetryWriter(const SimModel& model, std::filesystem::path file, int vehicle)
+    : VehicleCsv(std::move(file), telemetry_header(model, vehicle), vehicle),
+      faults_(model.vehicles[static_cast<std::size_t>(vehicle)].faults) {}
+
 void TelemetryWriter::on_row(int vehicle, const LogRow& row) {
   if (vehicle != vehicle_) return;
   line_.clear();
   append_telemetry_row(line_, row);
+  if (!faults_.empty()) {
+    line_.pop_back();  // the newline, after the fault columns instead
+    for (const int i : faults_) line_ += (row.faults_active >> i) & 1U ? ",1" : ",0";
+    line_ += '\n';
+  }
   csv_.append(line_);
 }
 

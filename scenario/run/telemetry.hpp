@@ -84,11 +84,18 @@ class VehicleCsv {
   int vehicle_;
 };
 
-// A row sink writing one vehicle's rows to its telemetry file.
+// The vehicle's telemetry header: telemetry_columns(), then fault_I for each fault I of
+// SimConfig::faults that breaks this vehicle (1 while it is active, else 0).
+std::string telemetry_header(const SimModel& model, int vehicle);
+
+// A row sink writing one vehicle's rows to its telemetry file, with a column per fault.
 class TelemetryWriter final : public RowSink, public VehicleCsv {
  public:
-  TelemetryWriter(std::filesystem::path file, int vehicle) : VehicleCsv(std::move(file), telemetry_columns(), vehicle) {}
+  TelemetryWriter(const SimModel& model, std::filesystem::path file, int vehicle);
   void on_row(int vehicle, const LogRow& row) override;  // other vehicles' rows are ignored
+
+ private:
+  std::vector<int> faults_;  // the vehicle's, indices into SimConfig::faults
 };
 
 // power.csv (power_NAME.csv with several vehicles) of a vehicle with a battery, at

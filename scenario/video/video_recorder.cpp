@@ -1,5 +1,7 @@
 #include "quadsim/scenario/video/video_recorder.hpp"
 
+#include <cstdio>
+
 #include "quadsim/render/png_writer.hpp"
 #include "quadsim/render/render_error.hpp"
 #include "quadsim/render/rotor_spin.hpp"
@@ -37,6 +39,27 @@ VideoRecorder::VideoRecorder(const SimModel& model, const std::filesystem::path&
     throw RenderError("VideoRecorder: no vehicle " + std::to_string(options_.follow) + " to follow");
   }
 }
+
+namespace {
+
+// A HUD line for each active fault: "rotor 3 stopped at 6.20 s" (the vehicle's name first
+// with several vehicles).
+std::vector<std::string> fault_lines(const SimModel& model, const SimData& data) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < model.config.faults.size(); ++i) {
+    const FaultState& state = data.faults[i];
+    if (!state.active()) continue;
+    const Fault& f = model.config.faults[i];
+    char at[32];
+    std::snprintf(at, sizeof at, " at %.2f s", *state.began_s);
+    const std::string who =
+        model.vehicle_count() > 1 ? model.config.vehicles[static_cast<std::size_t>(f.vehicle)].name + ": " : "";
+    out.push_back(who + fault_label(f.kind) + at);
+  }
+  return out;
+}
+
+}  // namespace
 
 SceneSnapshot world_snapshot(const SimModel& model, const SimData& data, int focus) {
   SceneSnapshot s;
@@ -78,6 +101,7 @@ SceneSnapshot VideoRecorder::snapshot(const SimModel& model, const SimData& data
   flash_ = false;
   s.hud.scenario = options_.scenario_name;
   s.hud.controller = options_.controller_name;
+  s.hud.extra_lines = fault_lines(model, data);
   return s;
 }
 

@@ -1,0 +1,3 @@
+duration_s: 1
+faults:
+  - {kind: rotor_stopped, rotor: 2}
