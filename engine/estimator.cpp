@@ -73,15 +73,17 @@ void remember(const EstimatorConstants& k, double t_s, VehicleEstimate& e) {
 
 // A correction moves the remembered trajectory with the state: a fix compared with it
 // later sees the errors the filter has left, not those it has corrected since.
+// Returns whether the update applied.
 template <class Update>
-void correcting_history(VehicleEstimate& e, Update update) {
+bool correcting_history(VehicleEstimate& e, Update update) {
   const Eigen::Vector3d p_before = e.ekf.p_W, v_before = e.ekf.v_W;
-  if (!update()) return;
+  if (!update()) return false;
   const Eigen::Vector3d dp = e.ekf.p_W - p_before, dv = e.ekf.v_W - v_before;
   for (NominalSample& n : e.history) {
     n.p_W += dp;
     n.v_W += dv;
   }
+  return true;
 }
 
 const NominalSample& at_or_before(const VehicleEstimate& e, double t_s) {
@@ -112,7 +114,16 @@ void run_estimator(const EstimatorConstants& k, const EstimatorConfig& c, const 
   if (r.gps.fix == GpsFix::fix_3d && r.gps.t_s != e.gps_t_s) {
     e.gps_t_s = r.gps.t_s;
     const NominalSample then = at_or_before(e, r.gps.t_s);
-    correcting_history(e, [&] { return ekf_update_gps(f, k.noise, c, r.gps.p_W_m, r.gps.v_W_m_s, then.p_W, then.v_W); });
+    bool fused =
+        correcting_history(e, [&] { return ekf_update_gps(f, k.noise, c, r.gps.p_W_m, r.gps.v_W_m_s, then.p_W, then.v_W); });
+    // Rejected for too long: the receiver is believed again (PX4's reset to GNSS).
+    if (!fused && r.gps.t_s - e.gps_fused_t_s > c.gps_reset_timeout_s) {
+      fused = correcting_history(e, [&] {
+        ekf_reset_to_gps(f, k.noise, r.gps.p_W_m, r.gps.v_W_m_s, then.p_W, then.v_W);
+        return true;
+      });
+    }
+    if (fused) e.gps_fused_t_s = r.gps.t_s;
   }
   if (r.baro.t_s == t_s) {
     correcting_history(e, [&] { return ekf_update_baro(f, k.noise, c, r.baro.altitude_m - site.altitude_m); });

@@ -44,7 +44,8 @@ struct NominalSample {
 struct VehicleEstimate {
   bool running = false;  // false: the vehicle does not fly on the estimate, and this slot is empty
   EkfState ekf;
-  double gps_t_s = -1.0;  // the last fix fused (its measurement time) [s]
+  double gps_t_s = -1.0;        // the last fix seen (its measurement time) [s]
+  double gps_fused_t_s = 0.0;   // the last fix fused or reset to, else the start (its measurement time) [s]
   std::deque<NominalSample> history;
 };
 

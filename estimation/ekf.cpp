@@ -93,6 +93,8 @@ void describe(Binder& b, EstimatorConfig& c) {
   b(c.gate_sigma, {"gate_sigma", "-", kPositive, "innovations beyond this Mahalanobis distance are rejected"});
   b(c.divergence_position_std_m,
     {"divergence_position_std_m", "m", kPositive, "a position std beyond this stops the run as diverged"});
+  b(c.gps_reset_timeout_s, {"gps_reset_timeout_s", "s", kPositive,
+                            "without a fused fix this long, a rejected fix resets position and velocity to it"});
   b(c.fuse_rangefinder, {"fuse_rangefinder", "-", kAny, "fuse the rangefinder as the height above flat ground at "
                                                         "world.ground.height_m"});
 }
@@ -177,6 +179,21 @@ bool ekf_update_gps(EkfState& s, const EkfNoise& n, const EstimatorConfig& c, co
   if (!position || !velocity) return false;
   correct<6>(s, r, H, R, c);
   return true;
+}
+
+void ekf_reset_to_gps(EkfState& s, const EkfNoise& n, const Eigen::Vector3d& p_W_m, const Eigen::Vector3d& v_W_m_s,
+                      const Eigen::Vector3d& p_then_W, const Eigen::Vector3d& v_then_W) {
+  s.p_W += p_W_m - (p_then_W + s.gps_drift_W_m);
+  s.v_W += v_W_m_s - v_then_W;
+  for (const int block : {I::p, I::v}) {
+    s.P.middleRows<3>(block).setZero();
+    s.P.middleCols<3>(block).setZero();
+  }
+  const double h2 = n.gps_horizontal_noise_m * n.gps_horizontal_noise_m;
+  s.P.diagonal().segment<3>(I::p) = Eigen::Vector3d(h2, h2, n.gps_vertical_noise_m * n.gps_vertical_noise_m);
+  s.P.diagonal().segment<3>(I::v).setConstant(n.gps_velocity_noise_m_s * n.gps_velocity_noise_m_s);
+  ++s.gps_resets;
+  check_finite(s);
 }
 
 bool ekf_update_baro(EkfState& s, const EkfNoise& n, const EstimatorConfig& c, double height_m) {

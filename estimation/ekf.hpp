@@ -55,6 +55,10 @@ struct EstimatorConfig {
   double initial_attitude_std_rad = 0.02;       // per axis [rad]
   double gate_sigma = 5.0;                      // innovations beyond this Mahalanobis distance are rejected [-]
   double divergence_position_std_m = 1000.0;    // beyond this the filter reports divergence [m]
+  // After this long without a fused fix, a fix that fails the gate resets the position and
+  // velocity to it (PX4 EKF2's reset_timeout_max, 7 s): a filter that has drifted, or
+  // that rejected a real jump, follows the receiver again instead of refusing it forever [s]
+  double gps_reset_timeout_s = 7.0;
   bool fuse_rangefinder = false;               // the range to flat ground at the world's ground height
 };
 void describe(Binder& b, EstimatorConfig& c);
@@ -79,6 +83,7 @@ struct EkfState {
   Eigen::Vector3d delta_angle_B_rad = Eigen::Vector3d::Zero();
   Eigen::Vector3d delta_velocity_B_m_s = Eigen::Vector3d::Zero();
   std::array<std::int64_t, kEkfSensors> accepted{}, rejected{};
+  std::int64_t gps_resets = 0;  // ekf_reset_to_gps calls
   std::array<double, kEkfSensors> last_nis{};  // each sensor's latest normalised innovation squared [-]
   // Set by a non-finite state or covariance, or (at a correction) a position std beyond
   // divergence_position_std_m.
@@ -107,6 +112,11 @@ void ekf_propagate_covariance(EkfState& s, const EkfNoise& noise, double dt_s);
 // (0.1 s) differ from those then by less than the fix's noise.
 bool ekf_update_gps(EkfState& s, const EkfNoise& noise, const EstimatorConfig& c, const Eigen::Vector3d& p_W_m,
                     const Eigen::Vector3d& v_W_m_s, const Eigen::Vector3d& p_then_W, const Eigen::Vector3d& v_then_W);
+// The fix taken as it is (the same arguments as ekf_update_gps): the position and the
+// velocity move by the innovation, so that the fix's own would be zero, and their
+// covariance becomes the fix's noise, uncorrelated with the other states.
+void ekf_reset_to_gps(EkfState& s, const EkfNoise& noise, const Eigen::Vector3d& p_W_m, const Eigen::Vector3d& v_W_m_s,
+                      const Eigen::Vector3d& p_then_W, const Eigen::Vector3d& v_then_W);
 // The barometer's altitude above W's origin [m].
 bool ekf_update_baro(EkfState& s, const EkfNoise& noise, const EstimatorConfig& c, double height_m);
 // The magnetometer, calibrated (its soft and hard iron removed), against the Earth's field

@@ -207,6 +207,62 @@ TEST(Estimator, AFilterPastItsDivergenceBoundStopsTheRunAsDiverged) {
   EXPECT_EQ(d.status.detail.rfind("the estimator diverged (position std 0.4", 0), 0u) << d.status.detail;
 }
 
+// A hover at 2 m on the estimate whose GPS receiver jumps 15 m east at 5 s, for
+// `end_s` - 5 s (docs/faults.md).
+struct JumpTrace {
+  std::int64_t rejected = 0, resets = 0;
+  double reset_at_s = -1.0;           // when the filter reset to GPS, if it did [s]
+  double max_error_before_reset_m = 0.0;  // |estimate - truth| horizontally until then [m]
+  double error_at_end_m = 0.0;
+};
+
+JumpTrace fly_jump(double end_s) {
+  const std::string yaml = "duration_s: 20\nseed: 4\ninitial: {p_W_m: [0, 0, 2]}\ncontroller: {type: cascaded_pid}\n"
+                           "sensors: {noise: true, measurement: estimate}\n"
+                           "faults: [{kind: gps_jump, offset_W_m: [15, 0, 0], at_s: 5, end_s: " +
+                           std::to_string(end_s) + "}]\n";
+  const Scenario s = parse_scenario(yaml, "jump.yaml");
+  SimData d(*s.model);
+  std::vector<InputSource> inputs = make_inputs(s);
+  JumpTrace j;
+  while (d.t_s < s.duration_s - 1e-9) {
+    step(*s.model, d, inputs);
+    const EkfState& f = d.estimate[0].ekf;
+    const double error_m = (f.p_W - d.state[0].p_W).head<2>().norm();
+    if (f.gps_resets > 0 && j.reset_at_s < 0.0) j.reset_at_s = d.t_s;
+    if (j.reset_at_s < 0.0) j.max_error_before_reset_m = std::max(j.max_error_before_reset_m, error_m);
+    j.error_at_end_m = error_m;
+  }
+  j.rejected = d.estimate[0].ekf.rejected[static_cast<std::size_t>(EkfSensor::gps_position)];
+  j.resets = d.estimate[0].ekf.gps_resets;
+  return j;
+}
+
+TEST(Estimator, AGpsJumpIsRejectedByTheGateAndTheTrackIsKept) {
+  const JumpTrace j = fly_jump(8.0);
+  std::printf("3 s jump: %lld fixes rejected, %lld resets, horizontal error at most %.3f m, %.3f m at the end\n",
+              static_cast<long long>(j.rejected), static_cast<long long>(j.resets), j.max_error_before_reset_m,
+              j.error_at_end_m);
+  EXPECT_GE(j.rejected, 30);  // the 30 fixes measured in the jump, at 10 Hz
+  EXPECT_LE(j.rejected, 32);  // and hardly any other
+  EXPECT_EQ(j.resets, 0);
+  EXPECT_LT(j.max_error_before_reset_m, 0.5);
+}
+
+TEST(Estimator, AJumpThatLastsIsBelievedAfterTheResetTimeoutAsPx4Does) {
+  const JumpTrace j = fly_jump(1000.0);
+  std::printf("lasting jump: reset at %.3f s, the estimate then %.3f m from the truth (the jump is 15 m)\n",
+              j.reset_at_s, j.error_at_end_m);
+  EXPECT_EQ(j.resets, 1);
+  // The last fix fused was measured at 4.9 s; the first more than 7 s after it, measured
+  // at 12.0 s, arrives with the receiver's 0.1 s latency in the tick at 12.1 s (the trace
+  // reads the time at that tick's end).
+  EXPECT_NEAR(j.reset_at_s, 12.101, 1e-9);
+  // The filter now follows the receiver: it believes the vehicle 15 m from where it is
+  // (less what its GPS drift state has taken of the step since).
+  EXPECT_GT(j.error_at_end_m, 10.0);
+}
+
 // A CSV file's numbers, row by row, after its header.
 std::vector<std::vector<double>> csv_rows(const std::filesystem::path& file) {
   std::ifstream in(file);
