@@ -9,7 +9,8 @@
 //   (c) (b) with 100 static obstacles;
 //   (d) (b) with the full propulsion model (docs/propulsion.md): a polynomial propeller
 //       with the inflow, spin-down lag, the electric motors and a battery with its RC
-//       pair, drawn every tick.
+//       pair, drawn every tick;
+//   (e) (b) with six faults, five of them active (docs/faults.md).
 // Targets: (b) >= 1.1e6 ticks/s; (d)/(b) <= 1.10. (b)/(a), (b)/(b0) and (d)/(b) are printed.
 //
 // (a) steps Bullet directly: it is the baseline the engine's own overhead is measured
@@ -111,6 +112,18 @@ std::vector<Override> full_propulsion() {
           {"airframe.battery", "{cells: 4, capacity_mAh: 1e7, resistance_Ohm: 0.01, rc_resistance_Ohm: 0.01, rc_capacitance_F: 1000}", source}};
 }
 
+// (e)'s faults, active from the start on the models they touch (docs/faults.md): a
+// propeller at 95 % of its thrust, an IMU bias step and vibration, a GPS drift and a
+// barometer drift, and one that never begins (its altitude is never reached) but is
+// checked every tick.
+std::vector<Override> active_faults() {
+  return {{"faults",
+           "[{kind: rotor_thrust_loss, rotor: 1, fraction: 0.05}, {kind: imu_bias_step, gyro_B_rad_s: [0.001, 0, 0]},"
+           " {kind: imu_vibration, accel_amplitude_B_m_s2: [0, 0, 0.5]}, {kind: gps_drift, rate_W_m_s: [0.001, 0, 0]},"
+           " {kind: baro_drift, rate_Pa_s: 0.01}, {kind: rotor_stop, rotor: 2, min_altitude_m: 1000}]",
+           "bench_engine (e)"}};
+}
+
 enum class Logging { none, recorder_100_hz };
 
 // (b), (b0) and (c) fly the scenario file assets/scenarios/bench/full_tick.yaml: the PD
@@ -138,6 +151,9 @@ BENCHMARK_CAPTURE(BM_FullTick, obstacles, Logging::recorder_100_hz, obstacle_fie
 BENCHMARK_CAPTURE(BM_FullTick, propulsion, Logging::recorder_100_hz, full_propulsion())
     ->Name("d_full_tick_full_propulsion")
     ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_FullTick, faults, Logging::recorder_100_hz, active_faults())
+    ->Name("e_full_tick_six_faults")
+    ->MinTime(1.0);
 
 }  // namespace
 
@@ -146,7 +162,8 @@ int main(int argc, char** argv) {
   if (!bench::run_benchmarks(argc, argv, reporter)) return 2;
   const auto get = [&](const std::string& name) { return reporter.ns(name); };
   const double a = get("a_bare_bullet"), b = get("b_full_tick_recorder"), b0 = get("b0_full_tick_no_observer"),
-               c = get("c_full_tick_100_obstacles"), d = get("d_full_tick_full_propulsion");
+               c = get("c_full_tick_100_obstacles"), d = get("d_full_tick_full_propulsion"),
+               e = get("e_full_tick_six_faults");
   const auto line = [](const char* label, double ns, const char* note) {
     if (ns > 0.0) std::printf("%-34s %8.1f ns/tick  %10.0f ticks/s  %s\n", label, ns, 1e9 / ns, note);
   };
@@ -156,9 +173,11 @@ int main(int argc, char** argv) {
   line("(b0) full tick, no observer", b0, "");
   line("(c)  (b) with 100 obstacles", c, "");
   line("(d)  (b) with the full propulsion", d, "");
+  line("(e)  (b) with six faults", e, "");
   if (a > 0.0 && b > 0.0) std::printf("(b)/(a) = %.3f\n", b / a);
   if (b0 > 0.0 && b > 0.0) std::printf("(b)/(b0) = %.3f  (the recorder's share)\n", b / b0);
   if (d > 0.0 && b > 0.0) std::printf("(d)/(b) = %.3f  (the full propulsion's share; goal <= 1.10)\n", d / b);
+  if (e > 0.0 && b > 0.0) std::printf("(e)/(b) = %.3f  (six faults' share)\n", e / b);
   benchmark::Shutdown();
   return 0;
 }

@@ -9,6 +9,12 @@ namespace {
 
 bool due(std::int64_t tick, int period) { return tick % period == 0; }
 
+// The sample's active sensor faults, or none.
+const SensorFaults& faults_of(const SensorInput& in) {
+  static const SensorFaults kNone{};
+  return in.faults ? *in.faults : kNone;
+}
+
 // Rotation exp(theta^) as a quaternion, for a small body-frame rotation vector [rad].
 Eigen::Quaterniond rotation_vector_to_quaternion(const Eigen::Vector3d& theta) {
   const double angle = theta.norm();
@@ -37,8 +43,7 @@ void sample_imu(const ImuConfig& c, bool noise, const SensorPeriods& periods, co
                 ImuReading& out) {
   const RigidBodyState& s = *in.state;
   out.t_s = in.t_s;
-  const SensorFaults nominal;
-  const SensorFaults& faults = in.faults ? *in.faults : nominal;
+  const SensorFaults& faults = faults_of(in);
   if (faults.imu_stuck) return;  // the chip goes on sampling, its values frozen
   // Specific force: what a proof mass feels, a - g, in the body frame; a scale fault
   // scales what the chip senses.
@@ -105,8 +110,7 @@ GpsReading measure_fix(const GpsConfig& c, bool noise, const SensorPeriods& peri
     return fix;
   }
   const RigidBodyState& s = *in.state;
-  const SensorFaults nominal;
-  const SensorFaults& faults = in.faults ? *in.faults : nominal;
+  const SensorFaults& faults = faults_of(in);
   const double worse = faults.gps_accuracy_factor;  // a degraded fix's errors and accuracy
   fix.fix = GpsFix::fix_3d;
   fix.satellites = faults.gps_satellites.value_or(c.satellites);

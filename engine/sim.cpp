@@ -655,17 +655,21 @@ void sense(const SimModel& m, SimData& d) {
   for (int v = 0; v < m.vehicle_count(); ++v) {
     const auto i = static_cast<std::size_t>(v);
     SensorInput now{d.tick, d.t_s, &d.state[i], d.a_W_m_s2[i], c.world.g_W_m_s2, &c.site};
+    const auto sample = [&] {
+      sample_sensors(c.vehicles[i].sensors, m.vehicles[i].sensor_periods, now, VehicleRays(*d.physics, v),
+                     d.sensor_state[i], d.sensors[i]);
+    };
     // The tick's faults start and end here, before anything samples or acts.
     const std::vector<int>& faults = m.vehicles[i].faults;
-    SensorFaults sensor_faults_now;
-    if (!faults.empty()) {
+    if (faults.empty()) {
+      sample();
+    } else {
       update_faults(c.faults, faults, d.t_s, d.state[i], d.w_rad_s[i], d.odometer[i], d.faults);
-      sensor_faults_now = sensor_faults(c.faults, faults, d.faults, d.t_s);
       d.faults_active[i] = active_fault_mask(d.faults, faults);
-      now.faults = &sensor_faults_now;
+      const SensorFaults broken = sensor_faults(c.faults, faults, d.faults, d.t_s);
+      now.faults = &broken;
+      sample();
     }
-    sample_sensors(c.vehicles[i].sensors, m.vehicles[i].sensor_periods, now, VehicleRays(*d.physics, v),
-                   d.sensor_state[i], d.sensors[i]);
     if (c.vehicles[i].measurement == MeasurementSource::estimate) estimate(m, d, v);
   }
 }
