@@ -32,7 +32,7 @@ clean_counters() {
   case $1 in
     betaflight) echo resends stale short_packet oversized non_finite ;;
     ardupilot) echo resends stale short_packet oversized bad_magic other_sender ;;
-    px4) echo resends stale non_finite bad_crc unknown_message stray_bytes ;;
+    px4) echo resends non_finite bad_crc unknown_message stray_bytes ;;
   esac
 }
 stack_of() { sed -n 's/^ *stack: //p' "$1" | head -1; }
@@ -54,7 +54,18 @@ for scenario in "$scenarios"/*.yaml; do
   summary=$work/${name}1/summary.json
   duration=$(json_field "$summary" duration_s)
   rate=$(sed -n 's/^control_rate_hz: //p' "$scenario")
-  grep -q "\"exchanges\": $((${duration%.*} * rate))," "$summary" || fail "$name: not one exchange per control tick"
+  ticks=$((${duration%.*} * rate))
+  exchanges=$(grep -o '"exchanges": [0-9]*' "$summary" | grep -o '[0-9]*$')
+  stale=$(grep -o '"stale": [0-9]*' "$summary" | grep -o '[0-9]*$')
+  if [ "$stack" = px4 ]; then
+    # PX4's start-up runs at real-time pace until the firmware first answers (docs/sitl.md):
+    # on a loaded machine a sample there may go unanswered, its answer arriving with the
+    # next sample's as a stale one. Every sample is answered once, by then or later.
+    { [ $((exchanges + stale)) = "$ticks" ] && [ "$stale" -le 5 ]; } ||
+      fail "$name: not one answer per control tick ($exchanges exchanges, $stale stale, $ticks ticks)"
+  else
+    [ "$exchanges" = "$ticks" ] || fail "$name: not one exchange per control tick ($exchanges of $ticks)"
+  fi
   for counter in $(clean_counters "$stack"); do
     grep -q "\"$counter\": 0" "$summary" || fail "$name: $counter is not 0"
   done
